@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.10)
+project(flextamp LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs message_generation)
+
+add_message_files(DIRECTORY msg FILES fVector.msg robconf.msg)
+file(GLOB FLEXTAMP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
+add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs message_runtime)
+
+# Runs a pytest folder as one catkin test whose junit result lands with the others.
+function(flextamp_add_pytest name folder)
+  catkin_run_tests_target(pytest ${name} pytest-${name}.xml
+    COMMAND "${PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${folder} --junitxml=${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/pytest-${name}.xml"
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+endfunction()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  flextamp_add_pytest(messages ${CMAKE_CURRENT_SOURCE_DIR}/test/python/messages)
+endif()

@@ -1,0 +1,2 @@
+geometry_msgs/Pose base
+float32[] joints
