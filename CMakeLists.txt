@@ -17,6 +17,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs message_runtime)
 
+add_subdirectory(ff)
+
 # Runs a pytest folder as one catkin test whose junit result lands with the others.
 function(flextamp_add_pytest name folder)
   catkin_run_tests_target(pytest ${name} pytest-${name}.xml

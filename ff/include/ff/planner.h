@@ -1,0 +1,40 @@
+// The task planner's library API: PDDL in, plan out. Re-entrant: no global state.
+#pragma once
+#include <string>
+#include <vector>
+
+namespace ff {
+
+enum class SearchMode {
+  EhcThenBestFirst,  // FF's default: enforced hill-climbing, complete best-first search if it fails
+  BestFirst,         // greedy best-first search only
+};
+
+struct PlanOptions {
+  double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
+  SearchMode mode = SearchMode::EhcThenBestFirst;
+  bool goal_agenda = true;
+};
+
+enum class PlanStatus { Solved, Unsolvable, TimeLimit, InputError };
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::InputError;
+  std::vector<std::string> plan;      // "ACTION ARG ...", upper case
+  std::string message;                // the reason when not solved ("file:line:col: ..." for input errors)
+  std::vector<std::string> warnings;
+  std::string search;                 // "EHC", "BFS", or "" when no search ran
+  double parse_time = 0, ground_time = 0, search_time = 0;  // seconds
+  long evaluated_states = 0;
+  size_t facts = 0, actions = 0;      // of the grounded task
+};
+
+// Domain and problem as file paths.
+PlanResult plan_files(const std::string& domain_path, const std::string& problem_path, const PlanOptions& options = {});
+// Domain and problem as PDDL text; the names are used in error messages.
+PlanResult plan_text(const std::string& domain_text, const std::string& problem_text, const PlanOptions& options = {},
+                     const std::string& domain_name = "<domain>", const std::string& problem_name = "<problem>");
+
+const char* to_string(PlanStatus status);
+
+}  // namespace ff

@@ -1,0 +1,36 @@
+// Grounded task: propositional STRIPS with conditional effects, the data model of the search.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "ff/pddl.h"
+
+namespace ff {
+
+struct GroundEffect {
+  std::vector<int> condition;  // facts; empty when unconditional
+  std::vector<int> add, del;
+};
+
+struct GroundAction {
+  std::string name;            // "PICK-UP A", upper case as FF prints it
+  int schema = -1;             // index into the lifted task's actions; -1 for artificial goal actions
+  std::vector<int> args;       // object indices
+  std::vector<int> pre;        // facts
+  std::vector<GroundEffect> effects;  // the unconditional one first (when it exists)
+};
+
+struct GroundTask {
+  std::vector<std::string> facts;   // "(ON A B)", "(NOT (CLEAR A))" for complementary facts
+  std::vector<GroundAction> actions;
+  std::vector<int> init;            // facts true initially
+  std::vector<int> goal;            // facts
+  enum class GoalStatus { Normal, TriviallyTrue, TriviallyFalse } goal_status = GoalStatus::Normal;
+  int num_artificial = 0;           // goal actions (disjunctive goals); never printed in a plan
+};
+
+// Grounds a lifted task: statics evaluated, quantifiers expanded, negations compiled to
+// complementary facts, disjunctions split, then only relaxed-reachable facts and actions kept.
+GroundTask ground(const pddl::Task& task);
+
+}  // namespace ff

@@ -1,0 +1,548 @@
+// Grounding: lifted PDDL task -> propositional task with conditional effects.
+// Stages: binding enumeration (types, static literals, equality), instantiation into negation
+// normal form with statics evaluated, DNF split, relaxed reachability, negation compilation,
+// backward relevance, renumbering.
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <unordered_map>
+
+#include "ff/task.h"
+
+namespace ff {
+namespace {
+
+using pddl::Formula;
+using pddl::FormulaKind;
+using pddl::Term;
+
+struct IntVectorHash {
+  size_t operator()(const std::vector<int>& v) const {
+    size_t h = 1469598103934665603ull;
+    for (int x : v) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+
+struct Literal {
+  int atom;
+  bool positive;
+  bool operator<(const Literal& o) const { return atom != o.atom ? atom < o.atom : positive < o.positive; }
+  bool operator==(const Literal& o) const { return atom == o.atom && positive == o.positive; }
+};
+using Conjunction = std::vector<Literal>;  // sorted, no duplicates, no complementary pair
+
+// Ground formula in negation normal form.
+struct NNF {
+  enum Kind { True, False, Lit, And, Or } kind = True;
+  Literal literal{};
+  std::vector<NNF> children;
+};
+
+NNF make_junction(NNF::Kind kind, std::vector<NNF> children) {
+  const NNF::Kind absorbing = kind == NNF::And ? NNF::False : NNF::True;
+  const NNF::Kind neutral = kind == NNF::And ? NNF::True : NNF::False;
+  NNF result;
+  result.kind = kind;
+  for (NNF& c : children) {
+    if (c.kind == absorbing) { NNF a; a.kind = absorbing; return a; }
+    if (c.kind == neutral) continue;
+    if (c.kind == kind) for (NNF& g : c.children) result.children.push_back(std::move(g));
+    else result.children.push_back(std::move(c));
+  }
+  if (result.children.empty()) { NNF n; n.kind = neutral; return n; }
+  if (result.children.size() == 1) return std::move(result.children[0]);
+  return result;
+}
+
+bool conjoin_into(Conjunction& into, const Conjunction& with) {
+  Conjunction merged;
+  std::merge(into.begin(), into.end(), with.begin(), with.end(), std::back_inserter(merged));
+  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
+  for (size_t i = 1; i < merged.size(); ++i)
+    if (merged[i].atom == merged[i - 1].atom) return false;  // p and not p
+  into = std::move(merged);
+  return true;
+}
+
+std::vector<Conjunction> to_dnf(const NNF& f) {
+  switch (f.kind) {
+    case NNF::True: return {Conjunction{}};
+    case NNF::False: return {};
+    case NNF::Lit: return {Conjunction{f.literal}};
+    case NNF::Or: {
+      std::vector<Conjunction> result;
+      for (const NNF& c : f.children)
+        for (Conjunction& d : to_dnf(c)) result.push_back(std::move(d));
+      return result;
+    }
+    case NNF::And: {
+      std::vector<Conjunction> result{Conjunction{}};
+      for (const NNF& c : f.children) {
+        std::vector<Conjunction> next;
+        for (const Conjunction& d : to_dnf(c))
+          for (const Conjunction& r : result) {
+            Conjunction merged = r;
+            if (conjoin_into(merged, d)) next.push_back(std::move(merged));
+          }
+        result = std::move(next);
+        if (result.empty()) break;
+      }
+      return result;
+    }
+  }
+  return {};
+}
+
+// A ground action before reachability analysis: literals over atom ids.
+struct Candidate {
+  int schema;
+  std::vector<int> args;
+  Conjunction pre;
+  struct Effect {
+    Conjunction condition;
+    std::vector<int> add, del;
+  };
+  std::vector<Effect> effects;
+};
+
+class Grounder {
+ public:
+  explicit Grounder(const pddl::Task& task) : task_(task) {
+    fluent_.assign(task.predicates.size(), false);
+    for (const auto& a : task.actions)
+      for (const auto& e : a.effects) fluent_[e.predicate] = true;
+    for (const auto& atom : task.init) {
+      if (fluent_[atom.predicate]) init_atoms_.push_back(atom_id(atom.predicate, atom.args));
+      else static_true_.emplace(key(atom.predicate, atom.args), 1);
+    }
+  }
+
+  GroundTask run() {
+    for (int s = 0; s < static_cast<int>(task_.actions.size()); ++s) ground_schema(s);
+    ground_goal();
+    reachability();
+    return assemble();
+  }
+
+ private:
+  static std::vector<int> key(int predicate, const std::vector<int>& args) {
+    std::vector<int> k;
+    k.reserve(args.size() + 1);
+    k.push_back(predicate);
+    k.insert(k.end(), args.begin(), args.end());
+    return k;
+  }
+
+  int atom_id(int predicate, const std::vector<int>& args) {
+    auto [it, inserted] = atom_ids_.emplace(key(predicate, args), static_cast<int>(atoms_.size()));
+    if (inserted) atoms_.push_back({predicate, args});
+    return it->second;
+  }
+
+  int resolve(const Term& t, const std::vector<int>& binding) const {
+    return t.is_variable ? binding[t.index] : t.index;
+  }
+
+  const std::vector<int>& objects_of(const pddl::Variable& v) {
+    auto it = objects_by_types_.find(v.types);
+    if (it == objects_by_types_.end()) it = objects_by_types_.emplace(v.types, task_.objects_of(v.types)).first;
+    return it->second;
+  }
+
+  NNF instantiate(const Formula& f, std::vector<int>& binding, const std::vector<pddl::Variable>& vars, bool negated) {
+    NNF result;
+    switch (f.kind) {
+      case FormulaKind::True:
+      case FormulaKind::False:
+        result.kind = ((f.kind == FormulaKind::True) != negated) ? NNF::True : NNF::False;
+        return result;
+      case FormulaKind::Equal: {
+        bool equal = resolve(f.args[0], binding) == resolve(f.args[1], binding);
+        result.kind = (equal != negated) ? NNF::True : NNF::False;
+        return result;
+      }
+      case FormulaKind::Atom: {
+        std::vector<int> args;
+        for (const Term& t : f.args) args.push_back(resolve(t, binding));
+        if (!fluent_[f.predicate]) {
+          bool holds = static_true_.count(key(f.predicate, args)) > 0;
+          result.kind = (holds != negated) ? NNF::True : NNF::False;
+        } else {
+          result.kind = NNF::Lit;
+          result.literal = {atom_id(f.predicate, args), !negated};
+        }
+        return result;
+      }
+      case FormulaKind::Not:
+        return instantiate(f.children[0], binding, vars, !negated);
+      case FormulaKind::And:
+      case FormulaKind::Or: {
+        std::vector<NNF> children;
+        for (const Formula& c : f.children) children.push_back(instantiate(c, binding, vars, negated));
+        bool conjunction = (f.kind == FormulaKind::And) != negated;
+        return make_junction(conjunction ? NNF::And : NNF::Or, std::move(children));
+      }
+      case FormulaKind::Imply: {  // a -> b  ==  not a or b
+        std::vector<NNF> children;
+        children.push_back(instantiate(f.children[0], binding, vars, !negated));
+        children.push_back(instantiate(f.children[1], binding, vars, negated));
+        return make_junction(negated ? NNF::And : NNF::Or, std::move(children));
+      }
+      case FormulaKind::Exists:
+      case FormulaKind::Forall: {
+        bool conjunction = (f.kind == FormulaKind::Forall) != negated;
+        std::vector<NNF> children;
+        expand(f.bound, 0, binding, vars, [&] { children.push_back(instantiate(f.children[0], binding, vars, negated)); });
+        return make_junction(conjunction ? NNF::And : NNF::Or, std::move(children));
+      }
+    }
+    return result;
+  }
+
+  // Calls body for every binding of the given variable slots to objects of their types.
+  template <class Body>
+  void expand(const std::vector<int>& slots, size_t i, std::vector<int>& binding,
+              const std::vector<pddl::Variable>& vars, const Body& body) {
+    if (i == slots.size()) { body(); return; }
+    for (int o : objects_of(vars[slots[i]])) {
+      binding[slots[i]] = o;
+      expand(slots, i + 1, binding, vars, body);
+    }
+    binding[slots[i]] = -1;
+  }
+
+  // Static literals and (in)equalities of the precondition's top-level conjunction over parameters:
+  // checked as soon as their last parameter is bound, to prune the enumeration early.
+  struct StaticCheck {
+    const Formula* formula;
+    bool negated;
+    int last_parameter;
+  };
+
+  void collect_checks(const Formula& f, bool negated, int num_parameters, std::vector<StaticCheck>& out) {
+    if (f.kind == FormulaKind::And && !negated) {
+      for (const Formula& c : f.children) collect_checks(c, false, num_parameters, out);
+      return;
+    }
+    if (f.kind == FormulaKind::Not) { collect_checks(f.children[0], !negated, num_parameters, out); return; }
+    bool checkable = f.kind == FormulaKind::Equal || (f.kind == FormulaKind::Atom && !fluent_[f.predicate]);
+    if (!checkable) return;
+    int last = -1;
+    for (const Term& t : f.args) {
+      if (t.is_variable && t.index >= num_parameters) return;
+      if (t.is_variable) last = std::max(last, t.index);
+    }
+    out.push_back({&f, negated, last});
+  }
+
+  bool check_holds(const StaticCheck& c, const std::vector<int>& binding) {
+    bool holds;
+    if (c.formula->kind == FormulaKind::Equal) {
+      holds = resolve(c.formula->args[0], binding) == resolve(c.formula->args[1], binding);
+    } else {
+      std::vector<int> args;
+      for (const Term& t : c.formula->args) args.push_back(resolve(t, binding));
+      holds = static_true_.count(key(c.formula->predicate, args)) > 0;
+    }
+    return holds != c.negated;
+  }
+
+  void ground_schema(int s) {
+    const pddl::Action& a = task_.actions[s];
+    std::vector<StaticCheck> checks;
+    collect_checks(a.precondition, false, a.num_parameters, checks);
+    std::vector<std::vector<const StaticCheck*>> checks_at(a.num_parameters + 1);
+    for (const StaticCheck& c : checks) checks_at[c.last_parameter + 1].push_back(&c);
+    std::vector<int> binding(a.variables.size(), -1);
+    for (const StaticCheck* c : checks_at[0])
+      if (!check_holds(*c, binding)) return;
+    bind_parameter(s, 0, binding, checks_at);
+  }
+
+  void bind_parameter(int s, int i, std::vector<int>& binding, const std::vector<std::vector<const StaticCheck*>>& checks_at) {
+    const pddl::Action& a = task_.actions[s];
+    if (i == a.num_parameters) { instantiate_action(s, binding); return; }
+    for (int o : objects_of(a.variables[i])) {
+      binding[i] = o;
+      bool ok = true;
+      for (const StaticCheck* c : checks_at[i + 1])
+        if (!check_holds(*c, binding)) { ok = false; break; }
+      if (ok) bind_parameter(s, i + 1, binding, checks_at);
+    }
+    binding[i] = -1;
+  }
+
+  void instantiate_action(int s, std::vector<int>& binding) {
+    const pddl::Action& a = task_.actions[s];
+    std::vector<Conjunction> pres = to_dnf(instantiate(a.precondition, binding, a.variables, false));
+    if (pres.empty()) return;
+    // Effects grouped by condition; each condition disjunct becomes its own conditional effect.
+    std::map<Conjunction, Candidate::Effect> by_condition;
+    for (const pddl::Effect& e : a.effects) {
+      expand(e.forall, 0, binding, a.variables, [&] {
+        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false));
+        if (conditions.empty()) return;
+        std::vector<int> args;
+        for (const Term& t : e.args) args.push_back(resolve(t, binding));
+        int atom = atom_id(e.predicate, args);
+        for (Conjunction& c : conditions) {
+          Candidate::Effect& target = by_condition[c];
+          (e.is_delete ? target.del : target.add).push_back(atom);
+        }
+      });
+    }
+    std::vector<int> args(binding.begin(), binding.begin() + a.num_parameters);
+    for (Conjunction& pre : pres) {
+      Candidate c{s, args, pre, {}};
+      std::map<Conjunction, Candidate::Effect> effects;
+      for (const auto& [condition, effect] : by_condition) {
+        Conjunction remaining;  // condition literals not already implied by the precondition
+        bool possible = true;
+        for (const Literal& l : condition) {
+          if (std::binary_search(pre.begin(), pre.end(), l)) continue;
+          if (std::binary_search(pre.begin(), pre.end(), Literal{l.atom, !l.positive})) { possible = false; break; }
+          remaining.push_back(l);
+        }
+        if (!possible) continue;
+        Candidate::Effect& target = effects[remaining];
+        target.condition = remaining;
+        target.add.insert(target.add.end(), effect.add.begin(), effect.add.end());
+        target.del.insert(target.del.end(), effect.del.begin(), effect.del.end());
+      }
+      for (auto& [condition, effect] : effects) {
+        std::sort(effect.add.begin(), effect.add.end());
+        effect.add.erase(std::unique(effect.add.begin(), effect.add.end()), effect.add.end());
+        std::sort(effect.del.begin(), effect.del.end());
+        effect.del.erase(std::unique(effect.del.begin(), effect.del.end()), effect.del.end());
+        c.effects.push_back(std::move(effect));  // std::map order puts the empty condition first
+      }
+      candidates_.push_back(std::move(c));
+    }
+  }
+
+  void ground_goal() {
+    std::vector<int> binding(task_.goal_variables.size(), -1);
+    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false));
+    // Each disjunct of a disjunctive goal becomes an artificial action achieving one goal fact.
+    if (goal_dnf_.size() > 1) {
+      goal_atom_ = atom_id(-1, {});
+      for (const Conjunction& d : goal_dnf_) candidates_.push_back({-1, {}, d, {{{}, {goal_atom_}, {}}}});
+    }
+  }
+
+  // Relaxed reachability from the initial state; negative literals are taken as reachable.
+  void reachability() {
+    reached_.assign(atoms_.size(), false);
+    for (int a : init_atoms_) reached_[a] = true;
+    reachable_.assign(candidates_.size(), false);
+    std::vector<std::vector<bool>> fired(candidates_.size());
+    auto holds = [&](const Conjunction& c) {
+      for (const Literal& l : c)
+        if (l.positive && !reached_[l.atom]) return false;
+      return true;
+    };
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < candidates_.size(); ++i) {
+        const Candidate& c = candidates_[i];
+        if (!reachable_[i]) {
+          if (!holds(c.pre)) continue;
+          reachable_[i] = true;
+          fired[i].assign(c.effects.size(), false);
+        }
+        for (size_t k = 0; k < c.effects.size(); ++k) {
+          if (fired[i][k] || !holds(c.effects[k].condition)) continue;
+          fired[i][k] = true;
+          for (int atom : c.effects[k].add)
+            if (!reached_[atom]) { reached_[atom] = true; changed = true; }
+        }
+      }
+    }
+    // Effects that can never fire are dropped.
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      if (!reachable_[i]) continue;
+      auto& effects = candidates_[i].effects;
+      std::vector<Candidate::Effect> kept;
+      for (size_t k = 0; k < effects.size(); ++k)
+        if (fired[i][k]) kept.push_back(std::move(effects[k]));
+      effects = std::move(kept);
+    }
+  }
+
+  std::string atom_name(int atom) const {
+    const pddl::Atom& a = atoms_[atom];
+    if (a.predicate < 0) return "(GOAL-REACHED)";
+    std::string name = "(" + task_.predicates[a.predicate].name;
+    for (int o : a.args) name += " " + task_.objects[o].name;
+    return upper(name + ")");
+  }
+
+  static std::string upper(std::string s) {
+    for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+    return s;
+  }
+
+  GroundTask assemble() {
+    GroundTask g;
+    std::vector<char> in_init(atoms_.size(), 0);
+    for (int a : init_atoms_) in_init[a] = 1;
+
+    // Facts: a positive and, where some condition needs it, a complementary fact per atom.
+    // Unreached atoms are false forever: their positive literals make a condition impossible,
+    // their negative ones always hold.
+    std::vector<int> pos_fact(atoms_.size(), -1), neg_fact(atoms_.size(), -1);
+    std::vector<int> atom_of_positive_fact;  // -1 for complementary facts
+    auto fact_for = [&](const Literal& l) -> int {
+      std::vector<int>& table = l.positive ? pos_fact : neg_fact;
+      if (table[l.atom] < 0) {
+        table[l.atom] = static_cast<int>(g.facts.size());
+        atom_of_positive_fact.push_back(l.positive ? l.atom : -1);
+        g.facts.push_back(l.positive ? atom_name(l.atom) : "(NOT " + atom_name(l.atom) + ")");
+      }
+      return table[l.atom];
+    };
+    // Returns false when the conjunction can never hold; else appends its facts.
+    auto translate = [&](const Conjunction& c, std::vector<int>& out) {
+      for (const Literal& l : c) {
+        if (!reached_[l.atom]) {
+          if (l.positive) return false;
+          continue;
+        }
+        out.push_back(fact_for(l));
+      }
+      return true;
+    };
+
+    if (goal_dnf_.empty()) g.goal_status = GroundTask::GoalStatus::TriviallyFalse;
+    else if (goal_dnf_.size() == 1 && goal_dnf_[0].empty()) g.goal_status = GroundTask::GoalStatus::TriviallyTrue;
+    if (g.goal_status != GroundTask::GoalStatus::Normal) return g;
+    if (goal_dnf_.size() > 1) {
+      if (reached_[goal_atom_]) g.goal.push_back(fact_for({goal_atom_, true}));
+      else g.goal_status = GroundTask::GoalStatus::TriviallyFalse;
+    } else if (!translate(goal_dnf_[0], g.goal)) {
+      g.goal_status = GroundTask::GoalStatus::TriviallyFalse;
+    }
+    if (g.goal_status != GroundTask::GoalStatus::Normal) return g;
+
+    std::vector<GroundAction> actions;
+    for (size_t i = 0; i < candidates_.size(); ++i) {
+      if (!reachable_[i]) continue;
+      const Candidate& c = candidates_[i];
+      GroundAction a;
+      a.schema = c.schema;
+      a.args = c.args;
+      if (!translate(c.pre, a.pre)) continue;
+      for (const Candidate::Effect& e : c.effects) {
+        GroundEffect ge;
+        if (!translate(e.condition, ge.condition)) continue;
+        for (int atom : e.add) ge.add.push_back(fact_for({atom, true}));
+        for (int atom : e.del) {
+          if (!reached_[atom]) continue;
+          ge.del.push_back(fact_for({atom, true}));
+        }
+        a.effects.push_back(std::move(ge));
+      }
+      actions.push_back(std::move(a));
+    }
+    // Complementary facts follow their atoms: adding p deletes (not p) and vice versa.
+    // Facts created here (a complementary fact no condition needs) are pruned as irrelevant below.
+    for (GroundAction& a : actions)
+      for (GroundEffect& e : a.effects) {
+        std::vector<int> add = e.add, del = e.del;
+        for (int f : add) {
+          int atom = atom_of_positive_fact[f];
+          if (neg_fact[atom] >= 0) e.del.push_back(neg_fact[atom]);
+        }
+        for (int f : del) {
+          int atom = atom_of_positive_fact[f];
+          if (neg_fact[atom] >= 0) e.add.push_back(neg_fact[atom]);
+        }
+      }
+    for (size_t atom = 0; atom < atoms_.size(); ++atom) {
+      if (pos_fact[atom] >= 0 && in_init[atom]) g.init.push_back(pos_fact[atom]);
+      if (neg_fact[atom] >= 0 && !in_init[atom]) g.init.push_back(neg_fact[atom]);
+    }
+    g.actions = std::move(actions);
+    prune_irrelevant(g);
+    for (GroundAction& a : g.actions) {
+      if (a.schema < 0) { a.name = "REACH-GOAL"; ++g.num_artificial; continue; }
+      a.name = task_.actions[a.schema].name;
+      for (int o : a.args) a.name += " " + task_.objects[o].name;
+      a.name = upper(a.name);
+    }
+    return g;
+  }
+
+  // Backward relevance from the goal: keep facts some goal or kept action needs, and actions
+  // that add one; then renumber the facts densely.
+  static void prune_irrelevant(GroundTask& g) {
+    const int n = static_cast<int>(g.facts.size());
+    std::vector<char> relevant(n, 0), kept(g.actions.size(), 0);
+    for (int f : g.goal) relevant[f] = 1;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (size_t i = 0; i < g.actions.size(); ++i) {
+        if (kept[i]) continue;
+        bool useful = false;
+        for (const GroundEffect& e : g.actions[i].effects)
+          for (int f : e.add) useful = useful || relevant[f];
+        if (!useful) continue;
+        kept[i] = 1;
+        changed = true;
+        for (int f : g.actions[i].pre) relevant[f] = 1;
+        for (const GroundEffect& e : g.actions[i].effects)
+          for (int f : e.condition) relevant[f] = 1;
+      }
+    }
+    std::vector<int> renumber(n, -1);
+    std::vector<std::string> facts;
+    for (int f = 0; f < n; ++f)
+      if (relevant[f]) { renumber[f] = static_cast<int>(facts.size()); facts.push_back(g.facts[f]); }
+    auto map_facts = [&](std::vector<int>& v) {
+      std::vector<int> out;
+      for (int f : v)
+        if (renumber[f] >= 0) out.push_back(renumber[f]);
+      std::sort(out.begin(), out.end());
+      out.erase(std::unique(out.begin(), out.end()), out.end());
+      v = std::move(out);
+    };
+    std::vector<GroundAction> actions;
+    for (size_t i = 0; i < g.actions.size(); ++i) {
+      if (!kept[i]) continue;
+      GroundAction& a = g.actions[i];
+      map_facts(a.pre);
+      std::vector<GroundEffect> effects;
+      for (GroundEffect& e : a.effects) {
+        map_facts(e.condition);
+        map_facts(e.add);
+        map_facts(e.del);
+        if (!e.add.empty() || !e.del.empty()) effects.push_back(std::move(e));
+      }
+      a.effects = std::move(effects);
+      actions.push_back(std::move(a));
+    }
+    map_facts(g.init);
+    map_facts(g.goal);
+    g.facts = std::move(facts);
+    g.actions = std::move(actions);
+  }
+
+  const pddl::Task& task_;
+  std::vector<bool> fluent_;
+  std::unordered_map<std::vector<int>, int, IntVectorHash> static_true_;
+  std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
+  std::vector<pddl::Atom> atoms_;
+  std::vector<int> init_atoms_;
+  std::map<std::vector<int>, std::vector<int>> objects_by_types_;
+  std::vector<Candidate> candidates_;
+  std::vector<Conjunction> goal_dnf_;
+  int goal_atom_ = -1;
+  std::vector<bool> reached_, reachable_;
+};
+
+}  // namespace
+
+GroundTask ground(const pddl::Task& task) { return Grounder(task).run(); }
+
+}  // namespace ff

@@ -1,0 +1,56 @@
+// h_FF (Hoffmann & Nebel 2001): the length of a relaxed plan extracted from the relaxed planning
+// graph, plus the helpful actions. Conditional effects are relaxed as separate units.
+#pragma once
+#include <climits>
+#include <vector>
+
+#include "state.h"
+
+namespace ff {
+
+struct Evaluation {
+  static constexpr int kInfinity = INT_MAX;
+  int h = kInfinity;
+  std::vector<int> applicable;        // actions applicable in the state
+  std::vector<int> helpful;           // applicable actions adding a (sub)goal placed at layer 1
+  bool deletes_added_goal = false;    // the relaxed plan deletes one of the given added goals
+};
+
+class RelaxedPlanHeuristic {
+ public:
+  explicit RelaxedPlanHeuristic(const GroundTask& task);
+  // added_goals (may be empty): goals the last action achieved, for added-goal deletion.
+  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
+  long evaluations() const { return evaluations_; }
+
+ private:
+  struct Unit {
+    int action;
+    std::vector<int> pre, add, del;
+  };
+  bool build_graph(const Word* state, const std::vector<int>& goal, Evaluation& out);
+  int extract_plan(const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
+  bool marked_true(int f, int t) const { return mark_stamp_[f] == stamp_ && (mark_hi_[f] == t || mark_lo_[f] == t); }
+
+  const GroundTask& task_;
+  std::vector<Unit> units_;
+  std::vector<int> base_unit_;                    // per action: the unit of its precondition
+  std::vector<std::vector<int>> units_needing_;   // per fact: units with it in pre
+  std::vector<std::vector<int>> achievers_;       // per fact: units adding it
+  std::vector<int> units_without_pre_;
+
+  // Per-evaluation scratch, reset through stamps and touched lists.
+  int stamp_ = 0;
+  long evaluations_ = 0;
+  std::vector<int> fact_layer_, fact_stamp_;
+  std::vector<int> unit_counter_, unit_layer_, unit_stamp_;
+  std::vector<int> layer_facts_, layer_start_;    // facts in order of first layer
+  std::vector<int> layer_units_;                  // units in order of layer
+  std::vector<int> target_stamp_;                 // facts of the goal being evaluated
+  std::vector<int> mark_hi_, mark_lo_, mark_stamp_, goal_stamp_, added_stamp_, helpful_stamp_;
+  std::vector<int> selected_stamp_, selected_layer_;
+  std::vector<std::vector<int>> goals_at_;
+  int max_layer_ = 0;
+};
+
+}  // namespace ff

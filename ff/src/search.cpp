@@ -1,0 +1,244 @@
+#include "search.h"
+
+#include <algorithm>
+#include <deque>
+#include <queue>
+#include <unordered_map>
+
+namespace ff {
+
+Deadline::Deadline(double seconds)
+    : active_(seconds > 0),
+      at_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(seconds > 0 ? seconds : 0))) {}
+
+bool Deadline::passed() const { return active_ && std::chrono::steady_clock::now() >= at_; }
+
+namespace {
+
+// Relaxed reachability from `start` without the actions in `excluded`: returns reached facts.
+std::vector<char> relaxed_reachable(const GroundTask& task, const std::vector<char>& start, const std::vector<char>& excluded) {
+  std::vector<char> reached = start;
+  std::vector<int> frontier;
+  for (size_t f = 0; f < reached.size(); ++f)
+    if (reached[f]) frontier.push_back(static_cast<int>(f));
+  // Units = (action, effect) with counters over action pre + effect condition.
+  std::vector<std::vector<std::pair<int, int>>> needing(task.facts.size());
+  std::vector<std::vector<int>> counters(task.actions.size());
+  std::vector<std::pair<int, int>> ready;
+  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a) {
+    if (excluded[a]) continue;
+    const GroundAction& action = task.actions[a];
+    counters[a].resize(action.effects.size());
+    for (int k = 0; k < static_cast<int>(action.effects.size()); ++k) {
+      int count = 0;
+      for (int f : action.pre) { needing[f].push_back({a, k}); ++count; }
+      for (int f : action.effects[k].condition) { needing[f].push_back({a, k}); ++count; }
+      counters[a][k] = count;
+      if (count == 0) ready.push_back({a, k});
+    }
+  }
+  auto fire = [&](int a, int k) {
+    for (int f : task.actions[a].effects[k].add)
+      if (!reached[f]) { reached[f] = 1; frontier.push_back(f); }
+  };
+  for (auto [a, k] : ready) fire(a, k);
+  while (!frontier.empty()) {
+    int f = frontier.back();
+    frontier.pop_back();
+    for (auto [a, k] : needing[f])
+      if (--counters[a][k] == 0) fire(a, k);
+  }
+  return reached;
+}
+
+}  // namespace
+
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task) {
+  const std::vector<int>& goals = task.goal;
+  const int n = static_cast<int>(goals.size());
+  if (n <= 1) return {goals};
+  const size_t num_facts = task.facts.size();
+  std::vector<char> init(num_facts, 0);
+  for (int f : task.init) init[f] = 1;
+  // before[a][b]: goal a must be achieved before goal b.
+  std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
+  for (int b = 0; b < n; ++b) {
+    const int fb = goals[b];
+    // False set of b: facts every achiever of b deletes.
+    std::vector<int> false_set;
+    bool first = true;
+    std::vector<char> excluded(task.actions.size(), 0);
+    for (size_t a = 0; a < task.actions.size(); ++a) {
+      std::vector<int> adds, dels;
+      for (const GroundEffect& e : task.actions[a].effects) {
+        adds.insert(adds.end(), e.add.begin(), e.add.end());
+        dels.insert(dels.end(), e.del.begin(), e.del.end());
+      }
+      if (std::find(dels.begin(), dels.end(), fb) != dels.end()) excluded[a] = 1;
+      if (std::find(adds.begin(), adds.end(), fb) == adds.end()) continue;
+      std::sort(dels.begin(), dels.end());
+      if (first) { false_set = dels; first = false; continue; }
+      std::vector<int> common;
+      std::set_intersection(false_set.begin(), false_set.end(), dels.begin(), dels.end(), std::back_inserter(common));
+      false_set = std::move(common);
+    }
+    std::vector<char> start = init;
+    for (int f : false_set) start[f] = 0;
+    start[fb] = 1;
+    std::vector<char> reached = relaxed_reachable(task, start, excluded);
+    for (int a = 0; a < n; ++a)
+      if (a != b && !reached[goals[a]]) before[a][b] = 1;
+  }
+  // Level of a goal: longest chain of orderings before it, counting cycles as one level.
+  std::vector<int> level(n, 0);
+  for (int round = 0; round < n; ++round) {
+    bool changed = false;
+    for (int a = 0; a < n; ++a)
+      for (int b = 0; b < n; ++b)
+        if (before[a][b] && !before[b][a] && level[b] < level[a] + 1) { level[b] = level[a] + 1; changed = true; }
+    if (!changed) break;
+  }
+  const int top = *std::max_element(level.begin(), level.end());
+  std::vector<std::vector<int>> agenda;
+  std::vector<int> entry;
+  for (int l = 0; l <= top; ++l) {
+    bool grew = false;
+    for (int a = 0; a < n; ++a)
+      if (level[a] == l) { entry.push_back(goals[a]); grew = true; }
+    if (grew) agenda.push_back(entry);
+  }
+  return agenda;
+}
+
+SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
+                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline) {
+  SearchResult result;
+  StateRegistry registry(static_cast<int>(task.facts.size()));
+  const int words = registry.words();
+  std::vector<Word> buffer(words);
+  bool is_new;
+  int current = registry.insert(initial_state(task, words).data(), is_new);
+  Evaluation eval;
+  std::vector<int> added;
+  std::vector<int> visited_in(1, -1);  // per state id: the breadth-first search that saw it
+  int bfs_count = 0;
+  for (const std::vector<int>& goal : agenda) {
+    h.evaluate(registry.get(current), goal, added, eval);
+    if (eval.h == Evaluation::kInfinity) { result.status = SearchResult::Status::GaveUp; return result; }
+    int current_h = eval.h;
+    std::vector<int> current_helpful = eval.helpful;
+    std::vector<char> is_goal(task.facts.size(), 0);
+    for (int g : goal) is_goal[g] = 1;
+    while (current_h > 0) {
+      // Breadth-first search from current for a state of strictly better h.
+      ++bfs_count;
+      struct Node { int state, parent, action; std::vector<int> helpful; };
+      std::vector<Node> nodes;
+      std::deque<int> queue;
+      nodes.push_back({current, -1, -1, std::move(current_helpful)});
+      queue.push_back(0);
+      if (visited_in.size() < registry.size()) visited_in.resize(registry.size() * 2, -1);
+      visited_in[current] = bfs_count;
+      int found = -1, found_h = 0;
+      while (!queue.empty() && found < 0) {
+        const int node = queue.front();
+        queue.pop_front();
+        const std::vector<int> helpful = std::move(nodes[node].helpful);
+        for (int a : helpful) {
+          if (deadline.passed()) { result.status = SearchResult::Status::TimeLimit; return result; }
+          const Word* parent_state = registry.get(nodes[node].state);
+          apply_action(task.actions[a], parent_state, buffer.data(), words);
+          int child = registry.insert(buffer.data(), is_new);
+          if (visited_in.size() <= static_cast<size_t>(child)) visited_in.resize(registry.size() * 2, -1);
+          if (visited_in[child] == bfs_count) continue;
+          visited_in[child] = bfs_count;
+          added.clear();
+          const Word* child_state = registry.get(child);
+          parent_state = registry.get(nodes[node].state);
+          for (const GroundEffect& e : task.actions[a].effects)
+            for (int f : e.add)
+              if (is_goal[f] && has_fact(child_state, f) && !has_fact(parent_state, f)) added.push_back(f);
+          h.evaluate(child_state, goal, added, eval);
+          nodes.push_back({child, node, a, {}});
+          if (eval.h == Evaluation::kInfinity || eval.deletes_added_goal) continue;
+          if (eval.h < current_h) {
+            found = static_cast<int>(nodes.size()) - 1;
+            found_h = eval.h;
+            current_helpful = eval.helpful;
+            break;
+          }
+          nodes.back().helpful = eval.helpful;
+          queue.push_back(static_cast<int>(nodes.size()) - 1);
+        }
+      }
+      if (found < 0) { result.status = SearchResult::Status::GaveUp; return result; }
+      std::vector<int> steps;
+      for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) steps.push_back(nodes[n].action);
+      result.plan.insert(result.plan.end(), steps.rbegin(), steps.rend());
+      current = nodes[found].state;
+      current_h = found_h;
+      added.clear();
+    }
+  }
+  result.status = SearchResult::Status::Solved;
+  return result;
+}
+
+SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline) {
+  SearchResult result;
+  StateRegistry registry(static_cast<int>(task.facts.size()));
+  const int words = registry.words();
+  std::vector<Word> buffer(words);
+  bool is_new;
+  const int start = registry.insert(initial_state(task, words).data(), is_new);
+  struct Parent { int state, action; };
+  std::vector<Parent> parents{{-1, -1}};  // per state id
+  std::vector<char> expanded{0};
+  // Entries (h of the parent, insertion order, state): lazy evaluation at expansion.
+  using Entry = std::tuple<int, long, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_all, open_helpful;
+  long order = 0;
+  open_all.push({0, order++, start});
+  int best_h = Evaluation::kInfinity, boost = 0;
+  bool pick_helpful = false;
+  Evaluation eval;
+  const std::vector<int> no_added;
+  std::vector<char> helpful_mark(task.actions.size(), 0);
+  while (!open_all.empty() || !open_helpful.empty()) {
+    if (deadline.passed()) { result.status = SearchResult::Status::TimeLimit; return result; }
+    bool from_helpful = !open_helpful.empty() && (open_all.empty() || boost > 0 || pick_helpful);
+    pick_helpful = !pick_helpful;
+    if (boost > 0 && from_helpful) --boost;
+    auto& open = from_helpful ? open_helpful : open_all;
+    const int state = std::get<2>(open.top());
+    open.pop();
+    if (expanded[state]) continue;
+    expanded[state] = 1;
+    h.evaluate(registry.get(state), task.goal, no_added, eval);
+    if (eval.h == 0) {
+      for (int s = state; parents[s].state >= 0; s = parents[s].state) result.plan.push_back(parents[s].action);
+      std::reverse(result.plan.begin(), result.plan.end());
+      result.status = SearchResult::Status::Solved;
+      return result;
+    }
+    if (eval.h == Evaluation::kInfinity) continue;
+    if (eval.h < best_h) { best_h = eval.h; boost += 1000; }
+    for (int a : eval.helpful) helpful_mark[a] = 1;
+    for (int a : eval.applicable) {
+      apply_action(task.actions[a], registry.get(state), buffer.data(), words);
+      const int child = registry.insert(buffer.data(), is_new);
+      if (!is_new) continue;
+      parents.push_back({state, a});
+      expanded.push_back(0);
+      open_all.push({eval.h, order, child});
+      if (helpful_mark[a]) open_helpful.push({eval.h, order, child});
+      ++order;
+    }
+    for (int a : eval.helpful) helpful_mark[a] = 0;
+  }
+  result.status = SearchResult::Status::Unsolvable;
+  return result;
+}
+
+}  // namespace ff

@@ -1,0 +1,40 @@
+// Search algorithms over the grounded task, all guided by h_FF.
+#pragma once
+#include <chrono>
+#include <vector>
+
+#include "heuristic.h"
+
+namespace ff {
+
+class Deadline {
+ public:
+  explicit Deadline(double seconds);  // <= 0: none
+  bool passed() const;
+
+ private:
+  bool active_;
+  std::chrono::steady_clock::time_point at_;
+};
+
+struct SearchResult {
+  enum class Status { Solved, GaveUp, Unsolvable, TimeLimit } status = Status::GaveUp;
+  std::vector<int> plan;  // action indices
+};
+
+// Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
+// A goal A is ordered before B when, approximately, A cannot be reached once B holds without
+// destroying B. Each entry is the union of all goals up to that level.
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task);
+
+// Enforced hill-climbing over helpful actions, with breadth-first search out of plateaus and
+// added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search
+// exhausts its space: the caller then falls back to a complete search.
+SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
+                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
+
+// Complete greedy best-first search with lazy evaluation and two open lists (all successors,
+// successors by helpful actions), the helpful one boosted after each progress in h.
+SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
+
+}  // namespace ff

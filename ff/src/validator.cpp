@@ -1,0 +1,126 @@
+#include "ff/validator.h"
+
+#include <cctype>
+#include <set>
+#include <sstream>
+
+namespace ff {
+namespace {
+
+using pddl::Formula;
+using pddl::FormulaKind;
+using AtomKey = std::vector<int>;  // predicate, then object indices
+using State = std::set<AtomKey>;
+
+class Simulator {
+ public:
+  explicit Simulator(const pddl::Task& task) : task_(task) {}
+
+  bool holds(const Formula& f, std::vector<int>& binding, const State& s) const {
+    switch (f.kind) {
+      case FormulaKind::True: return true;
+      case FormulaKind::False: return false;
+      case FormulaKind::Atom: return s.count(key(f.predicate, f.args, binding)) > 0;
+      case FormulaKind::Equal: return value(f.args[0], binding) == value(f.args[1], binding);
+      case FormulaKind::Not: return !holds(f.children[0], binding, s);
+      case FormulaKind::And:
+        for (const Formula& c : f.children)
+          if (!holds(c, binding, s)) return false;
+        return true;
+      case FormulaKind::Or:
+        for (const Formula& c : f.children)
+          if (holds(c, binding, s)) return true;
+        return false;
+      case FormulaKind::Imply: return !holds(f.children[0], binding, s) || holds(f.children[1], binding, s);
+      case FormulaKind::Exists:
+      case FormulaKind::Forall: {
+        const bool want = f.kind == FormulaKind::Forall;
+        bool result = want;
+        for_each_binding(f.bound, 0, binding, [&] {
+          if (result == want && holds(f.children[0], binding, s) != want) result = !want;
+        });
+        return result;
+      }
+    }
+    return false;
+  }
+
+  void apply(const pddl::Action& a, std::vector<int>& binding, State& s) const {
+    std::vector<AtomKey> adds, dels;
+    for (const pddl::Effect& e : a.effects)
+      for_each_binding(e.forall, 0, binding, [&] {
+        if (holds(e.condition, binding, s)) (e.is_delete ? dels : adds).push_back(key(e.predicate, e.args, binding));
+      });
+    for (const AtomKey& k : dels) s.erase(k);
+    for (const AtomKey& k : adds) s.insert(k);
+  }
+
+  template <class Body>
+  void for_each_binding(const std::vector<int>& slots, size_t i, std::vector<int>& binding, const Body& body) const {
+    if (i == slots.size()) { body(); return; }
+    for (int o = 0; o < static_cast<int>(task_.objects.size()); ++o) {
+      if (!task_.object_has_type(o, variables_->at(slots[i]).types)) continue;
+      binding[slots[i]] = o;
+      for_each_binding(slots, i + 1, binding, body);
+    }
+  }
+
+  void use_variables(const std::vector<pddl::Variable>& v) { variables_ = &v; }
+
+ private:
+  int value(const pddl::Term& t, const std::vector<int>& binding) const { return t.is_variable ? binding[t.index] : t.index; }
+  AtomKey key(int predicate, const std::vector<pddl::Term>& args, const std::vector<int>& binding) const {
+    AtomKey k{predicate};
+    for (const pddl::Term& t : args) k.push_back(value(t, binding));
+    return k;
+  }
+  const pddl::Task& task_;
+  const std::vector<pddl::Variable>* variables_ = nullptr;
+};
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+}  // namespace
+
+Validation validate_plan(const pddl::Task& task, const std::vector<std::string>& plan) {
+  Simulator sim(task);
+  State state;
+  for (const pddl::Atom& a : task.init) {
+    AtomKey k{a.predicate};
+    k.insert(k.end(), a.args.begin(), a.args.end());
+    state.insert(k);
+  }
+  for (size_t step = 0; step < plan.size(); ++step) {
+    std::istringstream words(lower(plan[step]));
+    std::string name, word;
+    words >> name;
+    const std::string at = "step " + std::to_string(step) + " (" + plan[step] + "): ";
+    const int index = task.find_action(name);
+    if (index < 0) return {false, at + "unknown action '" + name + "'"};
+    const pddl::Action& a = task.actions[index];
+    std::vector<int> binding(a.variables.size(), -1);
+    int given = 0;
+    while (words >> word) {
+      if (given >= a.num_parameters) return {false, at + "too many arguments"};
+      const int o = task.find_object(word);
+      if (o < 0) return {false, at + "unknown object '" + word + "'"};
+      if (!task.object_has_type(o, a.variables[given].types))
+        return {false, at + "object '" + word + "' has the wrong type for " + a.variables[given].name};
+      binding[given++] = o;
+    }
+    if (given != a.num_parameters)
+      return {false, at + "expects " + std::to_string(a.num_parameters) + " arguments, given " + std::to_string(given)};
+    sim.use_variables(a.variables);
+    if (!sim.holds(a.precondition, binding, state)) return {false, at + "precondition does not hold"};
+    sim.apply(a, binding, state);
+  }
+  std::vector<int> binding(task.goal_variables.size(), -1);
+  sim.use_variables(task.goal_variables);
+  if (!sim.holds(task.goal, binding, state)) return {false, "goal does not hold after the last step"};
+  return {true, "plan valid"};
+}
+
+}  // namespace ff
