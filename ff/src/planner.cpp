@@ -4,6 +4,7 @@
 
 #include "ff/pddl.h"
 #include "ff/task.h"
+#include "plan_improvement.h"
 #include "search.h"
 
 namespace ff {
@@ -67,7 +68,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   switch (found.status) {
     case SearchResult::Status::Solved:
       result.status = PlanStatus::Solved;
-      for (int a : found.plan)
+      for (int a : improve_plan(task, found.plan))
         if (task.actions[a].schema >= 0) result.plan.push_back(task.actions[a].name);
       result.message = "found legal plan of " + std::to_string(result.plan.size()) + " steps";
       break;

@@ -1,0 +1,188 @@
+#!/usr/bin/python3
+"""Runs the `ff` command over a PDDL benchmark suite and compares with the reference FF-v2.3.
+
+Each instance runs in its own process under a CPU-time limit; every plan found is re-checked
+with `ff_validate`. Writes a TSV of results and prints (or writes into a markdown file) the
+per-domain table: solved, median and total CPU time, median plan length, next to the reference.
+
+usage: run_suite.py [--suite DIR] [--ff PATH] [--validate PATH] [--limit SECONDS]
+                    [--domains a,b] [--quick SECONDS] [--tsv OUT.tsv] [--markdown OUT.md] [--jobs N]
+                    [--ff-args "OPTIONS"]
+"""
+import argparse
+import csv
+import os
+import re
+import resource
+import statistics
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def default_binary(name):
+    for candidate in (HERE.parents[1] / "install/flextamp/lib/flextamp" / name,):
+        if candidate.exists():
+            return str(candidate)
+    return name
+
+
+def read_reference(suite):
+    ref = {}
+    path = Path(suite) / "ff-v2.3-reference.tsv"
+    if path.exists():
+        with open(path) as f:
+            for row in csv.DictReader(f, delimiter="\t"):
+                ref[(row["domain"], row["instance"])] = row
+    return ref
+
+
+def run_one(ff, validate, domain_file, problem_file, limit, extra):
+    with tempfile.TemporaryDirectory() as tmp:
+        plan_file = os.path.join(tmp, "plan")
+
+        def limits():
+            resource.setrlimit(resource.RLIMIT_CPU, (int(limit), int(limit) + 1))
+            resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
+
+        before = resource.getrusage(resource.RUSAGE_CHILDREN)
+        proc = subprocess.run([ff, "-o", domain_file, "-f", problem_file, "--plan-file", plan_file] + extra,
+                              capture_output=True, text=True, preexec_fn=limits)
+        after = resource.getrusage(resource.RUSAGE_CHILDREN)
+        # ru_maxrss of children is the largest so far, so it is exact only with one job.
+        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+        result = {"seconds": round(cpu, 3), "rss_mb": round(after.ru_maxrss / 1024, 1),
+                  "exit": proc.returncode, "plan_length": "", "valid": "", "search": "", "evaluated": ""}
+        m = re.search(r"evaluating (\d+) states \((\w+)\)", proc.stdout)
+        if m:
+            result["evaluated"], result["search"] = m.group(1), m.group(2)
+        if proc.returncode == 0:
+            with open(plan_file) as f:
+                result["plan_length"] = sum(1 for line in f if line.strip())
+            check = subprocess.run([validate, domain_file, problem_file, plan_file], capture_output=True, text=True)
+            result["valid"] = "1" if check.returncode == 0 else "0"
+            if check.returncode != 0:
+                result["why_invalid"] = (check.stdout + check.stderr).strip()
+        result["status"] = {0: "solved", 1: "unsolvable", 2: "error", 3: "timeout"}.get(
+            proc.returncode, "cpu-timeout" if proc.returncode in (-9, -24, 152, 137) else f"exit{proc.returncode}")
+        if proc.returncode < 0:
+            result["status"] = "cpu-timeout"
+        return result
+
+
+def median(values):
+    return statistics.median(values) if values else float("nan")
+
+
+def table(rows, ref):
+    by_domain = {}
+    for r in rows:
+        by_domain.setdefault(r["domain"], []).append(r)
+    lines = ["| domain | instances | solved | ref solved | median s | ref median s | total s | ref total s "
+             "| median length | ref median length |", "|" + " --- |" * 10]
+    totals = {"n": 0, "solved": 0, "ref": 0}
+    both_ours, both_ref, len_ours, len_ref = [], [], [], []
+    for domain in sorted(by_domain):
+        rs = by_domain[domain]
+        ours = [r for r in rs if r["status"] == "solved" and r["valid"] == "1"]
+        refs = [ref.get((domain, r["instance"])) for r in rs]
+        ref_solved = [x for x in refs if x and x["solved"] == "1"]
+        lines.append("| {} | {} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {} | {} |".format(
+            domain, len(rs), len(ours), len(ref_solved),
+            median([r["seconds"] for r in ours]), median([float(x["seconds"]) for x in ref_solved]),
+            sum(r["seconds"] for r in ours), sum(float(x["seconds"]) for x in ref_solved),
+            median([r["plan_length"] for r in ours]), median([int(x["plan_length"]) for x in ref_solved])))
+        totals["n"] += len(rs)
+        totals["solved"] += len(ours)
+        totals["ref"] += len(ref_solved)
+        for r in ours:
+            x = ref.get((domain, r["instance"]))
+            if x and x["solved"] == "1":
+                both_ours.append(r["seconds"])
+                both_ref.append(float(x["seconds"]))
+                len_ours.append(r["plan_length"])
+                len_ref.append(int(x["plan_length"]))
+    lines.append("| **all** | {} | {} | {} | | | | | | |".format(totals["n"], totals["solved"], totals["ref"]))
+    summary = ("On the {} instances both solve: median CPU {:.3f} s (reference {:.3f} s), total {:.2f} s "
+               "(reference {:.2f} s), median plan length {} (reference {}).").format(
+        len(both_ours), median(both_ours), median(both_ref), sum(both_ours), sum(both_ref),
+        median(len_ours), median(len_ref))
+    missed = sorted(f"{d}/{i}" for (d, i), x in ref.items() if x["solved"] == "1"
+                    and any(r["domain"] == d and r["instance"] == i and r["status"] != "solved" for r in rows))
+    return "\n".join(lines), summary, missed
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--suite", default=str(HERE.parents[2] / "shared/benchmarks/pddl"))
+    parser.add_argument("--ff", default=default_binary("ff"))
+    parser.add_argument("--validate", default=default_binary("ff_validate"))
+    parser.add_argument("--limit", type=float, default=60)
+    parser.add_argument("--domains", default="")
+    parser.add_argument("--quick", type=float, default=0,
+                        help="only instances the reference solves in under this many seconds")
+    parser.add_argument("--tsv", default=str(HERE / "results/suite.tsv"))
+    parser.add_argument("--markdown", default="", help="replace the FF section of this markdown file")
+    parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--ff-args", default="", help="extra options for ff, e.g. '-s bfs'")
+    args = parser.parse_args()
+
+    ref = read_reference(args.suite)
+    wanted = set(args.domains.split(",")) if args.domains else None
+    jobs = []
+    for domain_dir in sorted(p for p in Path(args.suite).iterdir() if p.is_dir()):
+        if wanted and domain_dir.name not in wanted:
+            continue
+        for problem in sorted(domain_dir.glob("*.pddl")):
+            if problem.name == "domain.pddl":
+                continue
+            r = ref.get((domain_dir.name, problem.name))
+            if args.quick and not (r and r["solved"] == "1" and float(r["seconds"]) < args.quick):
+                continue
+            jobs.append((domain_dir.name, problem.name, str(domain_dir / "domain.pddl"), str(problem)))
+
+    def work(job):
+        domain, instance, domain_file, problem_file = job
+        result = run_one(args.ff, args.validate, domain_file, problem_file, args.limit, args.ff_args.split())
+        result.update(domain=domain, instance=instance)
+        print(f"{domain}/{instance}: {result['status']} {result['seconds']} s length {result['plan_length']} "
+              f"{'INVALID ' + result.get('why_invalid', '') if result['valid'] == '0' else ''}", flush=True)
+        return result
+
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        rows = list(pool.map(work, jobs))
+
+    Path(args.tsv).parent.mkdir(parents=True, exist_ok=True)
+    fields = ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb"]
+    with open(args.tsv, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
+        w.writeheader()
+        w.writerows(rows)
+    text, summary, missed = table(rows, ref)
+    report = text + "\n\n" + summary + "\n"
+    if missed:
+        report += "\nSolved by the reference but not by us: " + ", ".join(missed) + "\n"
+    invalid = [f"{r['domain']}/{r['instance']}" for r in rows if r["valid"] == "0"]
+    if invalid:
+        report += "\nINVALID plans: " + ", ".join(invalid) + "\n"
+    report += "\nPeak RSS: {:.1f} MB at most.\n".format(max((r["rss_mb"] for r in rows), default=0))
+    print("\n" + report)
+    if args.markdown:
+        path = Path(args.markdown)
+        old = path.read_text() if path.exists() else ""
+        begin, end = "<!-- ff-suite:begin -->", "<!-- ff-suite:end -->"
+        block = f"{begin}\n{report}{end}"
+        new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
+            else old + "\n" + block + "\n"
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(new)
+        os.replace(tmp, path)
+    return 1 if invalid else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
