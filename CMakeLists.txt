@@ -16,6 +16,7 @@ add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs message_runtime)
+include_directories(${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)
 

@@ -9,10 +9,22 @@ add_executable(ff_command ff_main.cpp)
 set_target_properties(ff_command PROPERTIES OUTPUT_NAME ff)
 target_link_libraries(ff_command flextamp_ff)
 
+add_executable(ff_node ff_node.cpp)
+target_include_directories(ff_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(ff_node flextamp_ff ${catkin_LIBRARIES})
+add_dependencies(ff_node ${PROJECT_NAME}_generate_messages_cpp)
+
 add_executable(ff_validate ff_validate_main.cpp)
 target_link_libraries(ff_validate flextamp_ff)
 
-install(TARGETS flextamp_ff ff_command ff_validate
+install(TARGETS flextamp_ff ff_command ff_validate ff_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(ff_tests test/test_parser.cpp test/test_grounding.cpp test/test_search.cpp test/test_planner.cpp)
+  target_include_directories(ff_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  target_compile_definitions(ff_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(ff_tests flextamp_ff gtest_main)
+endif()

@@ -49,15 +49,16 @@ def run_one(ff, validate, domain_file, problem_file, limit, extra):
             resource.setrlimit(resource.RLIMIT_CPU, (int(limit), int(limit) + 1))
             resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
 
-        before = resource.getrusage(resource.RUSAGE_CHILDREN)
-        proc = subprocess.run([ff, "-o", domain_file, "-f", problem_file, "--plan-file", plan_file] + extra,
-                              capture_output=True, text=True, preexec_fn=limits)
-        after = resource.getrusage(resource.RUSAGE_CHILDREN)
-        # ru_maxrss of children is the largest so far, so it is exact only with one job.
-        cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-        result = {"seconds": round(cpu, 3), "rss_mb": round(after.ru_maxrss / 1024, 1),
+        with subprocess.Popen([ff, "-o", domain_file, "-f", problem_file, "--plan-file", plan_file] + extra,
+                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
+                              preexec_fn=limits) as proc:
+            stdout = proc.stdout.read()
+            _, status, usage = os.wait4(proc.pid, 0)
+            proc.returncode = os.waitstatus_to_exitcode(status)
+        cpu = usage.ru_utime + usage.ru_stime
+        result = {"seconds": round(cpu, 3), "rss_mb": round(usage.ru_maxrss / 1024, 1),
                   "exit": proc.returncode, "plan_length": "", "valid": "", "search": "", "evaluated": ""}
-        m = re.search(r"evaluating (\d+) states \((\w+)\)", proc.stdout)
+        m = re.search(r"evaluating (\d+) states \((\w+)\)", stdout)
         if m:
             result["evaluated"], result["search"] = m.group(1), m.group(2)
         if proc.returncode == 0:
@@ -138,7 +139,7 @@ def main():
         if wanted and domain_dir.name not in wanted:
             continue
         for problem in sorted(domain_dir.glob("*.pddl")):
-            if problem.name == "domain.pddl":
+            if "domain" in problem.name:
                 continue
             r = ref.get((domain_dir.name, problem.name))
             if args.quick and not (r and r["solved"] == "1" and float(r["seconds"]) < args.quick):

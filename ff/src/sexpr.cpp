@@ -41,8 +41,9 @@ SExpr read_sexpr(const std::string& text, const std::string& file) {
     } else {
       SExpr symbol;
       symbol.where = here();
+      // A '?' inside a symbol starts a new one: "aircraft?a" is "aircraft" then "?a", as in IPC files.
       while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '(' &&
-             text[i] != ')' && text[i] != ';') {
+             text[i] != ')' && text[i] != ';' && !(text[i] == '?' && !symbol.atom.empty())) {
         symbol.atom += static_cast<char>(std::tolower(static_cast<unsigned char>(text[i])));
         advance();
       }

@@ -1,0 +1,138 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "ff/pddl.h"
+#include "ff/planner.h"
+#include "ff/validator.h"
+#include "pddl_fixtures.h"
+
+using namespace ff;
+namespace fs = std::filesystem;
+
+namespace {
+
+// Plans, then checks the plan by lifted re-simulation.
+PlanResult plan_and_validate(const std::string& domain, const std::string& problem, const PlanOptions& o = {}) {
+  PlanResult r = plan_text(domain, problem, o);
+  if (r.status == PlanStatus::Solved) {
+    Validation v = validate_plan(pddl::parse(domain, "d", problem, "p"), r.plan);
+    EXPECT_TRUE(v.valid) << v.message;
+  }
+  return r;
+}
+
+// Toggles over n bits; the goal needs every bit on and bit0 also off: relaxed reachable, really
+// unsolvable, with 2^n states to exhaust.
+std::string toggles(int n, std::string& problem) {
+  std::string objects, goals;
+  for (int i = 0; i < n; ++i) {
+    objects += " b" + std::to_string(i);
+    goals += " (on b" + std::to_string(i) + ")";
+  }
+  problem = "(define (problem t) (:domain toggles) (:objects" + objects + ") (:init) (:goal (and (off b0)" + goals + ")))";
+  return R"((define (domain toggles) (:predicates (on ?b) (off ?b))
+    (:action set :parameters (?b) :precondition (not (on ?b)) :effect (and (on ?b) (not (off ?b))))
+    (:action reset :parameters (?b) :precondition (on ?b) :effect (and (off ?b) (not (on ?b))))))";
+}
+
+}  // namespace
+
+TEST(Planner, SolvesStripsAndAdlTasksWithValidPlans) {
+  for (SearchMode mode : {SearchMode::EhcThenBestFirst, SearchMode::BestFirst}) {
+    PlanOptions o;
+    o.mode = mode;
+    PlanResult sussman = plan_and_validate(test::kBlocksDomain, test::kSussman, o);
+    EXPECT_EQ(sussman.status, PlanStatus::Solved);
+    EXPECT_EQ(sussman.plan.size(), 6u);  // post-processing removes detours; 6 is optimal
+    PlanResult lift = plan_and_validate(test::kLiftDomain, test::kLiftProblem, o);
+    EXPECT_EQ(lift.status, PlanStatus::Solved);
+    EXPECT_GE(lift.plan.size(), 4u);
+  }
+}
+
+TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
+  PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
+  EXPECT_EQ(trivial.status, PlanStatus::Solved);
+  EXPECT_TRUE(trivial.plan.empty());
+  PlanResult cut_off = plan_text(test::kCorridorDomain, test::corridor_problem("(at r4)"));
+  EXPECT_EQ(cut_off.status, PlanStatus::Unsolvable);
+  EXPECT_NE(cut_off.message.find("problem proven unsolvable"), std::string::npos);
+  std::string problem;
+  const std::string domain = toggles(4, problem);
+  PlanResult exhausted = plan_text(domain, problem);
+  EXPECT_EQ(exhausted.status, PlanStatus::Unsolvable);
+  EXPECT_EQ(exhausted.search, "BFS");
+}
+
+TEST(Planner, StopsAtTheTimeLimit) {
+  std::string problem;
+  const std::string domain = toggles(40, problem);
+  PlanOptions o;
+  o.time_limit = 0.3;
+  PlanResult r = plan_text(domain, problem, o);
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_LT(r.parse_time + r.ground_time + r.search_time, 2.0);
+}
+
+TEST(Planner, InputErrorsComeBackAsMessages) {
+  PlanResult r = plan_text(test::kBlocksDomain, "(define (problem p) (:domain blocks) (:objects a) (:init (ontable a)) (:goal (on a)))",
+                           {}, "blocks.pddl", "bad.pddl");
+  EXPECT_EQ(r.status, PlanStatus::InputError);
+  EXPECT_EQ(r.message, "bad.pddl:1:78: predicate 'on' takes 2 argument(s), given 1");
+  PlanResult missing = plan_files("/nonexistent/d.pddl", "/nonexistent/p.pddl");
+  EXPECT_EQ(missing.status, PlanStatus::InputError);
+  EXPECT_EQ(missing.message, "/nonexistent/d.pddl: cannot open file");
+}
+
+TEST(Planner, IsReentrantAcrossProblems) {
+  PlanResult first = plan_text(test::kBlocksDomain, test::kSussman);
+  plan_text(test::kLiftDomain, test::kLiftProblem);
+  PlanResult again = plan_text(test::kBlocksDomain, test::kSussman);
+  EXPECT_EQ(first.plan, again.plan);
+  EXPECT_EQ(first.evaluated_states, again.evaluated_states);
+}
+
+TEST(Validator, RejectsWrongPlansAndSimulatesConditionalEffects) {
+  pddl::Task blocks = pddl::parse(test::kBlocksDomain, "d", test::kSussman, "p");
+  EXPECT_FALSE(validate_plan(blocks, {"PICK-UP A"}).valid);  // c is on a
+  EXPECT_EQ(validate_plan(blocks, {"unstack c a", "put-down c"}).message, "goal does not hold after the last step");
+  EXPECT_NE(validate_plan(blocks, {"fly a"}).message.find("unknown action 'fly'"), std::string::npos);
+  EXPECT_TRUE(validate_plan(blocks, {"unstack c a", "put-down c", "pick-up b", "stack b c", "pick-up a", "stack a b"}).valid);
+  pddl::Task lift = pddl::parse(test::kLiftDomain, "d", test::kLiftProblem, "p");
+  // p1 boards at f1, rides to f2 and alights while p2 boards there; both served at f0.
+  EXPECT_TRUE(validate_plan(lift, {"go f0 f1", "stop f1", "go f1 f2", "stop f2", "go f2 f0", "stop f0"}).valid);
+  EXPECT_FALSE(validate_plan(lift, {"go f0 f2", "stop f2", "go f2 f0", "stop f0"}).valid);  // p1 never boarded
+}
+
+// Every instance of the shared suite that the reference FF solves in under 0.5 s is solved here,
+// and every plan re-simulates as valid. Skipped where the suite is absent (a user's machine).
+TEST(BenchmarkSubset, QuickInstancesAreSolvedWithValidPlans) {
+  const fs::path suite = fs::path(FLEXTAMP_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "pddl";
+  std::ifstream reference(suite / "ff-v2.3-reference.tsv");
+  if (!reference) GTEST_SKIP() << "no benchmark suite at " << suite;
+  std::string line;
+  std::getline(reference, line);
+  int checked = 0;
+  while (std::getline(reference, line)) {
+    std::istringstream row(line);
+    std::string domain, instance, solved, seconds;
+    std::getline(row, domain, '\t');
+    std::getline(row, instance, '\t');
+    std::getline(row, solved, '\t');
+    std::getline(row, seconds, '\t');
+    if (solved != "1" || std::stod(seconds) >= 0.5) continue;
+    const std::string domain_file = (suite / domain / "domain.pddl").string(), problem_file = (suite / domain / instance).string();
+    PlanOptions o;
+    o.time_limit = 20;
+    PlanResult r = plan_files(domain_file, problem_file, o);
+    ASSERT_EQ(r.status, PlanStatus::Solved) << domain << "/" << instance << ": " << r.message;
+    Validation v = validate_plan(pddl::parse(pddl::read_file(domain_file), domain_file, pddl::read_file(problem_file), problem_file), r.plan);
+    EXPECT_TRUE(v.valid) << domain << "/" << instance << ": " << v.message;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 379);
+}

@@ -1,0 +1,109 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "ff/pddl.h"
+#include "ff/task.h"
+#include "heuristic.h"
+#include "pddl_fixtures.h"
+#include "search.h"
+
+using namespace ff;
+
+namespace {
+
+struct Fixture {
+  pddl::Task lifted;
+  GroundTask task;
+  std::vector<Word> init;
+  Fixture(const std::string& domain, const std::string& problem)
+      : lifted(pddl::parse(domain, "d", problem, "p")), task(ground(lifted)),
+        init(initial_state(task, static_cast<int>(task.facts.size() / 64 + 1))) {}
+  std::string name(int action) const { return task.actions[action].name; }
+};
+
+}  // namespace
+
+TEST(Heuristic, CorridorChainValueAndHelpfulActions) {
+  Fixture f(test::kCorridorDomain, test::corridor_problem("(at r3)"));
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 2);  // move r1 r2, move r2 r3
+  ASSERT_EQ(e.helpful.size(), 1u);
+  EXPECT_EQ(f.name(e.helpful[0]), "MOVE R1 R2");
+  ASSERT_EQ(e.applicable.size(), 1u);
+}
+
+TEST(Heuristic, SussmanRelaxedPlanIsHandChecked) {
+  Fixture f(test::kBlocksDomain, test::kSussman);
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  // Relaxed plan: unstack c a (layer 0), pick-up b (0), stack b c (1), pick-up a (1), stack a b (2).
+  // unstack c a deletes handempty only in reality: pick-up b also uses it in the relaxation.
+  EXPECT_EQ(e.h, 5);
+  std::vector<std::string> helpful;
+  for (int a : e.helpful) helpful.push_back(f.name(a));
+  std::sort(helpful.begin(), helpful.end());
+  EXPECT_EQ(helpful, (std::vector<std::string>{"PICK-UP B", "UNSTACK C A"}));
+}
+
+TEST(Heuristic, GoalStateIsZeroAndDeadEndIsInfinite) {
+  Fixture f(test::kCorridorDomain, test::corridor_problem("(at r1)"));
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 0);
+  // A one-way door: once through, the key room is unreachable.
+  const std::string domain = R"((define (domain door) (:predicates (in-a) (in-b) (has-key))
+    (:action go :parameters () :precondition (in-a) :effect (and (in-b) (not (in-a))))
+    (:action take :parameters () :precondition (in-a) :effect (has-key))))";
+  Fixture g(domain, "(define (problem p) (:domain door) (:init (in-b)) (:goal (has-key)))");
+  EXPECT_EQ(g.task.goal_status, GroundTask::GoalStatus::TriviallyFalse);
+}
+
+TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
+  Fixture f(test::kBlocksDomain, test::kSussman);
+  RelaxedPlanHeuristic h(f.task);
+  const Deadline none(0);
+  SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task), none);
+  SearchResult bfs = greedy_best_first(f.task, h, none);
+  for (const SearchResult* r : {&ehc, &bfs}) {
+    ASSERT_EQ(r->status, SearchResult::Status::Solved);
+    std::vector<Word> s = f.init, next(s.size());
+    for (int a : r->plan) {
+      ASSERT_TRUE(holds_all(s.data(), f.task.actions[a].pre)) << f.name(a);
+      apply_action(f.task.actions[a], s.data(), next.data(), static_cast<int>(s.size()));
+      s.swap(next);
+    }
+    EXPECT_TRUE(holds_all(s.data(), f.task.goal));
+    EXPECT_GE(r->plan.size(), 6u);  // the optimal plan has 6 steps
+  }
+}
+
+TEST(Search, GoalAgendaOrdersATowerBottomUp) {
+  // Goal tower a on b on c on d from all on the table: (on c d) before (on b c) before (on a b).
+  const std::string problem = R"((define (problem tower) (:domain blocks) (:objects a b c d)
+    (:init (clear a) (clear b) (clear c) (clear d) (ontable a) (ontable b) (ontable c) (ontable d) (handempty))
+    (:goal (and (on a b) (on b c) (on c d)))))";
+  Fixture f(test::kBlocksDomain, problem);
+  std::vector<std::vector<int>> agenda = goal_agenda(f.task);
+  ASSERT_EQ(agenda.size(), 3u);
+  EXPECT_EQ(f.task.facts[agenda[0][0]], "(ON C D)");
+  EXPECT_EQ(agenda[2].size(), 3u);
+}
+
+TEST(Search, BestFirstProvesUnsolvableWhenTheRelaxationCannot) {
+  // One key opens one of two doors; both must be open. Relaxed solvable, really not.
+  const std::string domain = R"((define (domain doors) (:predicates (key) (open ?d))
+    (:action unlock :parameters (?d) :precondition (key) :effect (and (open ?d) (not (key))))))";
+  Fixture f(domain, "(define (problem p) (:domain doors) (:objects d1 d2) (:init (key)) (:goal (and (open d1) (open d2))))");
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 2);
+  const Deadline none(0);
+  EXPECT_EQ(enforced_hill_climbing(f.task, h, {f.task.goal}, none).status, SearchResult::Status::GaveUp);
+  EXPECT_EQ(greedy_best_first(f.task, h, none).status, SearchResult::Status::Unsolvable);
+}
