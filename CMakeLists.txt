@@ -20,6 +20,9 @@ include_directories(${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)
 
+catkin_install_python(PROGRAMS test/ros/test_ff_node.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY demo test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 # Runs a pytest folder as one catkin test whose junit result lands with the others.
 function(flextamp_add_pytest name folder)
   catkin_run_tests_target(pytest ${name} pytest-${name}.xml
@@ -30,4 +33,5 @@ endfunction()
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   flextamp_add_pytest(messages ${CMAKE_CURRENT_SOURCE_DIR}/test/python/messages)
+  add_rostest(test/ff_node.test DEPENDENCIES ff_node ff_validate)
 endif()

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <map>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ff/task.h"
 
@@ -114,14 +115,26 @@ class Grounder {
       for (const auto& e : a.effects) fluent_[e.predicate] = true;
     for (const auto& atom : task.init) {
       if (fluent_[atom.predicate]) init_atoms_.push_back(atom_id(atom.predicate, atom.args));
-      else static_true_.emplace(key(atom.predicate, atom.args), 1);
+      else {
+        static_true_.emplace(key(atom.predicate, atom.args), 1);
+        for (size_t p = 0; p < atom.args.size(); ++p) static_index_[index_key(atom.predicate, p, atom.args)].push_back(atom.args[p]);
+      }
     }
   }
 
+  // Rounds of enumeration: bindings whose positive fluent preconditions are reached so far, then
+  // relaxed reachability over all candidates, until no new atom is reached.
   GroundTask run() {
-    for (int s = 0; s < static_cast<int>(task_.actions.size()); ++s) ground_schema(s);
-    ground_goal();
     reachability();
+    for (size_t reached = 0;;) {
+      for (int s = 0; s < static_cast<int>(task_.actions.size()); ++s) ground_schema(s);
+      reachability();
+      const size_t now = static_cast<size_t>(std::count(reached_.begin(), reached_.end(), true));
+      if (now == reached) break;
+      reached = now;
+    }
+    ground_goal();
+    reachability(true);
     return assemble();
   }
 
@@ -132,6 +145,44 @@ class Grounder {
     k.push_back(predicate);
     k.insert(k.end(), args.begin(), args.end());
     return k;
+  }
+
+  // Static literals, (in)equalities and positive fluent atoms of the precondition's top-level
+  // conjunction over parameters: checked as soon as their last parameter is bound, to prune the
+  // enumeration early (fluent atoms against the atoms reached so far).
+  struct StaticCheck {
+    const Formula* formula;
+    bool negated;
+    int last_parameter;
+  };
+
+  // Key of the static atoms of `predicate` that agree with args everywhere but at `position`.
+  static std::vector<int> index_key(int predicate, size_t position, const std::vector<int>& args) {
+    std::vector<int> k{predicate, static_cast<int>(position)};
+    for (size_t i = 0; i < args.size(); ++i)
+      if (i != position) k.push_back(args[i]);
+    return k;
+  }
+
+  // The objects parameter i can take: from the static index when a positive static atom binds it
+  // last (once), else every object of its type.
+  const std::vector<int>* candidates_for(const pddl::Action& a, int i, const std::vector<int>& binding,
+                                         const std::vector<const StaticCheck*>& checks) {
+    static const std::vector<int> kNone;
+    for (const StaticCheck* c : checks) {
+      const Formula& f = *c->formula;
+      if (c->negated || f.kind != FormulaKind::Atom || fluent_[f.predicate]) continue;
+      size_t position = f.args.size(), occurrences = 0;
+      std::vector<int> args;
+      for (size_t k = 0; k < f.args.size(); ++k) {
+        if (f.args[k].is_variable && f.args[k].index == i) { position = k; ++occurrences; args.push_back(-1); }
+        else args.push_back(resolve(f.args[k], binding));
+      }
+      if (occurrences != 1) continue;
+      auto it = static_index_.find(index_key(f.predicate, position, args));
+      return it == static_index_.end() ? &kNone : &it->second;
+    }
+    return &objects_of(a.variables[i]);
   }
 
   int atom_id(int predicate, const std::vector<int>& args) {
@@ -212,21 +263,13 @@ class Grounder {
     binding[slots[i]] = -1;
   }
 
-  // Static literals and (in)equalities of the precondition's top-level conjunction over parameters:
-  // checked as soon as their last parameter is bound, to prune the enumeration early.
-  struct StaticCheck {
-    const Formula* formula;
-    bool negated;
-    int last_parameter;
-  };
-
   void collect_checks(const Formula& f, bool negated, int num_parameters, std::vector<StaticCheck>& out) {
     if (f.kind == FormulaKind::And && !negated) {
       for (const Formula& c : f.children) collect_checks(c, false, num_parameters, out);
       return;
     }
     if (f.kind == FormulaKind::Not) { collect_checks(f.children[0], !negated, num_parameters, out); return; }
-    bool checkable = f.kind == FormulaKind::Equal || (f.kind == FormulaKind::Atom && !fluent_[f.predicate]);
+    bool checkable = f.kind == FormulaKind::Equal || (f.kind == FormulaKind::Atom && (!fluent_[f.predicate] || !negated));
     if (!checkable) return;
     int last = -1;
     for (const Term& t : f.args) {
@@ -243,7 +286,12 @@ class Grounder {
     } else {
       std::vector<int> args;
       for (const Term& t : c.formula->args) args.push_back(resolve(t, binding));
-      holds = static_true_.count(key(c.formula->predicate, args)) > 0;
+      if (fluent_[c.formula->predicate]) {
+        auto it = atom_ids_.find(key(c.formula->predicate, args));
+        holds = it != atom_ids_.end() && it->second < static_cast<int>(reached_.size()) && reached_[it->second];
+      } else {
+        holds = static_true_.count(key(c.formula->predicate, args)) > 0;
+      }
     }
     return holds != c.negated;
   }
@@ -262,8 +310,16 @@ class Grounder {
 
   void bind_parameter(int s, int i, std::vector<int>& binding, const std::vector<std::vector<const StaticCheck*>>& checks_at) {
     const pddl::Action& a = task_.actions[s];
-    if (i == a.num_parameters) { instantiate_action(s, binding); return; }
-    for (int o : objects_of(a.variables[i])) {
+    if (i == a.num_parameters) {
+      std::vector<int> seen_key{s};
+      seen_key.insert(seen_key.end(), binding.begin(), binding.begin() + a.num_parameters);
+      if (seen_bindings_.insert(std::move(seen_key)).second) instantiate_action(s, binding);
+      return;
+    }
+    const std::vector<int>& typed = objects_of(a.variables[i]);
+    const std::vector<int>* domain = candidates_for(a, i, binding, checks_at[i + 1]);
+    for (int o : *domain) {
+      if (domain != &typed && !task_.object_has_type(o, a.variables[i].types)) continue;
       binding[i] = o;
       bool ok = true;
       for (const StaticCheck* c : checks_at[i + 1])
@@ -332,7 +388,8 @@ class Grounder {
   }
 
   // Relaxed reachability from the initial state; negative literals are taken as reachable.
-  void reachability() {
+  // Only the final pass drops the effects that never fire: earlier rounds have not seen every action.
+  void reachability(bool final_pass = false) {
     reached_.assign(atoms_.size(), false);
     for (int a : init_atoms_) reached_[a] = true;
     reachable_.assign(candidates_.size(), false);
@@ -359,7 +416,7 @@ class Grounder {
         }
       }
     }
-    // Effects that can never fire are dropped.
+    if (!final_pass) return;
     for (size_t i = 0; i < candidates_.size(); ++i) {
       if (!reachable_[i]) continue;
       auto& effects = candidates_[i].effects;
@@ -531,11 +588,13 @@ class Grounder {
   const pddl::Task& task_;
   std::vector<bool> fluent_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> static_true_;
+  std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
   std::vector<pddl::Atom> atoms_;
   std::vector<int> init_atoms_;
   std::map<std::vector<int>, std::vector<int>> objects_by_types_;
   std::vector<Candidate> candidates_;
+  std::unordered_set<std::vector<int>, IntVectorHash> seen_bindings_;  // (schema, parameters) instantiated
   std::vector<Conjunction> goal_dnf_;
   int goal_atom_ = -1;
   std::vector<bool> reached_, reachable_;

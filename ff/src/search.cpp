@@ -141,7 +141,9 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
       if (visited_in.size() < registry.size()) visited_in.resize(registry.size() * 2, -1);
       visited_in[current] = bfs_count;
       int found = -1, found_h = 0;
+      long plateau_evaluations = 0;
       while (!queue.empty() && found < 0) {
+        if (plateau_evaluations > kMaxPlateauEvaluations) { result.status = SearchResult::Status::GaveUp; return result; }
         const int node = queue.front();
         queue.pop_front();
         const std::vector<int> helpful = std::move(nodes[node].helpful);
@@ -160,6 +162,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
             for (int f : e.add)
               if (is_goal[f] && has_fact(child_state, f) && !has_fact(parent_state, f)) added.push_back(f);
           h.evaluate(child_state, goal, added, eval);
+          ++plateau_evaluations;
           nodes.push_back({child, node, a, {}});
           if (eval.h == Evaluation::kInfinity || eval.deletes_added_goal) continue;
           if (eval.h < current_h) {

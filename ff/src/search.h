@@ -29,7 +29,10 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task);
 
 // Enforced hill-climbing over helpful actions, with breadth-first search out of plateaus and
 // added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search
-// exhausts its space: the caller then falls back to a complete search.
+// exhausts its space or evaluates more than kMaxPlateauEvaluations states (FF would search the
+// plateau to its end; in Blocksworld that takes minutes where best-first search takes
+// milliseconds): the caller then falls back to a complete search.
+constexpr long kMaxPlateauEvaluations = 2000;
 SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
 

@@ -1,0 +1,20 @@
+; Kitchen manipulation domain of the TAMP paper: a robot moves between regions, picks and places.
+(define (domain kitchen)
+  (:requirements :strips :typing)
+  (:types obstacle robot location)
+  (:predicates (at ?rob - robot ?loc - location)
+               (handEmpty)
+               (holding ?rob - robot ?obs - obstacle)
+               (in ?obs - obstacle ?loc - location))
+  (:action move
+    :parameters (?rob - robot ?from ?to - location)
+    :precondition (at ?rob ?from)
+    :effect (and (at ?rob ?to) (not (at ?rob ?from))))
+  (:action pick
+    :parameters (?rob - robot ?obs - obstacle ?from - location)
+    :precondition (and (at ?rob ?from) (in ?obs ?from) (handEmpty))
+    :effect (and (holding ?rob ?obs) (not (in ?obs ?from)) (not (handEmpty))))
+  (:action place
+    :parameters (?rob - robot ?obs - obstacle ?from - location)
+    :precondition (and (at ?rob ?from) (holding ?rob ?obs))
+    :effect (and (in ?obs ?from) (handEmpty) (not (holding ?rob ?obs)))))
