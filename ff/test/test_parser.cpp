@@ -2,6 +2,9 @@
 
 #include "ff/pddl.h"
 #include "pddl_fixtures.h"
+#include "../fuzz/fuzz_target.h"
+
+#include <filesystem>
 
 using namespace ff;
 
@@ -99,4 +102,20 @@ TEST(Parser, MissingFileIsAnError) {
   } catch (const Error& e) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/domain.pddl: cannot open file");
   }
+}
+
+// Inputs the fuzzer found crashing (and hand-made hostile ones) are replayed: each must end in a
+// parse or an ff::Error, never a crash.
+TEST(FuzzRegressions, HostileInputsEndInErrors) {
+  const std::filesystem::path dir = std::filesystem::path(FLEXTAMP_SOURCE_DIR) / "ff" / "fuzz" / "regressions";
+  int replayed = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string input = pddl::read_file(entry.path().string());
+    const bool parsed = fuzz::parse_and_ground(input);
+    if (entry.path().filename() != "quantifiers.pddl") {
+      EXPECT_FALSE(parsed) << entry.path();
+    }
+    ++replayed;
+  }
+  EXPECT_GE(replayed, 6);
 }

@@ -1,0 +1,1 @@
+(define (domain d) (:predicates (p ?x)) (:action a :parameters (?x) :precondition (and (p ?x) :effect (p ?x)))
