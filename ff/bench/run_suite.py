@@ -130,7 +130,15 @@ def main():
     parser.add_argument("--markdown", default="", help="replace the FF section of this markdown file")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--ff-args", default="", help="extra options for ff, e.g. '-s bfs'")
+    parser.add_argument("--from-tsv", default="", help="run nothing: report on the results of an earlier run")
     args = parser.parse_args()
+    if args.from_tsv:
+        with open(args.from_tsv) as f:
+            rows = list(csv.DictReader(f, delimiter="\t"))
+        for r in rows:
+            r["seconds"], r["rss_mb"] = float(r["seconds"]), float(r["rss_mb"])
+            r["plan_length"] = int(r["plan_length"]) if r["plan_length"] else ""
+        return report(rows, read_reference(args.suite), args.markdown)
 
     ref = read_reference(args.suite)
     wanted = set(args.domains.split(",")) if args.domains else None
@@ -163,20 +171,24 @@ def main():
         w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
+    return report(rows, ref, args.markdown)
+
+
+def report(rows, ref, markdown):
     text, summary, missed = table(rows, ref)
-    report = text + "\n\n" + summary + "\n"
+    out = text + "\n\n" + summary + "\n"
     if missed:
-        report += "\nSolved by the reference but not by us: " + ", ".join(missed) + "\n"
+        out += "\nSolved by the reference but not by us: " + ", ".join(missed) + "\n"
     invalid = [f"{r['domain']}/{r['instance']}" for r in rows if r["valid"] == "0"]
     if invalid:
-        report += "\nINVALID plans: " + ", ".join(invalid) + "\n"
-    report += "\nPeak RSS: {:.1f} MB at most.\n".format(max((r["rss_mb"] for r in rows), default=0))
-    print("\n" + report)
-    if args.markdown:
-        path = Path(args.markdown)
+        out += "\nINVALID plans: " + ", ".join(invalid) + "\n"
+    out += "\nPeak RSS: {:.1f} MB at most.\n".format(max((r["rss_mb"] for r in rows), default=0))
+    print("\n" + out)
+    if markdown:
+        path = Path(markdown)
         old = path.read_text() if path.exists() else ""
         begin, end = "<!-- ff-suite:begin -->", "<!-- ff-suite:end -->"
-        block = f"{begin}\n{report}{end}"
+        block = f"{begin}\n{out}{end}"
         new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
             else old + "\n" + block + "\n"
         tmp = path.with_suffix(".tmp")

@@ -66,7 +66,11 @@ bool conjoin_into(Conjunction& into, const Conjunction& with) {
   return true;
 }
 
-std::vector<Conjunction> to_dnf(const NNF& f) {
+// DNF is exponential in the worst case; past this many disjuncts the task is refused with an error
+// naming the formula, rather than left to exhaust time and memory.
+constexpr size_t kMaxDisjuncts = 100000;
+
+std::vector<Conjunction> to_dnf(const NNF& f, const Location& where) {
   switch (f.kind) {
     case NNF::True: return {Conjunction{}};
     case NNF::False: return {};
@@ -74,17 +78,22 @@ std::vector<Conjunction> to_dnf(const NNF& f) {
     case NNF::Or: {
       std::vector<Conjunction> result;
       for (const NNF& c : f.children)
-        for (Conjunction& d : to_dnf(c)) result.push_back(std::move(d));
+        for (Conjunction& d : to_dnf(c, where)) result.push_back(std::move(d));
+      if (result.size() > kMaxDisjuncts)
+        throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) + " disjuncts in disjunctive normal form");
       return result;
     }
     case NNF::And: {
       std::vector<Conjunction> result{Conjunction{}};
       for (const NNF& c : f.children) {
         std::vector<Conjunction> next;
-        for (const Conjunction& d : to_dnf(c))
+        for (const Conjunction& d : to_dnf(c, where))
           for (const Conjunction& r : result) {
             Conjunction merged = r;
             if (conjoin_into(merged, d)) next.push_back(std::move(merged));
+            if (next.size() > kMaxDisjuncts)
+              throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) +
+                                     " disjuncts in disjunctive normal form; simplify its quantifiers and disjunctions");
           }
         result = std::move(next);
         if (result.empty()) break;
@@ -331,13 +340,13 @@ class Grounder {
 
   void instantiate_action(int s, std::vector<int>& binding) {
     const pddl::Action& a = task_.actions[s];
-    std::vector<Conjunction> pres = to_dnf(instantiate(a.precondition, binding, a.variables, false));
+    std::vector<Conjunction> pres = to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where);
     if (pres.empty()) return;
     // Effects grouped by condition; each condition disjunct becomes its own conditional effect.
     std::map<Conjunction, Candidate::Effect> by_condition;
     for (const pddl::Effect& e : a.effects) {
       expand(e.forall, 0, binding, a.variables, [&] {
-        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false));
+        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where);
         if (conditions.empty()) return;
         std::vector<int> args;
         for (const Term& t : e.args) args.push_back(resolve(t, binding));
@@ -379,7 +388,7 @@ class Grounder {
 
   void ground_goal() {
     std::vector<int> binding(task_.goal_variables.size(), -1);
-    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false));
+    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false), task_.goal.where);
     // Each disjunct of a disjunctive goal becomes an artificial action achieving one goal fact.
     if (goal_dnf_.size() > 1) {
       goal_atom_ = atom_id(-1, {});

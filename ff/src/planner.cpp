@@ -35,7 +35,14 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   result.parse_time = seconds_since(clock);
 
   clock = std::chrono::steady_clock::now();
-  const GroundTask task = ground(lifted);
+  GroundTask task;
+  try {
+    task = ground(lifted);
+  } catch (const Error& e) {
+    result.status = PlanStatus::InputError;
+    result.message = e.what();
+    return result;
+  }
   result.ground_time = seconds_since(clock);
   result.facts = task.facts.size();
   result.actions = task.actions.size();

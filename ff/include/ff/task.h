@@ -31,6 +31,7 @@ struct GroundTask {
 
 // Grounds a lifted task: statics evaluated, quantifiers expanded, negations compiled to
 // complementary facts, disjunctions split, then only relaxed-reachable facts and actions kept.
+// Throws ff::Error when a formula's disjunctive normal form grows past 100,000 disjuncts.
 GroundTask ground(const pddl::Task& task);
 
 }  // namespace ff
