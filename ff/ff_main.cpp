@@ -10,18 +10,20 @@
 namespace {
 
 // Exit statuses, documented in ff/README.md.
-enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kUsage = 64 };
+enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kMemoryLimit = 4, kUsage = 64 };
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-s ehc|bfs] [--no-agenda] [--plan-file PATH]\n"
+               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-m MIB] [-s ehc|bfs] [--no-agenda] [--plan-file PATH]\n"
                "  -o DOMAIN        PDDL domain file\n"
                "  -f PROBLEM       PDDL problem file\n"
                "  -t SECONDS       time limit (wall clock); default none\n"
+               "  -m MIB           memory for the best-first search's states; default 1536, 0 = none\n"
                "  -s ehc|bfs       search: enforced hill-climbing then best-first (default), or best-first only\n"
                "  --no-agenda      do not split the goals into a goal agenda\n"
                "  --plan-file PATH also write the plan there, one (ACTION ARG ...) per line\n"
-               "exit status: 0 plan found, 1 proven unsolvable, 2 input error, 3 time limit, 64 usage error\n");
+               "exit status: 0 plan found, 1 proven unsolvable, 2 input error, 3 time limit, 4 memory limit,\n"
+               "             64 usage error\n");
 }
 
 bool write_plan_file(const std::string& path, const std::vector<std::string>& plan) {
@@ -52,6 +54,11 @@ int main(int argc, char** argv) {
       char* end = nullptr;
       options.time_limit = std::strtod(v.c_str(), &end);
       if (*end || options.time_limit <= 0) { std::fprintf(stderr, "ff: -t expects positive seconds, got '%s'\n", v.c_str()); return kUsage; }
+    } else if (arg == "-m") {
+      const std::string v = value();
+      char* end = nullptr;
+      options.memory_limit_mb = std::strtod(v.c_str(), &end);
+      if (*end || options.memory_limit_mb < 0) { std::fprintf(stderr, "ff: -m expects MiB >= 0, got '%s'\n", v.c_str()); return kUsage; }
     } else if (arg == "-s") {
       const std::string v = value();
       if (v == "ehc") options.mode = ff::SearchMode::EhcThenBestFirst;
@@ -86,5 +93,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "ff: error: cannot write plan file '%s'\n", plan_file.c_str());
     return kInputError;
   }
-  return r.status == ff::PlanStatus::Solved ? kSolved : r.status == ff::PlanStatus::TimeLimit ? kTimeLimit : kUnsolvable;
+  switch (r.status) {
+    case ff::PlanStatus::Solved: return kSolved;
+    case ff::PlanStatus::TimeLimit: return kTimeLimit;
+    case ff::PlanStatus::MemoryLimit: return kMemoryLimit;
+    default: return kUnsolvable;
+  }
 }

@@ -68,7 +68,7 @@ def run_one(ff, validate, domain_file, problem_file, limit, extra):
             result["valid"] = "1" if check.returncode == 0 else "0"
             if check.returncode != 0:
                 result["why_invalid"] = (check.stdout + check.stderr).strip()
-        result["status"] = {0: "solved", 1: "unsolvable", 2: "error", 3: "timeout"}.get(
+        result["status"] = {0: "solved", 1: "unsolvable", 2: "error", 3: "timeout", 4: "memory-limit"}.get(
             proc.returncode, "cpu-timeout" if proc.returncode in (-9, -24, 152, 137) else f"exit{proc.returncode}")
         if proc.returncode < 0:
             result["status"] = "cpu-timeout"

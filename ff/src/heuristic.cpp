@@ -139,6 +139,14 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
           helpful_stamp_[units_[u].action] = stamp_;
           out.helpful.push_back(units_[u].action);
         }
+  // The order decides which improving successor enforced hill-climbing finds first: actions of the
+  // relaxed plan's first layer come first, then the other helpful ones, each in action order
+  // (schema order, then bindings).
+  auto in_relaxed_plan = [&](int a) { return selected_stamp_[a] == stamp_ && selected_layer_[a] == 0; };
+  std::sort(out.helpful.begin(), out.helpful.end(), [&](int a, int b) {
+    const bool ra = in_relaxed_plan(a), rb = in_relaxed_plan(b);
+    return ra != rb ? ra : a < b;
+  });
   return h;
 }
 

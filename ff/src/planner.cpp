@@ -68,7 +68,8 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   }
   if (found.status == SearchResult::Status::GaveUp) {
     result.search = "BFS";
-    found = greedy_best_first(task, h, deadline);
+    found = greedy_best_first(task, h, deadline,
+                              options.memory_limit_mb > 0 ? static_cast<size_t>(options.memory_limit_mb * (1 << 20)) : 0);
   }
   result.search_time = seconds_since(clock);
   result.evaluated_states = h.evaluations();
@@ -82,6 +83,10 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
     case SearchResult::Status::TimeLimit:
       result.status = PlanStatus::TimeLimit;
       result.message = "time limit of " + std::to_string(options.time_limit) + " s reached";
+      break;
+    case SearchResult::Status::MemoryLimit:
+      result.status = PlanStatus::MemoryLimit;
+      result.message = "memory limit of " + std::to_string(static_cast<long>(options.memory_limit_mb)) + " MiB for the search reached";
       break;
     default:
       result.status = PlanStatus::Unsolvable;
@@ -106,6 +111,7 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::Solved: return "solved";
     case PlanStatus::Unsolvable: return "unsolvable";
     case PlanStatus::TimeLimit: return "time-limit";
+    case PlanStatus::MemoryLimit: return "memory-limit";
     case PlanStatus::InputError: return "input-error";
   }
   return "?";

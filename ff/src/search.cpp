@@ -188,7 +188,8 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
   return result;
 }
 
-SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline) {
+SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+                               size_t memory_limit_bytes) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));
   const int words = registry.words();
@@ -210,6 +211,10 @@ SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, 
   std::vector<char> helpful_mark(task.actions.size(), 0);
   while (!open_all.empty() || !open_helpful.empty()) {
     if (deadline.passed()) { result.status = SearchResult::Status::TimeLimit; return result; }
+    // States (bitset, hash slot, parent, expanded flag) and open-list entries.
+    const size_t bytes = registry.size() * (registry.words() * sizeof(Word) + 2 * sizeof(int) + sizeof(Parent) + 1) +
+                         (open_all.size() + open_helpful.size()) * sizeof(Entry);
+    if (memory_limit_bytes && bytes > memory_limit_bytes) { result.status = SearchResult::Status::MemoryLimit; return result; }
     bool from_helpful = !open_helpful.empty() && (open_all.empty() || boost > 0 || pick_helpful);
     pick_helpful = !pick_helpful;
     if (boost > 0 && from_helpful) --boost;

@@ -18,7 +18,7 @@ class Deadline {
 };
 
 struct SearchResult {
-  enum class Status { Solved, GaveUp, Unsolvable, TimeLimit } status = Status::GaveUp;
+  enum class Status { Solved, GaveUp, Unsolvable, TimeLimit, MemoryLimit } status = Status::GaveUp;
   std::vector<int> plan;  // action indices
 };
 
@@ -38,6 +38,8 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
 
 // Complete greedy best-first search with lazy evaluation and two open lists (all successors,
 // successors by helpful actions), the helpful one boosted after each progress in h.
-SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
+// MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
+SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+                               size_t memory_limit_bytes = 0);
 
 }  // namespace ff

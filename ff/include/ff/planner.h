@@ -14,9 +14,10 @@ struct PlanOptions {
   double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
   SearchMode mode = SearchMode::EhcThenBestFirst;
   bool goal_agenda = true;
+  double memory_limit_mb = 1536;  // for the best-first search's states and open lists; <= 0: none
 };
 
-enum class PlanStatus { Solved, Unsolvable, TimeLimit, InputError };
+enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::InputError;
