@@ -19,6 +19,11 @@ catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs message_runtime)
 include_directories(${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)
+add_subdirectory(src/kautham_core)
+
+add_executable(kautham_console src/console/kautham_console.cpp)
+target_link_libraries(kautham_console kautham_core)
+install(TARGETS kautham_console RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 catkin_install_python(PROGRAMS test/ros/test_ff_node.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

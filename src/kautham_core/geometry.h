@@ -1,0 +1,36 @@
+// Shapes to FCL collision geometry: URDF primitives, and meshes loaded once per (file, scale).
+// Mesh loaders are chosen by file extension: Coin3D for Open Inventor / VRML (.iv .wrl .vrml),
+// assimp for the rest (.dae .stl .obj .ply ...). A loader is one function and one table entry.
+#pragma once
+#include <fcl/fcl.h>
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot_model.h"
+
+namespace kautham {
+
+struct TriangleMesh {
+  std::vector<fcl::Vector3d> vertices;
+  std::vector<fcl::Triangle> triangles;
+};
+
+// Throws kautham::Error naming the file when it cannot be read or holds no triangles.
+TriangleMesh load_mesh(const std::string& path);
+
+class GeometryCache {
+ public:
+  std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape);
+  size_t meshes_loaded() const { return meshes_.size(); }
+
+ private:
+  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<fcl::CollisionGeometryd>> meshes_;
+};
+
+// Radius of a ball around the shape's origin containing it.
+double bounding_radius(const fcl::CollisionGeometryd& geometry);
+
+}  // namespace kautham

@@ -1,0 +1,197 @@
+#include "problem.h"
+
+#include <tinyxml2.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "error.h"
+
+namespace kautham {
+namespace fs = std::filesystem;
+
+std::string resolve_file(const std::string& name, const std::vector<std::string>& dirs, const std::string& referrer) {
+  std::string stripped = name;
+  const std::string package = "package://";
+  if (stripped.rfind(package, 0) == 0) {  // package://pkg/path: searched as pkg/path, then path
+    stripped = stripped.substr(package.size());
+  } else if (stripped.rfind("file://", 0) == 0) {
+    stripped = stripped.substr(7);
+  }
+  if (fs::path(stripped).is_absolute()) {
+    if (fs::exists(stripped)) return stripped;
+  } else {
+    std::vector<std::string> candidates{stripped};
+    const size_t slash = stripped.find('/');
+    if (name.rfind(package, 0) == 0 && slash != std::string::npos) candidates.push_back(stripped.substr(slash + 1));
+    for (const std::string& dir : dirs)
+      for (const std::string& c : candidates) {
+        const fs::path p = fs::path(dir) / c;
+        if (fs::exists(p)) return fs::weakly_canonical(p).string();
+      }
+  }
+  std::string searched;
+  for (const std::string& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
+  throw Error(referrer + ": file '" + name + "' not found" + (fs::path(stripped).is_absolute() ? "" : " (searched " + searched + ")"));
+}
+
+std::vector<double> parse_numbers(const std::string& text, const std::string& file, const std::string& where) {
+  std::vector<double> values;
+  std::istringstream in(text);
+  std::string word;
+  while (in >> word) {
+    char* end = nullptr;
+    const double v = std::strtod(word.c_str(), &end);
+    if (*end || !std::isfinite(v)) throw Error(file, where, "expected numbers, found '" + word + "'");
+    values.push_back(v);
+  }
+  return values;
+}
+
+namespace {
+
+std::string at(const tinyxml2::XMLElement* e) {
+  return "line " + std::to_string(e->GetLineNum()) + ", <" + e->Name() + ">";
+}
+
+double number_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& file, bool required,
+                        double fallback = 0) {
+  const char* text = e->Attribute(name);
+  if (!text) {
+    if (required) throw Error(file, at(e), std::string("missing attribute '") + name + "'");
+    return fallback;
+  }
+  std::vector<double> v = parse_numbers(text, file, at(e) + " attribute '" + name + "'");
+  if (v.size() != 1) throw Error(file, at(e), std::string("attribute '") + name + "' must be one number");
+  return v[0];
+}
+
+std::string text_of(const tinyxml2::XMLElement* e) { return e->GetText() ? e->GetText() : ""; }
+
+BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, const std::string& file,
+                   const std::vector<std::string>& dirs) {
+  BodySpec body;
+  body.line = e->GetLineNum();
+  const char* urdf = e->Attribute(file_attribute);
+  if (!urdf) throw Error(file, at(e), std::string("missing attribute '") + file_attribute + "' (the URDF file)");
+  const std::string name(urdf);
+  if (name.size() < 5 || name.substr(name.size() - 5) != ".urdf")
+    throw Error(file, at(e), "'" + name + "': robots and obstacles must be URDF files (.urdf)");
+  body.urdf = resolve_file(name, dirs, file + ": " + at(e));
+  body.scale = number_attribute(e, "scale", file, false, 1);
+  if (!(body.scale > 0)) throw Error(file, at(e), "scale must be positive");
+  for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string tag = c->Name();
+    if (tag == "Limits") {
+      const char* axis = c->Attribute("name");
+      const std::string a = axis ? axis : "";
+      const int i = a == "X" ? 0 : a == "Y" ? 1 : a == "Z" ? 2 : -1;
+      if (i < 0) throw Error(file, at(c), "name must be X, Y or Z, found '" + a + "'");
+      body.limits[i] = {number_attribute(c, "min", file, true), number_attribute(c, "max", file, true)};
+      if (body.limits[i].min > body.limits[i].max) throw Error(file, at(c), "min is greater than max");
+    } else if (tag == "Home") {
+      HomePose& h = body.home;
+      h.x = number_attribute(c, "X", file, false);
+      h.y = number_attribute(c, "Y", file, false);
+      h.z = number_attribute(c, "Z", file, false);
+      h.wx = number_attribute(c, "WX", file, false);
+      h.wy = number_attribute(c, "WY", file, false);
+      h.wz = number_attribute(c, "WZ", file, false, 1);
+      h.th = number_attribute(c, "TH", file, false);
+      if (h.wx == 0 && h.wy == 0 && h.wz == 0) {
+        if (h.th != 0) throw Error(file, at(c), "rotation axis (WX, WY, WZ) is zero but TH is not");
+        h.wz = 1;
+      }
+    } else if (tag == "KauthamName") {
+      const char* n = c->Attribute("name");
+      if (!n || !*n) throw Error(file, at(c), "missing attribute 'name'");
+      body.name = n;
+    } else if (tag == "Collision") {
+      const char* enabled = c->Attribute("enabled");
+      const std::string v = enabled ? enabled : "";
+      if (v != "true" && v != "false") throw Error(file, at(c), "enabled must be 'true' or 'false'");
+      body.collision_enabled = v == "true";
+    } else if (tag == "InvKinematic") {
+      body.ik_link = c->Attribute("name") ? c->Attribute("name") : "";
+    }  // ViewLink, WeightSE3: GUI and planner hints without effect here
+  }
+  return body;
+}
+
+void read_query(const tinyxml2::XMLElement* q, const std::string& file, ProblemSpec& spec) {
+  Query query;
+  for (const tinyxml2::XMLElement* c = q->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    const std::string tag = c->Name();
+    if (tag == "Init") query.init = parse_numbers(text_of(c), file, at(c));
+    else if (tag == "Goal") query.goal = parse_numbers(text_of(c), file, at(c));
+    else if (tag == "InitObs") query.init_obstacles = parse_numbers(text_of(c), file, at(c));
+    else if (tag == "RobotControl") {
+      const char* name = c->Attribute("name");
+      if (!name) throw Error(file, at(c), "missing attribute 'name'");
+      spec.named_robot_controls.push_back(
+          {name, {number_attribute(c, "init", file, true), number_attribute(c, "goal", file, true)}});
+    } else if (tag != "ObstacleControl") {
+      throw Error(file, at(c), "unknown element in <Query>: expected Init, Goal, InitObs, RobotControl or ObstacleControl");
+    }
+  }
+  spec.queries.push_back(std::move(query));
+}
+
+}  // namespace
+
+ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& caller_dirs) {
+  ProblemSpec spec;
+  spec.file = path;
+  tinyxml2::XMLDocument doc;
+  if (!fs::exists(path)) throw Error(path, "", "cannot open problem file");
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "Problem")
+    throw Error(path, "", "expected the root element <Problem>");
+  spec.name = root->Attribute("name") ? root->Attribute("name") : "";
+  const fs::path dir = fs::absolute(path).parent_path();
+  spec.search_dirs = caller_dirs;
+  spec.search_dirs.push_back(dir.string());
+  spec.search_dirs.push_back((dir / ".." / ".." / "models").lexically_normal().string());
+
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag == "Robot") spec.robots.push_back(read_body(e, "robot", path, spec.search_dirs));
+    else if (tag == "Obstacle") spec.obstacles.push_back(read_body(e, "obstacle", path, spec.search_dirs));
+    else if (tag == "Controls") {
+      if (const char* r = e->Attribute("robot"); r && *r) spec.robot_controls = resolve_file(r, spec.search_dirs, path + ": " + at(e));
+      if (const char* o = e->Attribute("obstacle"); o && *o) spec.obstacle_controls = resolve_file(o, spec.search_dirs, path + ": " + at(e));
+    } else if (tag == "InitialAttachedObstacle") {
+      AttachSpec a;
+      for (const char* name : {"robot", "link", "obstacle"})
+        if (!e->Attribute(name)) throw Error(path, at(e), std::string("missing attribute '") + name + "'");
+      a.robot = e->Attribute("robot");
+      a.link = e->Attribute("link");
+      a.obstacle = e->Attribute("obstacle");
+      spec.initial_attachments.push_back(a);
+    } else if (tag == "Planner") {
+      const tinyxml2::XMLElement* params = e->FirstChildElement("Parameters");
+      if (params) {
+        const tinyxml2::XMLElement* name = params->FirstChildElement("Name");
+        if (!name || text_of(name).empty()) throw Error(path, at(params), "missing <Name> of the planner");
+        spec.planner = text_of(name);
+        for (const tinyxml2::XMLElement* p = params->FirstChildElement("Parameter"); p; p = p->NextSiblingElement("Parameter")) {
+          const char* n = p->Attribute("name");
+          if (!n) throw Error(path, at(p), "missing attribute 'name'");
+          spec.planner_parameters[n] = text_of(p);
+        }
+      }
+      if (const tinyxml2::XMLElement* queries = e->FirstChildElement("Queries"))
+        for (const tinyxml2::XMLElement* q = queries->FirstChildElement("Query"); q; q = q->NextSiblingElement("Query"))
+          read_query(q, path, spec);
+    } else {
+      throw Error(path, at(e), "unknown element: expected Robot, Obstacle, Controls, Planner or InitialAttachedObstacle");
+    }
+  }
+  if (spec.robots.empty()) throw Error(path, "", "the problem has no <Robot>");
+  return spec;
+}
+
+}  // namespace kautham

@@ -1,0 +1,176 @@
+#include "robot_model.h"
+
+#include <tinyxml2.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <map>
+
+#include "error.h"
+#include "problem.h"
+
+namespace kautham {
+
+int RobotModel::link_index(const std::string& link) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == link) return static_cast<int>(i);
+  return -1;
+}
+
+void RobotModel::forward(const Eigen::Isometry3d& root, const double* joints, std::vector<Eigen::Isometry3d>& poses) const {
+  poses.resize(links.size());
+  for (int i : order) {
+    const Link& l = links[i];
+    if (l.parent < 0) { poses[i] = root; continue; }
+    Eigen::Isometry3d t = poses[l.parent] * l.joint_origin;
+    const double q = joints[i - 1];
+    if (l.type == JointType::Revolute) t.rotate(Eigen::AngleAxisd(q, l.axis));
+    else if (l.type == JointType::Prismatic) t.translate(l.axis * q);
+    poses[i] = t;
+  }
+}
+
+std::vector<int> RobotModel::rigid_group(int link) const {
+  int top = link;
+  while (links[top].parent >= 0 && links[top].type == JointType::Fixed) top = links[top].parent;
+  std::vector<int> group{top};
+  for (size_t k = 0; k < group.size(); ++k)
+    for (size_t i = 0; i < links.size(); ++i)
+      if (links[i].parent == group[k] && links[i].type == JointType::Fixed) group.push_back(static_cast<int>(i));
+  return group;
+}
+
+bool RobotModel::is_descendant(int link, int ancestor) const {
+  for (int l = link; l >= 0; l = links[l].parent)
+    if (l == ancestor) return true;
+  return false;
+}
+
+namespace {
+
+Eigen::Isometry3d to_isometry(const urdf::Pose& p, double scale) {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.translate(Eigen::Vector3d(p.position.x, p.position.y, p.position.z) * scale);
+  t.rotate(Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z));
+  return t;
+}
+
+// Link names in the order the URDF file lists them (urdfdom keeps them in a map).
+std::vector<std::string> link_order(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  std::vector<std::string> names;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
+  const tinyxml2::XMLElement* robot = doc.RootElement();
+  for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr; l; l = l->NextSiblingElement("link"))
+    if (l->Attribute("name")) names.push_back(l->Attribute("name"));
+  return names;
+}
+
+Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, const std::vector<std::string>& dirs,
+               const std::string& where) {
+  Shape s;
+  s.origin = to_isometry(origin, scale);
+  switch (g.type) {
+    case urdf::Geometry::BOX: {
+      const auto& b = static_cast<const urdf::Box&>(g);
+      s.kind = Shape::Kind::Box;
+      s.size = Eigen::Vector3d(b.dim.x, b.dim.y, b.dim.z) * scale;
+      break;
+    }
+    case urdf::Geometry::CYLINDER: {
+      const auto& c = static_cast<const urdf::Cylinder&>(g);
+      s.kind = Shape::Kind::Cylinder;
+      s.size = Eigen::Vector3d(c.radius * scale, c.length * scale, 0);
+      break;
+    }
+    case urdf::Geometry::SPHERE: {
+      s.kind = Shape::Kind::Sphere;
+      s.size = Eigen::Vector3d(static_cast<const urdf::Sphere&>(g).radius * scale, 0, 0);
+      break;
+    }
+    case urdf::Geometry::MESH: {
+      const auto& m = static_cast<const urdf::Mesh&>(g);
+      s.kind = Shape::Kind::Mesh;
+      s.mesh = resolve_file(m.filename, dirs, where);
+      s.mesh_scale = Eigen::Vector3d(m.scale.x, m.scale.y, m.scale.z) * scale;
+      break;
+    }
+  }
+  for (int i = 0; i < 3; ++i)
+    if (s.kind != Shape::Kind::Mesh && !(s.size[i] >= 0 && std::isfinite(s.size[i])))
+      throw Error(where + ": geometry sizes must be non-negative numbers");
+  return s;
+}
+
+}  // namespace
+
+RobotModel load_robot_model(const std::string& path, double scale, const std::vector<std::string>& search_dirs) {
+  const std::vector<std::string> order = link_order(path);
+  urdf::ModelInterfaceSharedPtr urdf;
+  try {
+    urdf = urdf::parseURDFFile(path);
+  } catch (const std::exception& e) {
+    throw Error(path, "", std::string("invalid URDF: ") + e.what());
+  }
+  if (!urdf || !urdf->getRoot()) throw Error(path, "", "invalid URDF (urdfdom could not parse it; see its message above)");
+  RobotModel model;
+  model.name = urdf->getName();
+  std::vector<std::string> dirs{std::filesystem::absolute(path).parent_path().string()};
+  dirs.insert(dirs.end(), search_dirs.begin(), search_dirs.end());
+
+  std::vector<std::string> names{urdf->getRoot()->name};
+  for (const std::string& n : order)
+    if (n != names[0]) names.push_back(n);
+  std::map<std::string, int> index;
+  for (size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
+  for (const std::string& n : names) {
+    urdf::LinkConstSharedPtr l = urdf->getLink(n);
+    Link link;
+    link.name = n;
+    const std::string where = path + ": <link name=\"" + n + "\">";
+    if (!l->collision_array.empty()) {
+      for (const auto& c : l->collision_array)
+        if (c && c->geometry) link.shapes.push_back(to_shape(*c->geometry, c->origin, scale, dirs, where));
+    } else {
+      for (const auto& v : l->visual_array)
+        if (v && v->geometry) link.shapes.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
+    }
+    if (urdf::JointConstSharedPtr j = l->parent_joint) {
+      link.parent = index.at(j->parent_link_name);
+      link.joint = j->name;
+      link.joint_origin = to_isometry(j->parent_to_joint_origin_transform, scale);
+      link.axis = Eigen::Vector3d(j->axis.x, j->axis.y, j->axis.z);
+      const std::string jwhere = path + ": <joint name=\"" + j->name + "\">";
+      switch (j->type) {
+        case urdf::Joint::FIXED: link.type = JointType::Fixed; break;
+        case urdf::Joint::REVOLUTE: link.type = JointType::Revolute; break;
+        case urdf::Joint::CONTINUOUS: link.type = JointType::Revolute; break;
+        case urdf::Joint::PRISMATIC: link.type = JointType::Prismatic; break;
+        default: throw Error(jwhere + ": joint type not supported (fixed, revolute, continuous, prismatic are)");
+      }
+      if (link.type != JointType::Fixed) {
+        if (link.axis.norm() < 1e-9) throw Error(jwhere + ": zero axis");
+        link.axis.normalize();
+        if (j->type == urdf::Joint::CONTINUOUS) { link.lower = -M_PI; link.upper = M_PI; }
+        else if (j->limits) { link.lower = j->limits->lower; link.upper = j->limits->upper; }
+        if (j->safety) { link.lower = j->safety->soft_lower_limit; link.upper = j->safety->soft_upper_limit; }
+        if (link.type == JointType::Prismatic) { link.lower *= scale; link.upper *= scale; }
+        if (link.lower > link.upper) throw Error(jwhere + ": lower limit above upper limit");
+      }
+    }
+    model.links.push_back(std::move(link));
+  }
+  // Parents before children, for forward kinematics.
+  std::function<void(int)> visit = [&](int i) {
+    model.order.push_back(i);
+    for (size_t c = 0; c < model.links.size(); ++c)
+      if (model.links[c].parent == i) visit(static_cast<int>(c));
+  };
+  visit(0);
+  return model;
+}
+
+}  // namespace kautham

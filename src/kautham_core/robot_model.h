@@ -1,0 +1,51 @@
+// A robot (or a multi-link obstacle) as a tree of links from its URDF: joints, limits, shapes,
+// and forward kinematics. Links are in URDF file order with the root first (Kautham's link indices).
+#pragma once
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace kautham {
+
+struct Shape {
+  enum class Kind { Box, Cylinder, Sphere, Mesh } kind = Kind::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();  // box: x y z; cylinder: radius, length; sphere: radius
+  std::string mesh;                                 // resolved path
+  Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
+};
+
+enum class JointType { Fixed, Revolute, Prismatic };
+
+struct Link {
+  std::string name;
+  int parent = -1;                  // index of the parent link; -1 for the root
+  std::string joint;                // name of the joint from the parent
+  JointType type = JointType::Fixed;
+  Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double lower = 0, upper = 0;      // soft limits when the URDF gives them
+  std::vector<Shape> shapes;        // collision geometry (visual when there is none)
+};
+
+class RobotModel {
+ public:
+  std::string name;
+  std::vector<Link> links;          // [0] is the root
+  // Number of joint values in a configuration: one per non-root link, fixed joints included.
+  int num_joints() const { return static_cast<int>(links.size()) - 1; }
+  int link_index(const std::string& link) const;  // -1 when absent
+  // World pose of every link, parents computed before children (see order_).
+  void forward(const Eigen::Isometry3d& root, const double* joints, std::vector<Eigen::Isometry3d>& poses) const;
+  // Links rigidly joined (by fixed joints) to `link`, itself included.
+  std::vector<int> rigid_group(int link) const;
+  bool is_descendant(int link, int ancestor) const;
+  std::vector<int> order;           // link indices, parents before children
+
+};
+
+// Reads a URDF with urdfdom; mesh files are resolved next to the URDF, then along search_dirs.
+// scale multiplies every length. Throws kautham::Error naming the file and the element.
+RobotModel load_robot_model(const std::string& urdf_path, double scale, const std::vector<std::string>& search_dirs);
+
+}  // namespace kautham
