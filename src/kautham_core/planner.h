@@ -22,7 +22,9 @@ struct PlanOutcome {
 
 class MotionPlanner {
  public:
-  static constexpr double kDefaultResolution = 0.005;  // metres a robot point may move between checks
+  // Metres any robot point may move between two checked states. 1 cm: a body moving at most its own
+  // thickness plus 1 cm between checks cannot pass through an obstacle 1 cm thick unseen.
+  static constexpr double kDefaultResolution = 0.01;
 
   explicit MotionPlanner(Scene& scene);
   ~MotionPlanner();
