@@ -22,8 +22,8 @@ struct PlanOutcome {
 
 class MotionPlanner {
  public:
-  // Metres any robot point may move between two checked states. 1 cm: a body moving at most its own
-  // thickness plus 1 cm between checks cannot pass through an obstacle 1 cm thick unseen.
+  // Metres any robot point may move between two checked states: a body moving at most 1 cm per
+  // check cannot pass unseen through an obstacle 1 cm thick.
   static constexpr double kDefaultResolution = 0.01;
 
   explicit MotionPlanner(Scene& scene);
