@@ -12,3 +12,9 @@ add_library(kautham_core STATIC problem.cpp robot_model.cpp controls.cpp geometr
 target_include_directories(kautham_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(kautham_core PUBLIC ${OMPL_LIBRARIES} fcl assimp::assimp ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 Eigen3::Eigen Coin::Coin)
 set_target_properties(kautham_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(kautham_core_tests test/test_problem_controls.cpp test/test_collision.cpp test/test_planning.cpp)
+  target_compile_definitions(kautham_core_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(kautham_core_tests kautham_core gtest_main)
+endif()

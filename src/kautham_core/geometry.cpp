@@ -83,12 +83,12 @@ TriangleMesh load_mesh(const std::string& path) {
   return mesh;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {
+std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s, double pad) {
   std::shared_ptr<fcl::CollisionGeometryd> primitive;
   switch (s.kind) {
-    case Shape::Kind::Box: primitive = std::make_shared<fcl::Boxd>(s.size[0], s.size[1], s.size[2]); break;
-    case Shape::Kind::Cylinder: primitive = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]); break;
-    case Shape::Kind::Sphere: primitive = std::make_shared<fcl::Sphered>(s.size[0]); break;
+    case Shape::Kind::Box: primitive = std::make_shared<fcl::Boxd>(s.size[0] + 2 * pad, s.size[1] + 2 * pad, s.size[2] + 2 * pad); break;
+    case Shape::Kind::Cylinder: primitive = std::make_shared<fcl::Cylinderd>(s.size[0] + pad, s.size[1] + 2 * pad); break;
+    case Shape::Kind::Sphere: primitive = std::make_shared<fcl::Sphered>(s.size[0] + pad); break;
     case Shape::Kind::Mesh: break;
   }
   if (primitive) {

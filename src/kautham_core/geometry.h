@@ -23,7 +23,8 @@ TriangleMesh load_mesh(const std::string& path);
 
 class GeometryCache {
  public:
-  std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape);
+  // padding > 0 grows a primitive by that much on every side (meshes are not grown).
+  std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape, double padding = 0);
   size_t meshes_loaded() const { return meshes_.size(); }
 
  private:

@@ -85,17 +85,32 @@ class SweptMotionValidator : public ob::MotionValidator {
  private:
   static const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 
+  // States `resolution` apart are checked with the robots grown by resolution / 2, which makes
+  // every motion between them free too. Where a grown check fails (near contact, as when a gripper
+  // closes in on an object) the neighbourhood is checked exactly, ten times finer.
   bool walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const {
     const int steps = std::max(1, static_cast<int>(std::ceil(scene_->max_displacement(values(s1), values(s2)) / resolution_)));
     ob::State* probe = si_->allocState();
-    bool ok = true;
-    int k = 1;
-    for (; k <= steps; ++k) {
-      si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k) / steps, probe);
-      if (!si_->isValid(probe)) { ok = false; break; }
+    auto at = [&](double fraction) {
+      si_->getStateSpace()->interpolate(s1, s2, std::clamp(fraction, 0.0, 1.0), probe);
+      return values(probe);
+    };
+    double failed_at = -1;
+    for (int k = 1; k <= steps && failed_at < 0; ++k) {
+      if (k == steps) {
+        if (!scene_->check(at(1.0)).free) failed_at = 1.0;
+      } else if (!scene_->check(at(static_cast<double>(k) / steps), true).free) {
+        for (int j = -5; j <= 5 && failed_at < 0; ++j) {
+          const double fraction = (k + j / 10.0) / steps;
+          if (!scene_->check(at(fraction)).free) failed_at = fraction;
+        }
+      }
     }
-    if (!ok && last_valid.first) si_->getStateSpace()->interpolate(s1, s2, static_cast<double>(k - 1) / steps, last_valid.first);
-    if (!ok) last_valid.second = static_cast<double>(k - 1) / steps;
+    const bool ok = failed_at < 0;
+    if (!ok) {
+      last_valid.second = std::max(0.0, failed_at - 0.1 / steps);
+      if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
+    }
     si_->freeState(probe);
     ok ? ++valid_ : ++invalid_;
     return ok;
@@ -191,6 +206,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     impl_->setup->setStateValidityChecker([scene](const ob::State* s) {
       return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free;
     });
+    if (scene_.padding() != resolution_ / 2) scene_.set_padding(resolution_ / 2);
     si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene, resolution_));
     ob::PlannerPtr planner = registry().at(planner_name_)(si);
     if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");

@@ -169,6 +169,19 @@ void Scene::build_parts(const RobotModel& model, std::vector<Part>& parts) {
       p.link = l;
       parts.push_back(std::move(p));
     }
+  build_padded(model, parts);
+}
+
+void Scene::build_padded(const RobotModel& model, std::vector<Part>& parts) {
+  size_t i = 0;
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
+    for (const Shape& s : model.links[l].shapes) parts[i++].padded = std::make_unique<fcl::CollisionObjectd>(geometry_.geometry(s, padding_));
+}
+
+void Scene::set_padding(double metres) {
+  padding_ = metres;
+  for (RobotEntry& r : robots_) build_padded(r.model, r.parts);
+  for (ObstacleEntry& o : obstacles_) build_padded(o.model, o.parts);
 }
 
 void Scene::place_obstacle(ObstacleEntry& o) {
@@ -255,6 +268,7 @@ void Scene::states_from_parameters(const Eigen::VectorXd& p, std::vector<RobotSt
     s.root = r.home;
     s.root.translate(position);
     s.root.rotate(q.normalized());
+    s.orientation = Eigen::Quaterniond(r.home.linear()) * q.normalized();
     s.joints.resize(r.model.links.size() - 1);
     for (size_t l = 1; l < r.model.links.size(); ++l) {
       const Link& link = r.model.links[l];
@@ -292,7 +306,7 @@ Eigen::VectorXd Scene::parameters_from_states(const std::vector<RobotState>& sta
 std::vector<double> Scene::row(const std::vector<RobotState>& states) const {
   std::vector<double> values;
   for (const RobotState& s : states) {
-    const Eigen::Quaterniond q(s.root.linear());
+    const Eigen::Quaterniond& q = s.orientation;
     const Eigen::Vector3d t = s.root.translation();
     values.insert(values.end(), {t.x(), t.y(), t.z(), q.x(), q.y(), q.z(), q.w()});
     values.insert(values.end(), s.joints.begin(), s.joints.end());
@@ -313,19 +327,21 @@ void Scene::link_poses(const RobotState& state, int r, std::vector<Eigen::Isomet
   robots_[r].model.forward(state.root, state.joints.data(), poses);
 }
 
-CollisionReport Scene::check(const double* controls) {
+CollisionReport Scene::check(const double* controls, bool padded) {
   ++checks_;
   thread_local std::vector<RobotState> states;
   states_from_controls(controls, states);
+  // The moving geometry: exact, or grown by the padding.
+  auto moving = [padded](const Part& p) -> fcl::CollisionObjectd& { return padded ? *p.padded : *p.object; };
   for (size_t i = 0; i < robots_.size(); ++i) {
     RobotEntry& r = robots_[i];
     r.model.forward(states[i].root, states[i].joints.data(), r.poses);
-    for (Part& p : r.parts) set_transform(*p.object, r.poses[p.link] * p.offset);
+    for (Part& p : r.parts) set_transform(moving(p), r.poses[p.link] * p.offset);
   }
   for (ObstacleEntry& o : obstacles_)
     if (o.attached_robot >= 0) {
       o.pose = robots_[o.attached_robot].poses[o.attached_link] * o.attach_offset;
-      for (Part& p : o.parts) set_transform(*p.object, o.pose * p.offset);
+      for (Part& p : o.parts) set_transform(moving(p), o.pose * p.offset);
     }
   CollisionReport report;
   auto against_world = [&](fcl::CollisionObjectd* object) -> const fcl::CollisionObjectd* {
@@ -338,24 +354,24 @@ CollisionReport Scene::check(const double* controls) {
   for (size_t i = 0; i < robots_.size(); ++i) {
     RobotEntry& r = robots_[i];
     for (Part& p : r.parts)
-      if (const fcl::CollisionObjectd* other = against_world(p.object.get()))
+      if (const fcl::CollisionObjectd* other = against_world(&moving(p)))
         return {false, static_cast<int>(i), r.name + "/" + r.model.links[p.link].name, obstacle_of(other)};
     for (const auto& [a, b] : self_pairs_[i])
-      if (collide(*r.parts[a].object, *r.parts[b].object))
+      if (collide(moving(r.parts[a]), moving(r.parts[b])))
         return {false, static_cast<int>(i), r.name + "/" + r.model.links[r.parts[a].link].name,
                 r.name + "/" + r.model.links[r.parts[b].link].name};
   }
   for (const ObstacleEntry& o : obstacles_) {
     if (o.attached_robot < 0 || !o.enabled) continue;
     for (const Part& p : o.parts) {
-      if (const fcl::CollisionObjectd* other = against_world(p.object.get()))
+      if (const fcl::CollisionObjectd* other = against_world(&moving(p)))
         return {false, o.attached_robot, o.name + " (attached)", obstacle_of(other)};
       for (size_t i = 0; i < robots_.size(); ++i)
         for (const Part& rp : robots_[i].parts) {
           if (static_cast<int>(i) == o.attached_robot &&
               std::find(o.ignored_links.begin(), o.ignored_links.end(), rp.link) != o.ignored_links.end())
             continue;
-          if (collide(*p.object, *rp.object))
+          if (collide(moving(p), moving(rp)))
             return {false, o.attached_robot, o.name + " (attached)", robots_[i].name + "/" + robots_[i].model.links[rp.link].name};
         }
     }
@@ -364,7 +380,7 @@ CollisionReport Scene::check(const double* controls) {
     for (size_t j = i + 1; j < robots_.size(); ++j)
       for (const Part& a : robots_[i].parts)
         for (const Part& b : robots_[j].parts)
-          if (collide(*a.object, *b.object))
+          if (collide(moving(a), moving(b)))
             return {false, static_cast<int>(i), robots_[i].name + "/" + robots_[i].model.links[a.link].name,
                     robots_[j].name + "/" + robots_[j].model.links[b.link].name};
   return report;

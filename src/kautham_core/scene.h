@@ -16,6 +16,9 @@ namespace kautham {
 
 struct RobotState {
   Eigen::Isometry3d root = Eigen::Isometry3d::Identity();  // world pose of the root link
+  // Its rotation as the controls give it: the sign of a quaternion is not in the matrix, and
+  // Kautham's rows keep the one of the control mapping.
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
   std::vector<double> joints;                              // one per non-root link
 };
 
@@ -57,7 +60,11 @@ class Scene {
   void link_poses(const RobotState& state, int r, std::vector<Eigen::Isometry3d>& poses) const;
 
   // Places the robots at the controls (attached obstacles follow) and checks every collision.
-  CollisionReport check(const double* controls);
+  // padded: with the robots and what they carry grown by padding() on every side (primitives only),
+  // which the planner uses between the states it checks exactly.
+  CollisionReport check(const double* controls, bool padded = false);
+  void set_padding(double metres);
+  double padding() const { return padding_; }
   long checks_done() const { return checks_; }
   // Upper bound of the distance any point of any robot (or what it carries) travels on the
   // straight segment between two control vectors.
@@ -76,6 +83,7 @@ class Scene {
  private:
   struct Part {
     std::unique_ptr<fcl::CollisionObjectd> object;
+    std::unique_ptr<fcl::CollisionObjectd> padded;  // grown by padding_
     Eigen::Isometry3d offset;  // in the link frame (robot parts) or obstacle frame
     int link;
   };
@@ -102,6 +110,7 @@ class Scene {
   };
 
   void build_parts(const RobotModel& model, std::vector<Part>& parts);
+  void build_padded(const RobotModel& model, std::vector<Part>& parts);
   void place_obstacle(ObstacleEntry& o);
   void compute_reach(int robot);
   void refresh_manager();
@@ -117,6 +126,7 @@ class Scene {
   std::vector<std::vector<std::pair<int, int>>> self_pairs_;  // per robot: part index pairs
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager_;
   long checks_ = 0;
+  double padding_ = 0.005;
 };
 
 }  // namespace kautham

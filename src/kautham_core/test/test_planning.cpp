@@ -1,0 +1,121 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fixtures.h"
+#include "ik.h"
+#include "planner.h"
+#include "problem.h"
+#include "scene.h"
+
+using namespace kautham;
+using namespace kautham::test;
+
+namespace {
+
+// Re-checks a path state by state and edge by edge, four times finer than the planner did.
+void expect_collision_free(Scene& scene, const PlanOutcome& path, double resolution) {
+  ASSERT_FALSE(path.controls.empty());
+  const int n = scene.num_controls();
+  std::vector<double> probe(n);
+  for (size_t k = 0; k < path.controls.size(); ++k) {
+    const CollisionReport at_state = scene.check(path.controls[k].data());
+    ASSERT_TRUE(at_state.free) << "state " << k << " of " << path.controls.size() << ": " << at_state.describe();
+    if (k == 0) continue;
+    const std::vector<double>& a = path.controls[k - 1];
+    const std::vector<double>& b = path.controls[k];
+    const int steps = std::max(1, static_cast<int>(std::ceil(scene.max_displacement(a.data(), b.data()) / (resolution / 4))));
+    for (int s = 1; s < steps; ++s) {
+      for (int i = 0; i < n; ++i) probe[i] = a[i] + (b[i] - a[i]) * s / steps;
+      const CollisionReport c = scene.check(probe.data());
+      ASSERT_TRUE(c.free) << "edge " << k << " step " << s << "/" << steps << ": " << c.describe();
+    }
+  }
+}
+
+}  // namespace
+
+TEST(Planning, MazeSuccessRateOver20Runs) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("wall.urdf", body_urdf("wall", "<box size=\"0.1 3 0.5\"/>"));
+  // Two walls in [0, 4]^2: pass the first at the top, the second at the bottom.
+  Scene scene(read_problem(dir.write("maze.xml", planar_problem("robot.urdf", 0, 4, {{"wall.urdf", "w1", 1.3, 1.5, 0}, {"wall.urdf", "w2", 2.6, 2.5, 0}}))));
+  MotionPlanner planner(scene);
+  planner.set_parameter("_Max Planning Time", "5");
+  int solved = 0;
+  for (int run = 0; run < 20; ++run) {
+    const PlanOutcome path = planner.solve({0.125, 0.125}, {0.875, 0.875});
+    if (!path.solved) continue;
+    ++solved;
+    expect_collision_free(scene, path, planner.resolution());
+    EXPECT_NEAR(path.controls.front()[0], 0.125, 1e-9);
+    EXPECT_NEAR(path.controls.back()[1], 0.875, 1e-9);
+  }
+  EXPECT_GE(solved, 19);
+}
+
+TEST(Planning, DemoArmSuccessRateOver20Runs) {
+  Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
+  MotionPlanner planner(scene);
+  planner.set_parameter("_Max Planning Time", "5");
+  ASSERT_EQ(scene.num_controls(), 9);
+  const Query& q = scene.spec().queries.at(0);
+  int solved = 0;
+  double total_time = 0;
+  for (int run = 0; run < 20; ++run) {
+    const PlanOutcome path = planner.solve(q.init, q.goal);
+    if (!path.solved) continue;
+    ++solved;
+    total_time += path.planning_time;
+    expect_collision_free(scene, path, planner.resolution());
+  }
+  EXPECT_GE(solved, 19);
+  EXPECT_LT(total_time / std::max(solved, 1), 2.0) << "mean planning time (s)";
+}
+
+TEST(Planning, UnreachableGoalTimesOutWithAMessage) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("ring.urdf", R"(<?xml version="1.0"?><robot name="ring"><link name="body">
+    <collision><origin xyz="0 0.5 0"/><geometry><box size="1.1 0.1 1"/></geometry></collision>
+    <collision><origin xyz="0 -0.5 0"/><geometry><box size="1.1 0.1 1"/></geometry></collision>
+    <collision><origin xyz="0.5 0 0"/><geometry><box size="0.1 1.1 1"/></geometry></collision>
+    <collision><origin xyz="-0.5 0 0"/><geometry><box size="0.1 1.1 1"/></geometry></collision></link></robot>)");
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("robot.urdf", -2, 2, {{"ring.urdf", "ring", 0, 0, 0}}))));
+  MotionPlanner planner(scene);
+  planner.set_parameter("_Max Planning Time", "0.2");
+  const PlanOutcome path = planner.solve({0.5, 0.5}, {0.9, 0.9});  // from inside the closed ring
+  EXPECT_FALSE(path.solved);
+  EXPECT_NE(path.message.find("no path found within _Max Planning Time"), std::string::npos) << path.message;
+  EXPECT_NE(planner.solve({0.5, 0.5}, {0.625, 0.5}).message.find("goal configuration is in collision: robot/body collides with ring"),
+            std::string::npos);
+}
+
+TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
+  Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
+  const Query& q = scene.spec().queries.at(0);
+  const int tool = scene.robot(0).link_index("arm_tool_link");
+  ASSERT_EQ(tool, 14);  // Kautham's TIAGo link index
+  IKRequest request;
+  request.link = tool;
+  request.target = link_pose(scene, 0, tool, q.goal.data());
+  request.seed = q.init;
+  request.time_budget = 5;
+  const IKResult r = solve_ik(scene, request);
+  ASSERT_TRUE(r.found) << r.message;
+  const Eigen::Isometry3d reached = link_pose(scene, 0, tool, r.controls.data());
+  EXPECT_LT((reached.translation() - request.target.translation()).norm(), 1e-3);
+  EXPECT_LT(Eigen::AngleAxisd(reached.linear() * request.target.linear().transpose()).angle(), 1e-2);
+  EXPECT_TRUE(scene.check(r.controls.data()).free);
+  for (double c : r.controls) {
+    EXPECT_GE(c, 0.0);
+    EXPECT_LE(c, 1.0);
+  }
+  // Out of reach: 3 m above the robot.
+  request.target.translation() = Eigen::Vector3d(0.25, 0, 3.5);
+  request.time_budget = 0.3;
+  const IKResult far = solve_ik(scene, request);
+  EXPECT_FALSE(far.found);
+  EXPECT_NE(far.message.find("no solution within"), std::string::npos);
+}

@@ -1,0 +1,150 @@
+#include <gtest/gtest.h>
+
+#include "error.h"
+#include "fixtures.h"
+#include "planner.h"
+#include "problem.h"
+#include "scene.h"
+
+using namespace kautham;
+using namespace kautham::test;
+
+namespace {
+
+const char* kTorsoRobot = R"(<?xml version="1.0"?>
+<robot name="tiago">
+  <link name="base_link"><collision><geometry><cylinder radius="0.2" length="0.3"/></geometry></collision></link>
+  <link name="torso_lift_link"/>
+  <link name="arm_link"/>
+  <joint name="torso_lift_joint" type="prismatic"><parent link="base_link"/><child link="torso_lift_link"/>
+    <origin xyz="0 0 0.5"/><axis xyz="0 0 1"/><limit lower="0" upper="0.35" effort="1" velocity="1"/></joint>
+  <joint name="arm_joint" type="revolute"><parent link="torso_lift_link"/><child link="arm_link"/>
+    <axis xyz="0 0 1"/><limit lower="-3" upper="3" effort="1" velocity="1"/>
+    <safety_controller soft_lower_limit="-1" soft_upper_limit="1" k_velocity="1"/></joint>
+</robot>)";
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+// The checked numbers of the notes: offsets X 0.603, Y 0.602, X3 0.740 on [-3, 3], torso 0.759.
+TEST(Controls, MappingReproducesTheCheckedNumbers) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("base.cntr", R"(<ControlSet><Offset><DOF name="tiago/X" value="0.603"/><DOF name="tiago/Y" value="0.602"/>
+    <DOF name="tiago/X3" value="0.740"/><DOF name="tiago/torso_lift_link" value="0.759"/></Offset>
+    <Control name="arm" eigValue="1"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
+  const std::string problem = dir.write("p.xml", planar_problem("tiago.urdf", -3, 3, {}, "<Controls robot=\"base.cntr\"/>"));
+  Scene scene(read_problem(problem));
+  ASSERT_EQ(scene.num_controls(), 1);
+  const double c = 0.75;
+  std::vector<RobotState> states;
+  scene.states_from_controls(&c, states);
+  const std::vector<double> row = scene.row(states);
+  ASSERT_EQ(row.size(), 7u + 2u);
+  EXPECT_NEAR(row[0], 0.618, 1e-3);
+  EXPECT_NEAR(row[1], 0.612, 1e-3);
+  EXPECT_NEAR(row[3], 0.0, 1e-3);
+  EXPECT_NEAR(row[4], 0.0, 1e-3);
+  EXPECT_NEAR(row[5], 0.729, 1e-3);
+  EXPECT_NEAR(row[6], -0.685, 1e-3);
+  EXPECT_NEAR(row[7], 0.2657, 1e-4);
+  EXPECT_NEAR(row[8], -1 + 0.75 * 2, 1e-9);  // the soft limits [-1, 1] replace [-3, 3]
+  EXPECT_EQ(scene.row_names()[7], "tiago/torso_lift_link");
+}
+
+TEST(Controls, CoupledControlsAndTheLeastSquaresInverse) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("c.cntr", R"(<ControlSet>
+    <Control name="both" eigValue="0.5"><DOF name="tiago/torso_lift_link" value="1"/><DOF name="tiago/arm_link" value="1"/></Control>
+  </ControlSet>)");
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}, "<Controls robot=\"c.cntr\"/>"))));
+  const double c = 0.9;
+  std::vector<RobotState> states;
+  scene.states_from_controls(&c, states);
+  // p = 0.5 + 0.5 * (0.9 - 0.5) = 0.7 for both DOFs.
+  EXPECT_NEAR(states[0].joints[0], 0.7 * 0.35, 1e-9);
+  EXPECT_NEAR(states[0].joints[1], -1 + 0.7 * 2, 1e-9);
+  const Eigen::VectorXd back = scene.controls().controls_for(scene.parameters_from_states(states));
+  EXPECT_NEAR(back[0], 0.9, 1e-9);
+  // Clamping: p never leaves [0, 1].
+  const double high = 1.0;
+  scene.states_from_controls(&high, states);
+  EXPECT_LE(states[0].joints[0], 0.35 + 1e-12);
+}
+
+TEST(Controls, DefaultControlsOnePerMovingDof) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}))));
+  // X, Y (Z is fixed), torso and arm joints.
+  EXPECT_EQ(scene.controls().names(), (std::vector<std::string>{"tiago/X", "tiago/Y", "tiago/torso_lift_link", "tiago/arm_link"}));
+}
+
+TEST(Controls, SwitchingTheControlFileKeepsTheProblem) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  const std::string arm = dir.write("arm.cntr", R"(<ControlSet><Control name="arm"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}))));
+  EXPECT_EQ(scene.num_controls(), 4);
+  scene.set_controls_file(arm);
+  EXPECT_EQ(scene.num_controls(), 1);
+  const std::string bad = dir.write("bad.cntr", R"(<ControlSet><Control name="x"><DOF name="tiago/elbow" value="1"/></Control></ControlSet>)");
+  EXPECT_NE(error_of([&] { scene.set_controls_file(bad); }).find("line 1, <DOF>: unknown DOF 'tiago/elbow'"), std::string::npos);
+  EXPECT_EQ(scene.num_controls(), 1);  // unchanged after the failure
+}
+
+TEST(ProblemErrors, EveryBadInputIsNamed) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("box.urdf", body_urdf("box", "<box size=\"1 1 1\"/>"));
+  auto problem_error = [&](const std::string& xml) {
+    const std::string p = dir.write("bad.xml", xml);
+    return error_of([&] { Scene scene(read_problem(p)); });
+  };
+  EXPECT_NE(error_of([&] { read_problem(dir.path("none.xml")); }).find("none.xml: cannot open problem file"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"tiago.urdf\">\n</Problem>").find("bad.xml: line 1: malformed XML: Error=XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robots/></Problem>").find("line 1, <Robots>: unknown element"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"robot.iv\"/></Problem>").find("must be URDF files"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"missing.urdf\"/></Problem>").find("file 'missing.urdf' not found (searched"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"tiago.urdf\"><Limits name=\"W\" min=\"0\" max=\"1\"/></Robot></Problem>")
+                .find("<Limits>: name must be X, Y or Z"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"tiago.urdf\"><Home X=\"one\"/></Robot></Problem>").find("expected numbers, found 'one'"),
+            std::string::npos);
+  EXPECT_NE(problem_error(planar_problem("tiago.urdf", -1, 1, {}, "<Planner><Parameters><Name>omplRRTConnect</Name></Parameters>"
+                                         "<Queries><Query><Init>0.5 0.5</Init><Goal>0.5 0.5</Goal></Query></Queries></Planner>"))
+                .find("Init and Goal need 4 controls"), std::string::npos);
+  dir.write("mesh.urdf", body_urdf("m", "<mesh filename=\"package://pkg/meshes/gone.stl\"/>"));
+  EXPECT_NE(problem_error(planar_problem("tiago.urdf", -1, 1, {{"mesh.urdf", "m", 0, 0, 0}})).find("file 'package://pkg/meshes/gone.stl' not found"),
+            std::string::npos);
+  dir.write("broken.urdf", "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>");
+  EXPECT_NE(problem_error(planar_problem("broken.urdf", -1, 1, {})).find("broken.urdf: invalid URDF"), std::string::npos);
+  EXPECT_NE(problem_error(planar_problem("tiago.urdf", -1, 1, {{"box.urdf", "b", 3, 3, 0}, {"box.urdf", "b", 5, 5, 0}})).find("two obstacles are named 'b'"),
+            std::string::npos);
+}
+
+TEST(ProblemErrors, PlannerNamesAndParameters) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}))));
+  MotionPlanner planner(scene);
+  const std::string unknown = error_of([&] { planner.set_planner("omplFoo"); });
+  EXPECT_NE(unknown.find("unknown planner 'omplFoo' (known: omplBKPIECE, omplBiTRRT, omplEST"), std::string::npos);
+  EXPECT_NE(error_of([&] { planner.set_parameter("_Max Planning Time", "soon"); }).find("expected a number, got 'soon'"), std::string::npos);
+  EXPECT_NE(error_of([&] { planner.set_parameter("_Simplify Solution", "3"); }).find("must be 0, 1 or 2"), std::string::npos);
+  EXPECT_EQ(error_of([&] { planner.set_parameter("_Speed Factor", "whatever"); }), "");  // GUI-only: ignored
+  for (const std::string& name : MotionPlanner::known_planners()) EXPECT_EQ(error_of([&] { planner.set_planner(name); }), "") << name;
+  // Bad queries come back as messages.
+  EXPECT_EQ(planner.solve({0.5}, {0.5, 0.5, 0.5, 0.5}).message, "init has 1 controls, the control set has 4");
+  EXPECT_NE(planner.solve({0.5, 0.5, 0.5, 2}, {0.5, 0.5, 0.5, 0.5}).message.find("init control 3 (tiago/arm_link) is 2.000000, outside [0, 1]"),
+            std::string::npos);
+  EXPECT_NE(planner.solve({0.5, 0.5, 0.5, std::nan("")}, {0.5, 0.5, 0.5, 0.5}).message.find("outside [0, 1]"), std::string::npos);
+}
