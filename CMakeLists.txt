@@ -23,7 +23,9 @@ add_subdirectory(src/kautham_core)
 
 add_executable(kautham_console src/console/kautham_console.cpp)
 target_link_libraries(kautham_console kautham_core)
-install(TARGETS kautham_console RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+add_executable(kautham_bench src/console/kautham_bench.cpp)
+target_link_libraries(kautham_bench kautham_core)
+install(TARGETS kautham_console kautham_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 catkin_install_python(PROGRAMS test/ros/test_ff_node.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -39,7 +39,7 @@
       <Parameter name="_Speed Factor">1</Parameter>
       <Parameter name="_Simplify Solution">1</Parameter>
       <Parameter name="_Incremental (0/1)">0</Parameter>
-      <Parameter name="Range">0.05</Parameter>
+      <Parameter name="Range">0.5</Parameter>
     </Parameters>
     <Queries>
       <Query>

@@ -230,9 +230,10 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     return out;
   }
   og::PathGeometric& path = ss.getSolutionPath();
-  if (simplify_ >= 1) {
+  if (simplify_ >= 1) {  // one pass of each: simplifyMax repeats until nothing changes, at many times the cost
     og::PathSimplifier simplifier(ss.getSpaceInformation());
-    simplifier.simplifyMax(path);
+    simplifier.reduceVertices(path);
+    simplifier.shortcutPath(path);
     if (simplify_ == 2) simplifier.smoothBSpline(path);
   }
   out.solved = true;

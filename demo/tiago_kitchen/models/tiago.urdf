@@ -22,8 +22,8 @@
     <collision><origin xyz="-0.05 0 0.25" rpy="0 0 0"/><geometry><box size="0.15 0.2 0.5"/></geometry></collision>
   </link>
   <link name="torso_lift_link">
-    <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><box size="0.27 0.3 0.2"/></geometry><material name="m_torso_lift_link"><color rgba="0.7 0.7 0.7 1"/></material></visual>
-    <collision><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><box size="0.27 0.3 0.2"/></geometry></collision>
+    <visual><origin xyz="-0.03 0 -0.06" rpy="0 0 0"/><geometry><box size="0.22 0.26 0.2"/></geometry><material name="m_torso_lift_link"><color rgba="0.7 0.7 0.7 1"/></material></visual>
+    <collision><origin xyz="-0.03 0 -0.06" rpy="0 0 0"/><geometry><box size="0.22 0.26 0.2"/></geometry></collision>
   </link>
   <link name="head_1_link">
     <visual><origin xyz="0 0 0.05" rpy="0 0 0"/><geometry><box size="0.08 0.12 0.08"/></geometry><material name="m_head_1_link"><color rgba="0.7 0.7 0.7 1"/></material></visual>

@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Motion planning benchmark: RRT-Connect on the TIAGo kitchen's arm and base queries (50 seeded
+runs each: median and 90th percentile planning time) and collision checks per second on one core.
+Prints the table; with --markdown FILE replaces its motion section.
+
+usage: bench/run_motion.py [--runs N] [--markdown docs/benchmarks.md]
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+PROBLEMS = ["demo/tiago_kitchen/tiago_kitchen_arm_A.xml", "demo/tiago_kitchen/tiago_kitchen_base.xml"]
+HEADER = ("| problem | controls | solved | median plan ms | p90 plan ms | median solve+simplify ms "
+          "| collision checks/s | random states free | load ms |\n" + "|" + " --- |" * 9)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--runs", type=int, default=50)
+    parser.add_argument("--markdown", default="")
+    parser.add_argument("--bench", default=str(ROOT / "install/flextamp/lib/flextamp/kautham_bench"))
+    args = parser.parse_args()
+    rows = []
+    for problem in PROBLEMS:
+        out = subprocess.run([args.bench, str(ROOT / problem), "--runs", str(args.runs)], capture_output=True, text=True)
+        if out.returncode != 0:
+            sys.exit(f"kautham_bench failed on {problem}: {out.stderr}")
+        rows.append(out.stdout.strip())
+    table = HEADER + "\n" + "\n".join(rows) + "\n"
+    print(table)
+    if args.markdown:
+        path = Path(args.markdown)
+        old = path.read_text() if path.exists() else ""
+        begin, end = "<!-- motion:begin -->", "<!-- motion:end -->"
+        block = f"{begin}\n{table}{end}"
+        new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
+            else old + "\n" + block + "\n"
+        tmp = path.with_suffix(".tmp")
+        tmp.write_text(new)
+        os.replace(tmp, path)
+
+
+if __name__ == "__main__":
+    main()
