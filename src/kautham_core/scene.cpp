@@ -75,22 +75,10 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)), manager_(std::make_uniq
   }
   default_offsets_ = Eigen::Map<Eigen::VectorXd>(offsets.data(), static_cast<int>(offsets.size()));
   for (const BodySpec& b : spec_.obstacles) {
-    ObstacleEntry o;
-    o.model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
-    o.name = b.name.empty() ? o.model.name : b.name;
+    ObstacleEntry o = load_obstacle(b.urdf, b.name, b.scale, home_isometry(b.home));
     if (obstacle_index(o.name) >= 0)
       throw Error(spec_.file, "line " + std::to_string(b.line), "two obstacles are named '" + o.name + "': give one a <KauthamName>");
-    o.pose = home_isometry(b.home);
     o.enabled = b.collision_enabled;
-    build_parts(o.model, o.parts);
-    std::vector<Eigen::Isometry3d> poses;
-    const std::vector<double> zeros(o.model.links.size(), 0.0);
-    o.model.forward(Eigen::Isometry3d::Identity(), zeros.data(), poses);
-    for (Part& p : o.parts) {
-      p.offset = poses[p.link] * p.offset;  // obstacles keep their joints at zero: parts in the obstacle frame
-      o.radius = std::max(o.radius, p.offset.translation().norm() + bounding_radius(*p.object->collisionGeometry()));
-    }
-    place_obstacle(o);
     obstacles_.push_back(std::move(o));
   }
   if (spec_.robot_controls.empty()) {
@@ -152,6 +140,39 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)), manager_(std::make_uniq
       attach(robot, link, obstacle);
     }
   }
+}
+
+Scene::ObstacleEntry Scene::load_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose) {
+  ObstacleEntry o;
+  o.model = load_robot_model(urdf, scale, spec_.search_dirs);
+  o.name = name.empty() ? o.model.name : name;
+  o.pose = pose;
+  build_parts(o.model, o.parts);
+  std::vector<Eigen::Isometry3d> poses;
+  const std::vector<double> zeros(o.model.links.size(), 0.0);
+  o.model.forward(Eigen::Isometry3d::Identity(), zeros.data(), poses);
+  for (Part& p : o.parts) {
+    p.offset = poses[p.link] * p.offset;  // obstacles keep their joints at zero: parts in the obstacle frame
+    o.radius = std::max(o.radius, p.offset.translation().norm() + bounding_radius(*p.object->collisionGeometry()));
+  }
+  place_obstacle(o);
+  return o;
+}
+
+int Scene::add_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose) {
+  if (!(scale > 0)) throw Error("obstacle '" + urdf + "': scale must be positive");
+  const std::string path = resolve_file(urdf, spec_.search_dirs, "AddObstacle");
+  ObstacleEntry o = load_obstacle(path, name, scale, pose);
+  if (obstacle_index(o.name) >= 0) throw Error("an obstacle named '" + o.name + "' exists already");
+  obstacles_.push_back(std::move(o));
+  refresh_manager();
+  return num_obstacles() - 1;
+}
+
+void Scene::remove_obstacle(int obstacle) {
+  if (obstacles_[obstacle].attached_robot >= 0) throw Error("obstacle '" + obstacles_[obstacle].name + "' is attached: detach it first");
+  obstacles_.erase(obstacles_.begin() + obstacle);
+  refresh_manager();
 }
 
 int Scene::obstacle_index(const std::string& name) const {
@@ -328,9 +349,32 @@ void Scene::link_poses(const RobotState& state, int r, std::vector<Eigen::Isomet
 }
 
 CollisionReport Scene::check(const double* controls, bool padded) {
-  ++checks_;
   thread_local std::vector<RobotState> states;
   states_from_controls(controls, states);
+  return check_states(states, padded);
+}
+
+std::vector<RobotState> Scene::states_from_row(const std::vector<double>& row) const {
+  if (row.size() != row_names().size())
+    throw Error("a configuration row has " + std::to_string(row_names().size()) + " values (see PathDofNames), given " + std::to_string(row.size()));
+  std::vector<RobotState> states(robots_.size());
+  size_t k = 0;
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const Eigen::Quaterniond q(row[k + 6], row[k + 3], row[k + 4], row[k + 5]);
+    if (q.norm() < 1e-9) throw Error("the quaternion of robot " + robots_[i].name + " in the row is zero");
+    states[i].orientation = q.normalized();
+    states[i].root = Eigen::Isometry3d::Identity();
+    states[i].root.translate(Eigen::Vector3d(row[k], row[k + 1], row[k + 2]));
+    states[i].root.rotate(states[i].orientation);
+    k += 7;
+    states[i].joints.assign(row.begin() + k, row.begin() + k + robots_[i].model.links.size() - 1);
+    k += robots_[i].model.links.size() - 1;
+  }
+  return states;
+}
+
+CollisionReport Scene::check_states(const std::vector<RobotState>& states, bool padded) {
+  ++checks_;
   // The moving geometry: exact, or grown by the padding.
   auto moving = [padded](const Part& p) -> fcl::CollisionObjectd& { return padded ? *p.padded : *p.object; };
   for (size_t i = 0; i < robots_.size(); ++i) {

@@ -63,6 +63,10 @@ class Scene {
   // padded: with the robots and what they carry grown by padding() on every side (primitives only),
   // which the planner uses between the states it checks exactly.
   CollisionReport check(const double* controls, bool padded = false);
+  // The same for configurations given directly (from GetPath rows, say).
+  CollisionReport check_states(const std::vector<RobotState>& states, bool padded = false);
+  // A GetPath row back into robot states; throws when its length is not row_names().size().
+  std::vector<RobotState> states_from_row(const std::vector<double>& row) const;
   void set_padding(double metres);
   double padding() const { return padding_; }
   long checks_done() const { return checks_; }
@@ -70,6 +74,9 @@ class Scene {
   // straight segment between two control vectors.
   double max_displacement(const double* from, const double* to) const;
 
+  // Loads an obstacle URDF (searched like the problem's files) at a pose; returns its index.
+  int add_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose);
+  void remove_obstacle(int obstacle);
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose);
   const Eigen::Isometry3d& obstacle_pose(int obstacle) const { return obstacles_[obstacle].pose; }
   void set_robot_home(int robot, const Eigen::Isometry3d& home);
@@ -109,6 +116,7 @@ class Scene {
     std::vector<int> ignored_links;  // robot links it is not checked against while attached
   };
 
+  ObstacleEntry load_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose);
   void build_parts(const RobotModel& model, std::vector<Part>& parts);
   void build_padded(const RobotModel& model, std::vector<Part>& parts);
   void place_obstacle(ObstacleEntry& o);

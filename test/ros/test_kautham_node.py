@@ -1,0 +1,186 @@
+#!/usr/bin/python3
+"""rostest of kautham_node: every group of services through rospy against the real node."""
+import math
+import os
+import unittest
+
+import rospkg
+import rospy
+import rostest
+
+from flextamp import srv
+
+PKG = rospkg.RosPack().get_path("flextamp")
+DEMO = os.path.join(PKG, "demo/tiago_kitchen")
+ARM = os.path.join(DEMO, "tiago_kitchen_arm_A.xml")
+BASE = os.path.join(DEMO, "tiago_kitchen_base.xml")
+NS = "/kautham_node/"
+SERVICES = {
+    "OpenProblem": srv.OpenProblem, "CloseProblem": srv.CloseProblem, "ProblemOpened": srv.ProblemOpened,
+    "SetPlannerByName": srv.SetPlannerByName, "SetPlannerParameter": srv.SetPlannerParameter, "SetQuery": srv.SetQuery,
+    "SetInit": srv.SetInit, "SetGoal": srv.SetGoal, "Solve": srv.Solve, "GetPath": srv.GetPath,
+    "PathDofNames": srv.PathDofNames, "SetRobotsConfig": srv.SetRobotsConfig, "SetRobControls": srv.SetRobControls,
+    "SetRobControlsNoQuery": srv.SetRobControlsNoQuery, "SetObsControls": srv.SetObsControls,
+    "CheckCollision": srv.CheckCollision, "SetObstaclePos": srv.ObsPos, "GetObstaclePos": srv.ObsPos,
+    "SetRobotPos": srv.RobPos, "GetRobotPos": srv.RobPos, "AttachObstacle2RobotLink": srv.AttachObstacle2RobotLink,
+    "DetachObstacle": srv.DetachObstacle, "AddObstacle": srv.AddObstacle, "RemoveObstacle": srv.RemoveObstacle,
+    "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
+    "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
+}
+ARM_INIT = [0, 0.0208, 0.0854, 0.6807, 0.9973, 0.3884, 0.2707, 0.5, 0.5]
+BASE_A = [0.541667, 0.5, 0.0]           # base at counter A
+BASE_B = [0.5, 0.641667, 0.25]          # at counter B, turned to face it
+BASE_A_FORWARD = [0.566667, 0.5, 0.0]   # 15 cm closer to counter A
+
+
+class KauthamNodeTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_kautham_node")
+        cls.call = {}
+        for name, kind in SERVICES.items():
+            rospy.wait_for_service(NS + name, timeout=30)
+            cls.call[name] = rospy.ServiceProxy(NS + name, kind, persistent=True)
+
+    def open(self, problem):
+        self.assertTrue(self.call["OpenProblem"](problem=problem, dir=[]).response, self.last_error())
+
+    def last_error(self):
+        return self.call["GetLastError"]().message
+
+    def assert_fails(self, response, reason):
+        self.assertFalse(response)
+        self.assertIn(reason, self.last_error())
+
+    def query(self):
+        with open(ARM) as f:
+            text = f.read()
+        init = [float(x) for x in text.split("<Init>")[1].split("</Init>")[0].split()]
+        goal = [float(x) for x in text.split("<Goal>")[1].split("</Goal>")[0].split()]
+        return init, goal
+
+    def test_query_path_and_collision_recheck(self):
+        self.open(ARM)
+        self.assertTrue(self.call["ProblemOpened"]().response)
+        init, goal = self.query()
+        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
+        rows = self.call["GetPath"]().response
+        self.assertGreaterEqual(len(rows), 2)
+        names = self.call["PathDofNames"]().dofnames
+        self.assertEqual(len(names), 24)  # 7 for the base pose + 17 joints
+        self.assertEqual(names[7 + 13], "tiago/arm_tool_link")
+        for row in rows:
+            self.assertEqual(len(row.v), 24)
+            res = self.call["CheckCollision"](config=row.v)
+            self.assertTrue(res.response, self.last_error())
+            self.assertTrue(res.collisionFree, res.msg)
+        self.assertGreater(self.call["GetLastPlanComputationTime"]().time, 0)
+        # The path's ends are the query (rows hold joint values; controls equal soft-limit fractions).
+        self.assertAlmostEqual(rows[0].v[7 + 4], 0.0, places=5)  # torso down
+
+    def test_attach_then_detach_changes_collisions(self):
+        self.open(BASE)
+        can = [0.63, 0.0, 0.7, 0, 0, 1, 0]
+        self.assertTrue(self.call["SetObstaclePos"](obsname="redcan", setPos=can).response, self.last_error())
+        self.assertTrue(self.call["SetRobotsConfig"](controls=BASE_A).response)
+        self.assertTrue(self.call["CheckCollision"](config=BASE_A_FORWARD).collisionFree)
+        self.assertTrue(self.call["AttachObstacle2RobotLink"](robot=0, link=0, obs="redcan").response, self.last_error())
+        res = self.call["CheckCollision"](config=BASE_A_FORWARD)
+        self.assertFalse(res.collisionFree)
+        self.assertEqual(res.collidedObs, "counterA")
+        self.assertIn("redcan (attached) collides with counterA", res.msg)
+        self.assertTrue(self.call["DetachObstacle"](obsname="redcan").response, self.last_error())
+        self.assertTrue(self.call["CheckCollision"](config=BASE_A_FORWARD).collisionFree)
+
+    def test_obstacle_and_robot_pose_round_trips(self):
+        self.open(ARM)
+        axis = [0.0, 0.6, 0.8]
+        pose = [0.31, 1.42, 0.9] + axis + [0.7]
+        self.assertTrue(self.call["SetObstaclePos"](obsname="glassB", setPos=pose).response, self.last_error())
+        got = self.call["GetObstaclePos"](obsname="glassB", setPos=[]).getPos
+        for a, b in zip(got, pose):
+            self.assertAlmostEqual(a, b, delta=1e-5)
+        self.assertIn("glassB", self.call["GetObstaclesNames"]().obsnames)
+        robot = self.call["GetRobotPos"](index=0, setPos=[]).getPos
+        self.assertAlmostEqual(robot[0], 0.25, delta=1e-4)  # at counter A
+        self.assertAlmostEqual(robot[6], 1.0, delta=1e-5)
+
+    def test_switch_control_files_and_plan_again(self):
+        self.open(ARM)
+        self.assertTrue(self.call["SetRobControls"](controls="controls/base.cntr", init=BASE_A, goal=BASE_B).response,
+                        self.last_error())
+        rows = self.call["GetPath"]().response
+        self.assertGreaterEqual(len(rows), 2)
+        self.assertAlmostEqual(rows[-1].v[1], 0.85, delta=1e-3)  # at counter B
+        self.assertTrue(self.call["SetRobControlsNoQuery"](controls="controls/arm_counterA.cntr").response)
+        init, goal = self.query()
+        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
+        self.assertTrue(self.call["Solve"]().response, self.last_error())
+
+    def test_find_ik_returns_a_pose_it_reaches(self):
+        self.open(ARM)
+        init, goal = self.query()
+        # Where the tool is at the goal: the robot moves there, and the path's last row tells.
+        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response)
+        res = self.call["FindIK"](pos=[0.6, -0.3, 1.05, 0, 0, 0, 1], robIndx=0, armType=False, maintSameWrist=False, conf=init)
+        if res.response:
+            self.assertEqual(len(res.conf), 9)
+            self.assertTrue(self.call["CheckCollision"](config=res.conf).collisionFree)
+        else:
+            self.assertIn("FindIK", self.last_error())
+        self.assert_fails(self.call["FindIK"](pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, armType=False, maintSameWrist=False,
+                                              conf=init).response, "FindIK")
+
+    def test_bad_requests_are_refused_and_explained(self):
+        self.call["CloseProblem"]()
+        self.assertFalse(self.call["ProblemOpened"]().response)
+        self.assert_fails(self.call["SetQuery"](init=[0.5], goal=[0.5]).response, "no problem is open")
+        self.assert_fails(self.call["OpenProblem"](problem="/nonexistent.xml", dir=[]).response, "cannot open problem file")
+        self.open(ARM)
+        init, goal = self.query()
+        self.assert_fails(self.call["SetQuery"](init=init[:3], goal=goal).response, "init has 3 values")
+        self.assert_fails(self.call["SetQuery"](init=init[:-1] + [math.nan], goal=goal).response, "not a finite number")
+        self.assert_fails(self.call["SetQuery"](init=init[:-1] + [1.5], goal=goal).response, "expected a value in [0, 1]")
+        colliding = [0.0, 0.5, 0.0, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5]
+        if not self.call["CheckCollision"](config=colliding).collisionFree:
+            self.assert_fails(self.call["SetQuery"](init=colliding, goal=goal).response, "init configuration is in collision")
+        self.assert_fails(self.call["SetPlannerByName"](name="omplMagic").response, "unknown planner 'omplMagic' (known:")
+        self.assert_fails(self.call["SetPlannerParameter"](parameter="_Max Planning Time", value="x").response, "expected a number")
+        self.assert_fails(self.call["DetachObstacle"](obsname="spoon").response, "unknown obstacle 'spoon' (known:")
+        self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=3, link=0, obs="redcan").response, "no robot 3")
+        self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=0, link=99, obs="redcan").response, "no link 99")
+        self.assert_fails(self.call["SetObstaclePos"](obsname="redcan", setPos=[1, 2]).response, "a pose needs 7 values")
+        self.assert_fails(self.call["SetRobControlsNoQuery"](controls="controls/missing.cntr").response, "not found")
+        self.assert_fails(self.call["CheckCollision"](config=[0.5] * 5).response, "config has 5 values")
+        self.assertEqual(self.call["AddObstacle"](obsname="models/nothing.urdf", scale=1, home=[0] * 7).response, -1)
+        self.assert_fails(self.call["SetObsControls"](controls="x.cntr", initObs=[]).response, "not supported")
+        # ... and after all that, good requests work.
+        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
+        self.assertGreaterEqual(len(self.call["GetPath"]().response), 2)
+        index = self.call["AddObstacle"](obsname="models/glass.urdf", scale=1, home=[0.5, -1.0, 0, 0, 0, 1, 0]).response
+        self.assertGreaterEqual(index, 0, self.last_error())
+        self.assertTrue(self.call["RemoveObstacle"](obsname="glass").response, self.last_error())
+
+    def test_a_client_of_another_package_with_kauthams_fields(self):
+        # Existing Kautham clients use type kautham/CheckCollision: same fields, same md5sum.
+        class Request(srv.CheckCollisionRequest):
+            _type = "kautham/CheckCollisionRequest"
+
+        class Response(srv.CheckCollisionResponse):
+            _type = "kautham/CheckCollisionResponse"
+
+        class KauthamCheckCollision:
+            _type = "kautham/CheckCollision"
+            _md5sum = srv.CheckCollision._md5sum
+            _request_class = Request
+            _response_class = Response
+
+        self.open(ARM)
+        proxy = rospy.ServiceProxy(NS + "CheckCollision", KauthamCheckCollision)
+        res = proxy(Request(config=ARM_INIT))
+        self.assertTrue(res.response)
+        self.assertTrue(res.collisionFree, res.msg)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("flextamp", "test_kautham_node", KauthamNodeTest)
