@@ -9,6 +9,7 @@ endif()
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs message_generation)
+catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES fVector.msg robconf.msg)
 file(GLOB FLEXTAMP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
@@ -30,7 +31,8 @@ target_link_libraries(kautham_node kautham_core ${catkin_LIBRARIES})
 add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS test/ros/test_ff_node.py test/ros/test_kautham_node.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+catkin_install_python(PROGRAMS scripts/tamp_client.py test/ros/test_ff_node.py test/ros/test_kautham_node.py
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
 

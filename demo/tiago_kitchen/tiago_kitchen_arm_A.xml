@@ -16,19 +16,19 @@
     <KauthamName name="counterB"/>
   </Obstacle>
   <Obstacle obstacle="models/can.urdf" scale="1">
-    <Home X="0.8" Y="0.1" Z="0.9" WX="0" WY="0" WZ="1" TH="0.0"/>
+    <Home X="0.8" Y="-0.05" Z="0.905" WX="0" WY="0" WZ="1" TH="0.0"/>
     <KauthamName name="redcan"/>
   </Obstacle>
   <Obstacle obstacle="models/can.urdf" scale="1">
-    <Home X="0.8" Y="-0.15" Z="0.9" WX="0" WY="0" WZ="1" TH="0.0"/>
+    <Home X="0.75" Y="-0.3" Z="0.905" WX="0" WY="0" WZ="1" TH="0.0"/>
     <KauthamName name="greencan"/>
   </Obstacle>
   <Obstacle obstacle="models/glass.urdf" scale="1">
-    <Home X="0.9" Y="0.35" Z="0.9" WX="0" WY="0" WZ="1" TH="0.0"/>
+    <Home X="0.9" Y="0.35" Z="0.905" WX="0" WY="0" WZ="1" TH="0.0"/>
     <KauthamName name="glassA"/>
   </Obstacle>
   <Obstacle obstacle="models/glass.urdf" scale="1">
-    <Home X="0.3" Y="1.45" Z="0.9" WX="0" WY="0" WZ="1" TH="0.0"/>
+    <Home X="0.3" Y="1.45" Z="0.905" WX="0" WY="0" WZ="1" TH="0.0"/>
     <KauthamName name="glassB"/>
   </Obstacle>
   <Controls robot="controls/arm_counterA.cntr"/>
@@ -43,8 +43,8 @@
     </Parameters>
     <Queries>
       <Query>
-        <Init>0 0.0208134 0.0853823 0.680691 0.997317 0.388401 0.270682 0.5 0.5</Init>
-        <Goal>0.936286 0.0224999 0.503212 0.284204 0.710798 0.0101957 0.821913 0.5 0.5</Goal>
+        <Init>0 0.0208134 0.0853823 0.680691 0.997317 0.388401 0.270682 0.5 0.9</Init>
+        <Goal>0.936286 0.0224999 0.503212 0.284204 0.710798 0.0101957 0.821913 0.5 0.9</Goal>
       </Query>
     </Queries>
   </Planner>

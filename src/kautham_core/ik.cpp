@@ -47,6 +47,17 @@ IKResult solve_ik(Scene& scene, const IKRequest& req) {
   std::string collision;
   Eigen::VectorXd x = Eigen::VectorXd::Constant(n, 0.5);
   if (!req.seed.empty()) x = Eigen::Map<const Eigen::VectorXd>(req.seed.data(), n);
+  const Eigen::VectorXd seed = x;
+  // Controls that do not move the link (a gripper, when placing the wrist) keep their seed values,
+  // restarts included.
+  std::vector<bool> moves_link(n, false);
+  const Eigen::Isometry3d at_seed = link_pose(scene, req.robot, req.link, x.data());
+  for (int j = 0; j < n; ++j) {
+    Eigen::VectorXd probe = x;
+    probe[j] = probe[j] < 0.5 ? probe[j] + 0.05 : probe[j] - 0.05;
+    const Eigen::Isometry3d moved = link_pose(scene, req.robot, req.link, probe.data());
+    moves_link[j] = !moved.isApprox(at_seed, 1e-12);
+  }
   while (std::chrono::steady_clock::now() < deadline) {
     ++result.attempts;
     for (int iteration = 0; iteration < 300; ++iteration) {
@@ -75,7 +86,7 @@ IKResult solve_ik(Scene& scene, const IKRequest& req) {
       x = (x + dx).cwiseMax(0.0).cwiseMin(1.0);
       if (dx.norm() < 1e-9) break;  // stuck at a limit or a singularity
     }
-    for (int j = 0; j < n; ++j) x[j] = uniform(rng);  // restart
+    for (int j = 0; j < n; ++j) x[j] = moves_link[j] ? uniform(rng) : seed[j];  // restart
   }
   result.message = reached_in_collision ? "the pose is reachable only in collision (" + collision + ")"
                                         : "no solution within " + std::to_string(req.time_budget) + " s";

@@ -238,8 +238,19 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   }
   out.solved = true;
   out.path_length = path.length();
-  for (const ob::State* s : path.getStates()) {
-    const double* v = s->as<ob::RealVectorStateSpace::StateType>()->values;
+  // Densified so that no robot point moves more than the resolution between consecutive states.
+  for (size_t k = 0; k < path.getStateCount(); ++k) {
+    const double* v = path.getState(k)->as<ob::RealVectorStateSpace::StateType>()->values;
+    if (k > 0) {
+      const std::vector<double>& previous = out.controls.back();
+      const std::vector<double> from = previous;
+      const int steps = static_cast<int>(std::ceil(scene_.max_displacement(from.data(), v) / resolution_));
+      for (int s = 1; s < steps; ++s) {
+        std::vector<double> between(n);
+        for (int i = 0; i < n; ++i) between[i] = from[i] + (v[i] - from[i]) * s / steps;
+        out.controls.push_back(std::move(between));
+      }
+    }
     out.controls.emplace_back(v, v + n);
   }
   out.message = "path of " + std::to_string(out.controls.size()) + " states found in " + std::to_string(out.planning_time) + " s";

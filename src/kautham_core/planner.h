@@ -15,7 +15,7 @@ namespace kautham {
 struct PlanOutcome {
   bool solved = false;
   std::string message;                       // why not, or a summary
-  std::vector<std::vector<double>> controls;  // one control vector per path state
+  std::vector<std::vector<double>> controls;  // path states, no robot point moving more than the resolution between two
   double planning_time = 0;                  // seconds
   double path_length = 0;                    // in control space
 };

@@ -130,7 +130,8 @@ def single_body_urdf(name, shapes, rgba):
 # The arm folded for navigation (radians; torso in metres): every arm link within 0.21 m of the base
 # axis, found by sampling configurations of this model that stay free when each joint moves a little.
 FOLDED = {"torso_lift_link": 0.0, "arm_1_link": 0.1243, "arm_2_link": -1.2855, "arm_3_link": -0.0846, "arm_4_link": 2.2792,
-          "arm_5_link": -0.4630, "arm_6_link": -0.6392, "arm_7_link": 0.0, "head_1_link": 0.0, "head_2_link": 0.0}
+          "arm_5_link": -0.4630, "arm_6_link": -0.6392, "arm_7_link": 0.0, "head_1_link": 0.0, "head_2_link": 0.0,
+          "gripper_right_finger_link": 0.0405, "gripper_left_finger_link": 0.0405}  # gripper open (control 0.9)
 # Reaching over counter A beside the objects, gripper at about (0.75, -0.4, 1.1) (the arm problem's goal).
 REACH = {"torso_lift_link": 0.3277, "arm_1_link": 0.1287, "arm_2_link": -0.2319, "arm_3_link": -2.0532, "arm_4_link": 1.5317,
          "arm_5_link": -2.0321, "arm_6_link": 0.8973, "arm_7_link": 0.0}
@@ -185,8 +186,8 @@ def obstacle_xml(urdf, name, x, y, z, th=0.0):
 
 
 SCENE = [("counter.urdf", "counterA", 1.0, 0.0, 0.0), ("counter.urdf", "counterB", 0.0, 1.6, 0.0, 1.5707963),
-         ("can.urdf", "redcan", 0.8, 0.1, 0.9), ("can.urdf", "greencan", 0.8, -0.15, 0.9),
-         ("glass.urdf", "glassA", 0.9, 0.35, 0.9), ("glass.urdf", "glassB", 0.3, 1.45, 0.9)]
+         ("can.urdf", "redcan", 0.8, -0.05, 0.905), ("can.urdf", "greencan", 0.75, -0.3, 0.905),
+         ("glass.urdf", "glassA", 0.9, 0.35, 0.905), ("glass.urdf", "glassB", 0.3, 1.45, 0.905)]
 
 
 # RRT-Connect's step in the [0,1]^n control space. Kautham's demos use 0.05; on this scene 0.5 plans
@@ -226,7 +227,7 @@ def problem_xml(name, controls, init, goal, comment):
 
 
 def write_problems(folder):
-    arm = lambda pose: [parameter(link, pose[link]) for link in ARM] + [0.5]
+    arm = lambda pose: [parameter(link, pose[link]) for link in ARM] + [parameter("gripper_right_finger_link", FOLDED["gripper_right_finger_link"])]
     base = lambda region: [base_parameters(*REGIONS[region])[k] for k in ("X", "Y", "X3")]
     (folder / "tiago_kitchen_arm_A.xml").write_text(problem_xml(
         "tiago_kitchen_arm_A", "arm_counterA.cntr", arm(FOLDED), arm(REACH),

@@ -1,0 +1,1 @@
+"""flextamp: the TAMP client's logic (configuration, plan binding, actions, task file)."""

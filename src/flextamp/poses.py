@@ -1,0 +1,37 @@
+"""Poses as 7 numbers: x y z qx qy qz qw (robots, IK targets) or x y z ax ay az angle (obstacles)."""
+import math
+
+import numpy as np
+
+
+def quaternion_from_axis_angle(ax, ay, az, angle):
+    n = math.sqrt(ax * ax + ay * ay + az * az)
+    if n < 1e-12:
+        return np.array([0.0, 0.0, 0.0, 1.0])
+    s = math.sin(angle / 2) / n
+    return np.array([ax * s, ay * s, az * s, math.cos(angle / 2)])
+
+
+def quaternion_multiply(a, b):
+    ax, ay, az, aw = a
+    bx, by, bz, bw = b
+    return np.array([aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz])
+
+
+def rotate(q, v):
+    qv = np.array([v[0], v[1], v[2], 0.0])
+    conj = np.array([-q[0], -q[1], -q[2], q[3]])
+    return quaternion_multiply(quaternion_multiply(q, qv), conj)[:3]
+
+
+def compose(a, b):
+    """a ∘ b for poses x y z qx qy qz qw."""
+    qa, qb = np.array(a[3:]), np.array(b[3:])
+    position = np.array(a[:3]) + rotate(qa, b[:3])
+    q = quaternion_multiply(qa, qb)
+    return list(position) + list(q / np.linalg.norm(q))
+
+
+def from_axis_angle_pose(p):
+    return list(p[:3]) + list(quaternion_from_axis_angle(*p[3:7]))

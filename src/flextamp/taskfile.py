@@ -1,0 +1,55 @@
+"""The task file: the initial state and the sequence of Transit and Transfer paths, written whole."""
+import os
+import tempfile
+from dataclasses import dataclass
+from typing import List, Optional
+
+from lxml import etree
+
+
+@dataclass
+class Segment:
+    kind: str                 # "Transit" or "Transfer"
+    rows: List[List[float]]   # full configurations (GetPath rows)
+    obj: Optional[str] = None  # Transfer: the Kautham obstacle carried
+    robot: int = 0
+    link: int = 0
+
+
+def _numbers(values):
+    return " " + " ".join(f"{v:.6g}" for v in values) + " "
+
+
+def write_task(path, kautham_problem, objects, segments):
+    """objects: (kautham name, pose x y z ax ay az angle) pairs. Written to a temporary file in the
+    same folder, then renamed: a reader never sees half a file."""
+    root = etree.Element("Task", name=os.path.basename(kautham_problem))
+    initial = etree.SubElement(root, "Initialstate")
+    for name, pose in objects:
+        etree.SubElement(initial, "Object", object=name).text = _numbers(pose)
+    for s in segments:
+        attributes = {"object": s.obj, "robot": str(s.robot), "link": str(s.link)} if s.kind == "Transfer" else {}
+        element = etree.SubElement(root, s.kind, **attributes)
+        for row in s.rows:
+            etree.SubElement(element, "Conf").text = _numbers(row)
+    folder = os.path.dirname(os.path.abspath(path))
+    fd, tmp = tempfile.mkstemp(prefix=".task-", suffix=".xml", dir=folder)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8"))
+        os.replace(tmp, path)
+    except BaseException:
+        os.unlink(tmp)
+        raise
+
+
+def read_task(path):
+    """(objects, segments) of a task file, for checks and pictures."""
+    root = etree.parse(path).getroot()
+    objects = [(o.get("object"), [float(x) for x in o.text.split()]) for o in root.find("Initialstate")]
+    segments = []
+    for e in root:
+        if e.tag in ("Transit", "Transfer"):
+            rows = [[float(x) for x in c.text.split()] for c in e.findall("Conf")]
+            segments.append(Segment(e.tag, rows, e.get("object"), int(e.get("robot", 0)), int(e.get("link", 0))))
+    return objects, segments
