@@ -31,7 +31,7 @@ target_link_libraries(kautham_node kautham_core ${catkin_LIBRARIES})
 add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/tamp_client.py test/ros/test_ff_node.py test/ros/test_kautham_node.py
+catkin_install_python(PROGRAMS scripts/tamp_client.py test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
@@ -48,4 +48,5 @@ if(CATKIN_ENABLE_TESTING)
   flextamp_add_pytest(messages ${CMAKE_CURRENT_SOURCE_DIR}/test/python/messages)
   add_rostest(test/ff_node.test DEPENDENCIES ff_node ff_validate)
   add_rostest(test/kautham_node.test DEPENDENCIES kautham_node)
+  add_rostest(test/tamp_demo.test DEPENDENCIES kautham_node ff_node)
 endif()

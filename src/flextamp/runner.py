@@ -48,7 +48,7 @@ class TampRunner:
                  log=print):
         self.config, self.motion, self.task_planner, self.log = config, motion, task_planner, log
         self.random = random.Random(seed)
-        self.holding = {}   # robot index -> (kautham object, link, grasp transform or None)
+        self.holding = {}   # robot index -> (kautham object, link, grasp transform or None, grasp name)
 
     def apply_initial_state(self):
         self.motion.open(self.config.kautham)
@@ -157,18 +157,22 @@ class TampRunner:
                 continue
             segments.extend(new)
             transform = a.grasp_transforms[k] if not a.grasps and a.grasp_transforms else None
-            self.holding[a.robot] = (a.obj, a.link, transform)
+            self.holding[a.robot] = (a.obj, a.link, transform, name)
             return StepReport(step, f"grasp '{name}'", t, sum(len(s.rows) for s in new))
         raise StepFailure(index, step, tried)
 
     def place(self, index, step, a, segments):
         if a.robot not in self.holding:
             raise StepFailure(index, step, [("precondition", "the robot holds nothing")])
-        obj, link, grasp_transform = self.holding[a.robot]
+        obj, link, grasp_transform, grasp_name = self.holding[a.robot]
         self.motion.use_controls(a.control_file)
         self.motion.place_robots(a.region_controls)
         if a.grasps:
+            # Placements made for the grasp in use (same name) when there are any: another grasp
+            # holds the object elsewhere in the hand, and would release it in the air.
             candidates = [(n, g, None) for n, g in zip(a.grasp_names, a.grasps)]
+            matching = [c for c in candidates if c[0] == grasp_name]
+            candidates = matching or candidates
         else:
             transforms = [grasp_transform] if grasp_transform else a.grasp_transforms
             if not transforms:

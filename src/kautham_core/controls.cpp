@@ -49,12 +49,16 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
   ControlSet set;
   set.file_ = path;
   set.offset_ = default_offsets;
+  std::vector<bool> explicit_offset(parameter_names.size(), false);
   std::vector<Eigen::VectorXd> columns;
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "Offset") {
-      for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF"))
-        set.offset_[parameter_index(d, index, path)] = number(d, "value", path, 0, true);
+      for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF")) {
+        const int i = parameter_index(d, index, path);
+        set.offset_[i] = number(d, "value", path, 0, true);
+        explicit_offset[i] = true;
+      }
     } else if (tag == "Control") {
       const char* name = e->Attribute("name");
       if (!name) throw Error(path, at(e), "missing attribute 'name'");
@@ -71,6 +75,9 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
   if (columns.empty()) throw Error(path, "", "no <Control> in the control set");
   set.map_.resize(static_cast<int>(parameter_names.size()), static_cast<int>(columns.size()));
   for (size_t j = 0; j < columns.size(); ++j) set.map_.col(static_cast<int>(j)) = columns[j];
+  // A controlled DOF without an offset is centred (0.5), so that its control spans its range.
+  for (int i = 0; i < set.map_.rows(); ++i)
+    if (!explicit_offset[i] && set.map_.row(i).cwiseAbs().maxCoeff() > 0) set.offset_[i] = 0.5;
   set.finish();
   return set;
 }

@@ -81,7 +81,6 @@ void Session::set_query(const std::vector<double>& init, const std::vector<doubl
 const PlanOutcome& Session::solve() {
   if (solved_) return solution_;
   if (init_.empty() || goal_.empty()) throw Error("no query: call SetQuery first");
-  scene().check(current_.data());  // attachments hold where the robots are now
   PlanOutcome out = planner().solve(init_, goal_);
   last_planning_time_ = out.planning_time;
   if (!out.solved) throw Error(out.message);
@@ -122,11 +121,20 @@ CollisionReport Session::check(const std::vector<double>& values) {
   return s.check(values.data());
 }
 
-std::vector<RobotState> Session::set_robots_config(const std::vector<double>& controls) {
-  check_controls(controls, "controls");
-  current_ = controls;
-  scene().states_from_controls(current_.data(), current_states_);
-  scene().check(current_.data());
+std::vector<RobotState> Session::set_robots_config(const std::vector<double>& values) {
+  Scene& s = scene();
+  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) {
+    // A whole configuration: the robots go exactly there; current_ holds its nearest controls.
+    current_states_ = s.states_from_row(values);
+    const Eigen::VectorXd c = s.controls().controls_for(s.parameters_from_states(current_states_));
+    current_.assign(c.data(), c.data() + c.size());
+    s.check_states(current_states_);
+  } else {
+    check_controls(values, "controls");
+    current_ = values;
+    s.states_from_controls(current_.data(), current_states_);
+    s.check(current_.data());
+  }
   invalidate();
   return current_states_;
 }
@@ -147,14 +155,14 @@ void Session::attach(int robot, int link, const std::string& name) {
   if (link < 0 || link >= static_cast<int>(s.robot(robot).links.size()))
     throw Error("no link " + std::to_string(link) + " in robot " + s.robot_name(robot) + " (it has " + std::to_string(s.robot(robot).links.size()) + " links)");
   const int o = obstacle(name);
-  s.check(current_.data());  // attach where the robots are now
+  s.check_states(current_states_);  // attach where the robots are now
   s.attach(robot, link, o);
   invalidate();
 }
 
 void Session::detach(const std::string& name) {
   const int o = obstacle(name);
-  scene().check(current_.data());
+  scene().check_states(current_states_);
   scene().detach(o);
   invalidate();
 }

@@ -33,8 +33,9 @@ class Session {
   void set_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal);
   // controls, or a whole configuration row (as GetPath gives them): told apart by their length.
   CollisionReport check(const std::vector<double>& controls_or_row);
-  // Moves the robots (and what they carry) to the controls; returns their states.
-  std::vector<RobotState> set_robots_config(const std::vector<double>& controls);
+  // Moves the robots (and what they carry) to the controls, or to a whole configuration row;
+  // returns their states.
+  std::vector<RobotState> set_robots_config(const std::vector<double>& controls_or_row);
   const std::vector<RobotState>& robot_states() const { return current_states_; }
   void attach(int robot, int link, const std::string& obstacle);
   void detach(const std::string& obstacle);

@@ -148,3 +148,19 @@ TEST(ProblemErrors, PlannerNamesAndParameters) {
             std::string::npos);
   EXPECT_NE(planner.solve({0.5, 0.5, 0.5, std::nan("")}, {0.5, 0.5, 0.5, 0.5}).message.find("outside [0, 1]"), std::string::npos);
 }
+
+TEST(Controls, ControlledYawIsCentredUncontrolledYawKeepsHome) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("yaw.cntr", R"(<ControlSet><Control name="yaw"><DOF name="tiago/X3" value="1"/></Control></ControlSet>)");
+  dir.write("arm.cntr", R"(<ControlSet><Control name="arm"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}, "<Controls robot=\"yaw.cntr\"/>"))));
+  const double quarter = 0.25;  // yaw = 2 pi * 0.25
+  std::vector<RobotState> states;
+  scene.states_from_controls(&quarter, states);
+  EXPECT_NEAR(states[0].orientation.z(), std::sin(M_PI / 4), 1e-9);
+  EXPECT_NEAR(states[0].orientation.w(), std::cos(M_PI / 4), 1e-9);
+  scene.set_controls_file(dir.path("arm.cntr"));
+  scene.states_from_controls(&quarter, states);
+  EXPECT_NEAR(states[0].orientation.w(), 1.0, 1e-9);  // no yaw control: the Home orientation
+}
