@@ -8,5 +8,6 @@
     <param name="seed" value="$(arg seed)"/>
     <param name="log_level" value="$(arg log_level)"/>
     <param name="ik_link" value="arm_tool_link"/>
+    <param name="ik_time" value="3"/>
   </node>
 </launch>

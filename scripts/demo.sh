@@ -1,16 +1,23 @@
 #!/usr/bin/env bash
-# The main job, as far as it is built: the task level of the TIAGo kitchen demo.
-# The motion planning server and the TAMP client are not built yet; this says so at the end.
+# The TIAGo kitchen demo end to end: starts a ROS master, ff_node and kautham_node, runs the TAMP
+# client on instance 1 (or the configuration given as $1), and prints where the task file is.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
+export ROS_HOME="${ROS_HOME:-$PWD/log/ros}" ROS_HOSTNAME=localhost ROS_MASTER_URI=http://localhost:11411
 set +u; source install/setup.bash; set -u
-pddl=demo/tiago_kitchen/pddl
-for problem in "$pddl"/redcan_a_to_b.pddl "$pddl"/both_cans_a_to_b.pddl; do
-  echo "=== task plan for $problem"
-  rosrun flextamp ff -o "$pddl/domain.pddl" -f "$problem"
-done
-cat <<'MSG'
-Not built yet: the motion planning server (kautham_node), the TAMP client and the kitchen scene.
-`make demo` will run the whole TAMP instance once they exist; for now it shows the task level.
-MSG
+config="${1:-demo/tiago_kitchen/configs/1_redcan_a_to_b.xml}"
+out_dir="$PWD/log/demo"
+mkdir -p "$out_dir"
+task="$out_dir/$(basename "${config%.xml}")_task.xml"
+
+pids=()
+cleanup() { for p in "${pids[@]}"; do kill "$p" 2>/dev/null || true; done; wait 2>/dev/null || true; }
+trap cleanup EXIT
+roscore -p 11411 > "$out_dir/roscore.log" 2>&1 & pids+=($!)
+until rosnode list > /dev/null 2>&1; do sleep 0.2; done
+rosrun flextamp ff_node > "$out_dir/ff_node.log" 2>&1 & pids+=($!)
+rosrun flextamp kautham_node _ik_link:=arm_tool_link _ik_time:=3 > "$out_dir/kautham_node.log" 2>&1 & pids+=($!)
+echo "=== TAMP client on $config"
+rosrun flextamp tamp_client.py "$config" --out "$task"
+echo "=== demo done: task file $task (server logs in $out_dir)"

@@ -1,0 +1,10 @@
+<launch>
+  <!-- The TIAGo kitchen demo: task planner, motion planner, and the TAMP client on one instance.
+       roslaunch flextamp tiago_kitchen.launch config:=$(rospack find flextamp)/demo/tiago_kitchen/configs/1_redcan_a_to_b.xml -->
+  <arg name="config" default="$(find flextamp)/demo/tiago_kitchen/configs/1_redcan_a_to_b.xml"/>
+  <arg name="out" default="$(env PWD)/tiago_kitchen_task.xml"/>
+  <node pkg="flextamp" type="ff_node" name="ff_node" output="screen"/>
+  <include file="$(find flextamp)/launch/kautham_server.launch"/>
+  <node pkg="flextamp" type="tamp_client.py" name="tamp_client" output="screen" required="true"
+        args="$(arg config) --out $(arg out)"/>
+</launch>

@@ -1,0 +1,94 @@
+"""The client's pure logic: configuration parsing (both tag variants), plan binding, task files."""
+import os
+
+import pytest
+
+from flextamp.config import ConfigError, bind, read_config
+from flextamp.poses import compose, from_axis_angle_pose
+from flextamp.taskfile import Segment, read_task, write_task
+
+PAPER_STYLE = """<?xml version="1.0"?>
+<Config>
+  <Problemfiles>
+    <pddldomain name="d.pddl"/> <pddlproblem name="p.pddl"/> <kautham name="k.xml"/>
+  </Problemfiles>
+  <States><Initial>
+    <Object name="REDCAN" kthname="can">0.8 0 0.9 0 0 1 0</Object>
+    <Robot name="TIAGO" controlfile="controls/base.cntr">0.5 0.5 0</Robot>
+  </Initial></States>
+  <Actions>
+    <Pick robot="TIAGO" object="REDCAN" region="COUNTERA">
+      <Obj>can</Obj> <Rob>0</Rob> <Link>14</Link> <Cont>controls/arm.cntr</Cont>
+      <Regioncontrols>0.1 0.2</Regioncontrols>
+      <Graspconf grasp="lateral">0.3 0.4</Graspconf>
+      <Graspcontrols grasp="top">0.5 0.6</Graspcontrols>
+    </Pick>
+    <Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB">
+      <Rob>0</Rob> <Cont>controls/base.cntr</Cont>
+      <InitControls>0.1 0.1 0</InitControls> <GoalControls>0.9 0.9 0.25</GoalControls>
+    </Move>
+  </Actions>
+</Config>
+"""
+
+
+@pytest.fixture
+def config_file(tmp_path):
+    for name in ("d.pddl", "p.pddl", "k.xml"):
+        (tmp_path / name).write_text("x")
+    path = tmp_path / "config.xml"
+    path.write_text(PAPER_STYLE)
+    return path
+
+
+def test_reads_states_actions_and_variants(config_file):
+    c = read_config(str(config_file))
+    assert c.kautham.endswith("k.xml")
+    assert c.objects[0].kautham_name == "can" and c.objects[0].pose[0] == 0.8
+    assert c.robots[0].controls == [0.5, 0.5, 0.0]
+    pick, move = c.actions
+    assert pick.kind == "pick" and pick.arguments == ["TIAGO", "REDCAN", "COUNTERA"]
+    assert pick.grasp_names == ["lateral", "top"] and pick.grasps == [[0.3, 0.4], [0.5, 0.6]]
+    assert pick.link == 14 and pick.obj == "can"
+    assert move.confs == [[0.1, 0.1, 0.0], [0.9, 0.9, 0.25]]
+
+
+def test_binding_is_case_insensitive_and_reverses_moves(config_file):
+    c = read_config(str(config_file))
+    assert bind(c, "pick tiago redcan countera").kind == "pick"
+    back = bind(c, "MOVE TIAGO COUNTERB COUNTERA")
+    assert back.confs == [[0.9, 0.9, 0.25], [0.1, 0.1, 0.0]]
+    with pytest.raises(ConfigError, match="no action element <Place> with arguments TIAGO REDCAN COUNTERB"):
+        bind(c, "PLACE TIAGO REDCAN COUNTERB")
+
+
+@pytest.mark.parametrize("edit, message", [
+    (lambda t: t.replace("<Regioncontrols>", "<RegionControls>").replace("</Regioncontrols>", "</RegionControls>"), "config.xml:"),
+    (lambda t: t.replace("0.3 0.4", "0.3 x"), "holds '0.3 x': expected numbers"),
+    (lambda t: t.replace("<Obj>can</Obj>", "<Obj>can</Obj"), "malformed XML"),
+    (lambda t: t.replace('name="k.xml"', 'name="none.xml"'), "<kautham> names 'none.xml', not found"),
+    (lambda t: t.replace("0.8 0 0.9 0 0 1 0", "0.8 0 0.9"), "<Object> needs 7 numbers, has 3"),
+])
+def test_bad_configurations_name_file_and_line(config_file, edit, message):
+    config_file.write_text(edit(PAPER_STYLE))
+    with pytest.raises(ConfigError, match=message.replace("(", r"\(").replace("<", "<")):
+        read_config(str(config_file))
+
+
+def test_task_file_round_trip_and_atomic_write(tmp_path):
+    out = tmp_path / "task.xml"
+    out.write_text("previous")
+    segments = [Segment("Transit", [[0.0, 1.0], [0.5, 1.5]]), Segment("Transfer", [[0.5, 1.5], [1.0, 2.0]], "can", 0, 14)]
+    write_task(str(out), "/a/k.xml", [("can", [0.8, 0, 0.9, 0, 0, 1, 0])], segments)
+    objects, back = read_task(str(out))
+    assert objects == [("can", [0.8, 0, 0.9, 0, 0, 1, 0])]
+    assert [s.kind for s in back] == ["Transit", "Transfer"]
+    assert back[1].obj == "can" and back[1].link == 14 and back[1].rows == [[0.5, 1.5], [1.0, 2.0]]
+    assert [p.name for p in tmp_path.iterdir()] == ["task.xml"]  # no temporary file left
+
+
+def test_pose_composition():
+    yaw90 = [0, 0, 0, 0, 0, 0.7071067811865476, 0.7071067811865476]
+    moved = compose([1, 2, 3] + yaw90[3:], [1, 0, 0, 0, 0, 0, 1])
+    assert moved[:3] == pytest.approx([1, 3, 3])
+    assert from_axis_angle_pose([0, 0, 0, 0, 0, 1, 3.141592653589793])[3:] == pytest.approx([0, 0, 1, 0], abs=1e-9)
