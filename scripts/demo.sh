@@ -19,5 +19,5 @@ until rosnode list > /dev/null 2>&1; do sleep 0.2; done
 rosrun flextamp ff_node > "$out_dir/ff_node.log" 2>&1 & pids+=($!)
 rosrun flextamp kautham_node _ik_link:=arm_tool_link _ik_time:=3 > "$out_dir/kautham_node.log" 2>&1 & pids+=($!)
 echo "=== TAMP client on $config"
-rosrun flextamp tamp_client.py "$config" --out "$task"
+"$PWD/install/flextamp/lib/flextamp/tamp_client.py" "$config" --out "$task"
 echo "=== demo done: task file $task (server logs in $out_dir)"

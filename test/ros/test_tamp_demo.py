@@ -11,6 +11,7 @@ import unittest
 import rospkg
 import rospy
 import rostest
+from roslib.packages import find_node
 
 from flextamp import srv
 from flextamp.config import read_config
@@ -18,7 +19,7 @@ from flextamp.taskfile import read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
 CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")))
-CLIENT = ["rosrun", "flextamp", "tamp_client.py"]
+CLIENT = [find_node("flextamp", "tamp_client.py")[0]]  # the first found: install space before the sources
 # Where the PDDL locations are in the kitchen: x, y ranges of the counter tops, and their height.
 REGIONS = {"COUNTERA": ((0.7, 1.3), (-0.6, 0.6)), "COUNTERB": ((-0.6, 0.6), (1.3, 1.9))}
 COUNTER_TOP = 0.9
@@ -29,7 +30,43 @@ def run_client(config, out):
     return subprocess.run(CLIENT + [config, "--out", out], capture_output=True, text=True, timeout=120)
 
 
-class TampDemoTest(unittest.TestCase):
+class ClientErrorTests:
+    """Each class of bad configuration: the stated message and exit status, nothing written."""
+
+    def bad(self, edit, expected, status=2):
+        with open(CONFIGS[0]) as f:
+            text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
+        with tempfile.TemporaryDirectory() as tmp:
+            config = os.path.join(tmp, "bad.xml")
+            with open(config, "w") as f:
+                f.write(edit(text))
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(config, out)
+            self.assertEqual(result.returncode, status, result.stdout + result.stderr)
+            self.assertIn(expected, result.stderr)
+            self.assertFalse(os.path.exists(out))
+
+    def test_missing_file(self):
+        self.bad(lambda t: t.replace("redcan_a_to_b.pddl", "nothing.pddl"), "<pddlproblem> names 'pddl/nothing.pddl', not found")
+
+    def test_mistyped_tag_has_its_line(self):
+        self.bad(lambda t: t.replace("<Regioncontrols>", "<Regioncontrol>", 1).replace("</Regioncontrols>", "</Regioncontrol>", 1),
+                 "bad.xml:")
+
+    def test_plan_step_without_action_element(self):
+        self.bad(lambda t: t.replace('region_to="COUNTERB"', 'region_to="COUNTERC"'),
+                 "no action element <Move> with arguments TIAGO COUNTERA COUNTERB")
+
+    def test_wrong_number_of_controls(self):
+        self.bad(lambda t: re.sub(r"<Conf>([^<]*)</Conf>", lambda m: "<Conf>" + m.group(1) + " 0.5</Conf>", t, count=1),
+                 "Conf: CheckCollision: config has 4 values; the control set")
+
+    def test_unreachable_grasp_reports_every_candidate(self):
+        far = lambda t: re.sub(r'(<Graspconf grasp="(\w+)">)[^<]*', lambda m: m.group(1) + "0 0 0 0.5 0.5 0.5 0.5 0.5 0.9", t)
+        self.bad(far, "step 1 (PICK TIAGO REDCAN COUNTERA) failed; tried:", status=1)
+
+
+class TampDemoTest(ClientErrorTests, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_tamp_demo")
@@ -103,46 +140,5 @@ class TampDemoTest(unittest.TestCase):
         self.instance(4)
 
 
-class TampClientErrorsTest(unittest.TestCase):
-    """Each class of bad configuration: the stated message and exit status, nothing written."""
-
-    def bad(self, edit, expected, status=2):
-        with open(CONFIGS[0]) as f:
-            text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
-        with tempfile.TemporaryDirectory() as tmp:
-            config = os.path.join(tmp, "bad.xml")
-            with open(config, "w") as f:
-                f.write(edit(text))
-            out = os.path.join(tmp, "task.xml")
-            result = run_client(config, out)
-            self.assertEqual(result.returncode, status, result.stdout + result.stderr)
-            self.assertIn(expected, result.stderr)
-            self.assertFalse(os.path.exists(out))
-
-    def test_missing_file(self):
-        self.bad(lambda t: t.replace("redcan_a_to_b.pddl", "nothing.pddl"), "<pddlproblem> names 'pddl/nothing.pddl', not found")
-
-    def test_mistyped_tag_has_its_line(self):
-        self.bad(lambda t: t.replace("<Regioncontrols>", "<Regioncontrol>", 1).replace("</Regioncontrols>", "</Regioncontrol>", 1),
-                 "bad.xml:")
-
-    def test_plan_step_without_action_element(self):
-        self.bad(lambda t: t.replace('region_to="COUNTERB"', 'region_to="COUNTERC"'),
-                 "no action element <Move> with arguments TIAGO COUNTERA COUNTERB")
-
-    def test_wrong_number_of_controls(self):
-        self.bad(lambda t: re.sub(r"<Conf>([^<]*)</Conf>", lambda m: "<Conf>" + m.group(1) + " 0.5</Conf>", t, count=1),
-                 "Conf: CheckCollision: config has 4 values; the control set")
-
-    def test_unreachable_grasp_reports_every_candidate(self):
-        far = lambda t: re.sub(r'(<Graspconf grasp="(\w+)">)[^<]*', lambda m: m.group(1) + "0 0 0 0.5 0.5 0.5 0.5 0.5 0.9", t)
-        self.bad(far, "step 1 (PICK TIAGO REDCAN COUNTERA) failed; tried:", status=1)
-
-
-class AllTests(unittest.TestSuite):
-    def __init__(self):
-        super().__init__([unittest.defaultTestLoader.loadTestsFromTestCase(c) for c in (TampDemoTest, TampClientErrorsTest)])
-
-
 if __name__ == "__main__":
-    rostest.rosrun("flextamp", "test_tamp_demo", "test_tamp_demo.AllTests")
+    rostest.rosrun("flextamp", "test_tamp_demo", TampDemoTest)
