@@ -26,12 +26,14 @@ add_executable(kautham_console src/console/kautham_console.cpp)
 target_link_libraries(kautham_console kautham_core)
 add_executable(kautham_bench src/console/kautham_bench.cpp)
 target_link_libraries(kautham_bench kautham_core)
+add_executable(kautham_snapshot src/console/kautham_snapshot.cpp)
+target_link_libraries(kautham_snapshot kautham_core)
 add_executable(kautham_node src/nodes/kautham_node.cpp)
 target_link_libraries(kautham_node kautham_core ${catkin_LIBRARIES})
 add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
-install(TARGETS kautham_console kautham_bench kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/tamp_client.py test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
+catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)

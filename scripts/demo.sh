@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The TIAGo kitchen demo end to end: starts a ROS master, ff_node and kautham_node, runs the TAMP
-# client on instance 1 (or the configuration given as $1), and prints where the task file is.
+# client on instance 1 (or the configuration given as $1), draws the result (a PNG storyboard and an
+# animated GIF) and prints where the task file and the pictures are.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="/usr/bin:$PATH"
@@ -20,4 +21,6 @@ rosrun flextamp ff_node > "$out_dir/ff_node.log" 2>&1 & pids+=($!)
 rosrun flextamp kautham_node _ik_link:=arm_tool_link _ik_time:=3 > "$out_dir/kautham_node.log" 2>&1 & pids+=($!)
 echo "=== TAMP client on $config"
 "$PWD/install/flextamp/lib/flextamp/tamp_client.py" "$config" --out "$task"
-echo "=== demo done: task file $task (server logs in $out_dir)"
+problem=$(/usr/bin/python3 -c "from flextamp.config import read_config; import sys; print(read_config(sys.argv[1]).kautham)" "$config")
+"$PWD/install/flextamp/lib/flextamp/render_task.py" "$problem" "$task"
+echo "=== demo done: task file $task, pictures beside it (server logs in $out_dir)"

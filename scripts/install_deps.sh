@@ -10,7 +10,7 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs
   libompl-dev libfcl-dev libassimp-dev liburdfdom-dev liburdfdom-headers-dev liburdf-dev
   libcoin-dev libeigen3-dev libtinyxml2-dev libgtest-dev
-  python3-lxml python3-pytest python3-numpy
+  python3-lxml python3-pytest python3-numpy python3-pil
   colcon python3-colcon-ros python3-colcon-cmake python3-colcon-bash python3-colcon-output
   python3-colcon-parallel-executor python3-colcon-package-selection python3-colcon-defaults
 )

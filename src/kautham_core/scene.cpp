@@ -461,6 +461,21 @@ void Scene::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose) {
   manager_->update();
 }
 
+std::vector<PlacedShape> Scene::placed_shapes() const {
+  std::vector<PlacedShape> out;
+  for (const RobotEntry& r : robots_) {
+    if (r.poses.empty()) continue;
+    for (size_t l = 0; l < r.model.links.size(); ++l)
+      for (const Shape& shape : r.model.links[l].shapes) out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
+  }
+  for (const ObstacleEntry& o : obstacles_) {
+    size_t part = 0;  // parts follow the links' shapes in order
+    for (const Link& link : o.model.links)
+      for (const Shape& shape : link.shapes) out.push_back({shape, o.pose * o.parts[part++].offset, o.name, false, o.attached_robot >= 0});
+  }
+  return out;
+}
+
 void Scene::set_robot_home(int robot, const Eigen::Isometry3d& home) { robots_[robot].home = home; }
 
 void Scene::attach(int robot, int link, int obstacle) {

@@ -22,6 +22,15 @@ struct RobotState {
   std::vector<double> joints;                              // one per non-root link
 };
 
+// A shape where it is now, for pictures.
+struct PlacedShape {
+  Shape shape;
+  Eigen::Isometry3d pose;
+  std::string owner;   // robot or obstacle name
+  bool robot = false;
+  bool attached = false;
+};
+
 struct CollisionReport {
   bool free = true;
   int robot = -1;
@@ -86,6 +95,8 @@ class Scene {
   void detach(int obstacle);
   bool is_attached(int obstacle) const { return obstacles_[obstacle].attached_robot >= 0; }
   size_t meshes_loaded() const { return geometry_.meshes_loaded(); }
+  // Every shape of the robots (at the last checked configuration) and of the obstacles.
+  std::vector<PlacedShape> placed_shapes() const;
 
  private:
   struct Part {
