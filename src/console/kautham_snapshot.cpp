@@ -8,11 +8,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "error.h"
+#include "geometry.h"
 #include "problem.h"
 #include "scene.h"
 
@@ -31,6 +33,26 @@ std::vector<double> numbers(const char* text) {
   return v;
 }
 
+// Mesh triangles in the world, each mesh file read once (assimp, or Coin3D for .iv/.wrl).
+std::string triangles(const kautham::PlacedShape& p) {
+  static std::map<std::string, kautham::TriangleMesh> meshes;
+  auto it = meshes.find(p.shape.mesh);
+  if (it == meshes.end()) it = meshes.emplace(p.shape.mesh, kautham::load_mesh(p.shape.mesh)).first;
+  std::ostringstream out;
+  out << ", \"triangles\": [";
+  const kautham::TriangleMesh& m = it->second;
+  for (size_t t = 0; t < m.triangles.size(); ++t) {
+    out << (t ? ", " : "") << "[";
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d v = p.pose * m.vertices[m.triangles[t][k]].cwiseProduct(p.shape.mesh_scale);
+      out << (k ? ", " : "") << "[" << v.x() << ", " << v.y() << ", " << v.z() << "]";
+    }
+    out << "]";
+  }
+  out << "]";
+  return out.str();
+}
+
 void write_frame(std::ostream& out, kautham::Scene& scene, const std::string& label, bool& first) {
   out << (first ? "" : ",\n") << "{\"label\": \"" << label << "\", \"shapes\": [";
   first = false;
@@ -42,7 +64,8 @@ void write_frame(std::ostream& out, kautham::Scene& scene, const std::string& la
     out << (first_shape ? "" : ", ") << "{\"kind\": \"" << kinds[static_cast<int>(p.shape.kind)] << "\", \"owner\": \"" << p.owner
         << "\", \"robot\": " << (p.robot ? "true" : "false") << ", \"attached\": " << (p.attached ? "true" : "false")
         << ", \"size\": [" << p.shape.size[0] << ", " << p.shape.size[1] << ", " << p.shape.size[2] << "], \"position\": [" << t.x()
-        << ", " << t.y() << ", " << t.z() << "], \"quaternion\": [" << q.x() << ", " << q.y() << ", " << q.z() << ", " << q.w() << "]}";
+        << ", " << t.y() << ", " << t.z() << "], \"quaternion\": [" << q.x() << ", " << q.y() << ", " << q.z() << ", " << q.w() << "]"
+        << (p.shape.kind == kautham::Shape::Kind::Mesh ? triangles(p) : "") << "}";
     first_shape = false;
   }
   out << "]}";

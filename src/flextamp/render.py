@@ -1,6 +1,6 @@
 """Pictures of a task file: a PNG storyboard (the start of every Transit/Transfer, then the end)
 and an animated GIF of the whole task, drawn headless with Pillow from the shapes that
-`kautham_snapshot` places (boxes, cylinders, spheres; meshes as their bounding spheres)."""
+`kautham_snapshot` places (boxes, cylinders, spheres, and mesh triangles)."""
 import json
 import math
 import os
@@ -49,7 +49,9 @@ def _faces(shape):
         top, bottom = [(x, y, half) for x, y in ring], [(x, y, -half) for x, y in ring]
         sides = [[bottom[i], bottom[(i + 1) % 16], top[(i + 1) % 16], top[i]] for i in range(16)]
         return [world(top), world(bottom[::-1])] + [world(s) for s in sides]
-    radius = size[0] if shape["kind"] == "sphere" else 0.05
+    if shape["kind"] == "mesh":
+        return [[np.array(v) for v in triangle] for triangle in shape["triangles"]]
+    radius = size[0]
     ring = [(radius * math.cos(a), radius * math.sin(a), 0) for a in np.linspace(0, 2 * math.pi, 17)[:-1]]
     return [[t + radius * RIGHT * p[0] / radius + radius * UP * p[1] / radius for p in ring]]
 

@@ -131,12 +131,13 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
     Link link;
     link.name = n;
     const std::string where = path + ": <link name=\"" + n + "\">";
+    for (const auto& v : l->visual_array)
+      if (v && v->geometry) link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
     if (!l->collision_array.empty()) {
       for (const auto& c : l->collision_array)
         if (c && c->geometry) link.shapes.push_back(to_shape(*c->geometry, c->origin, scale, dirs, where));
     } else {
-      for (const auto& v : l->visual_array)
-        if (v && v->geometry) link.shapes.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
+      link.shapes = link.visuals;
     }
     if (urdf::JointConstSharedPtr j = l->parent_joint) {
       link.parent = index.at(j->parent_link_name);

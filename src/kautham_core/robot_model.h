@@ -26,6 +26,7 @@ struct Link {
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double lower = 0, upper = 0;      // soft limits when the URDF gives them
   std::vector<Shape> shapes;        // collision geometry (visual when there is none)
+  std::vector<Shape> visuals;       // visual geometry, for pictures
 };
 
 class RobotModel {

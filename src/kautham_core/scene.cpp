@@ -465,8 +465,11 @@ std::vector<PlacedShape> Scene::placed_shapes() const {
   std::vector<PlacedShape> out;
   for (const RobotEntry& r : robots_) {
     if (r.poses.empty()) continue;
-    for (size_t l = 0; l < r.model.links.size(); ++l)
-      for (const Shape& shape : r.model.links[l].shapes) out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
+    for (size_t l = 0; l < r.model.links.size(); ++l) {
+      const Link& link = r.model.links[l];
+      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
+        out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
+    }
   }
   for (const ObstacleEntry& o : obstacles_) {
     size_t part = 0;  // parts follow the links' shapes in order

@@ -95,7 +95,8 @@ class Scene {
   void detach(int obstacle);
   bool is_attached(int obstacle) const { return obstacles_[obstacle].attached_robot >= 0; }
   size_t meshes_loaded() const { return geometry_.meshes_loaded(); }
-  // Every shape of the robots (at the last checked configuration) and of the obstacles.
+  // Every shape of the robots (at the last checked configuration) and of the obstacles: the
+  // visual geometry of robot links that have one, the collision geometry otherwise.
   std::vector<PlacedShape> placed_shapes() const;
 
  private:

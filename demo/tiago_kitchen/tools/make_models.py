@@ -3,7 +3,8 @@
 
 The robot is our own TIAGo-like model, written from the kinematic facts of the public TIAGo
 description (joint origins, axes and limits; soft limits narrowed as PAL does for planning) with
-simple collision geometry: boxes and cylinders. Links follow Kautham's TIAGo layout, so that link
+simple collision geometry (boxes and cylinders) and two visual meshes generated here, an STL base
+and a COLLADA head. Links follow Kautham's TIAGo layout, so that link
 14 is arm_tool_link: base_link (root), 2 wheels, torso, head, 7 arm links, tool, gripper, 2 fingers.
 """
 import math
@@ -81,6 +82,56 @@ GEOMETRY = {
 }
 
 
+def cylinder_triangles(radius, length, sides=24):
+    """A closed cylinder about z, centred at the origin, as triangles."""
+    ring = [(radius * math.cos(2 * math.pi * k / sides), radius * math.sin(2 * math.pi * k / sides)) for k in range(sides)]
+    top, bottom = length / 2, -length / 2
+    triangles = []
+    for k in range(sides):
+        (x0, y0), (x1, y1) = ring[k], ring[(k + 1) % sides]
+        triangles += [((0, 0, top), (x0, y0, top), (x1, y1, top)), ((0, 0, bottom), (x1, y1, bottom), (x0, y0, bottom)),
+                      ((x0, y0, bottom), (x1, y1, bottom), (x1, y1, top)), ((x0, y0, bottom), (x1, y1, top), (x0, y0, top))]
+    return triangles
+
+
+def box_triangles(sx, sy, sz):
+    c = [(x * sx / 2, y * sy / 2, z * sz / 2) for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)]
+    quads = [(0, 1, 3, 2), (4, 6, 7, 5), (0, 4, 5, 1), (2, 3, 7, 6), (0, 2, 6, 4), (1, 5, 7, 3)]
+    return [t for a, b, q, d in quads for t in ((c[a], c[b], c[q]), (c[a], c[q], c[d]))]
+
+
+def stl(name, triangles):
+    lines = [f"solid {name}"]
+    for t in triangles:
+        lines += ["facet normal 0 0 0", "outer loop"] + [f"vertex {fmt(v)}" for v in t] + ["endloop", "endfacet"]
+    return "\n".join(lines + [f"endsolid {name}"]) + "\n"
+
+
+def collada(name, triangles):
+    points = [v for t in triangles for v in t]
+    return f"""<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="{name}" name="{name}"><mesh>
+      <source id="{name}-positions">
+        <float_array id="{name}-array" count="{3 * len(points)}">{" ".join(fmt(p) for p in points)}</float_array>
+        <technique_common><accessor source="#{name}-array" count="{len(points)}" stride="3">
+          <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+        </accessor></technique_common>
+      </source>
+      <vertices id="{name}-vertices"><input semantic="POSITION" source="#{name}-positions"/></vertices>
+      <triangles count="{len(triangles)}"><input semantic="VERTEX" source="#{name}-vertices" offset="0"/>
+        <p>{" ".join(str(i) for i in range(len(points)))}</p></triangles>
+    </mesh></geometry>
+  </library_geometries>
+  <library_visual_scenes><visual_scene id="scene"><node id="{name}-node">
+    <instance_geometry url="#{name}"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+"""
+
+
 def fmt(values):
     return " ".join(f"{v:.6g}" for v in values)
 
@@ -91,11 +142,17 @@ def geometry_xml(kind, size):
     return f'<cylinder radius="{size[0]:.6g}" length="{size[1]:.6g}"/>'
 
 
+# Links drawn with a generated mesh instead of their collision primitive (one STL, one COLLADA:
+# both read by assimp).
+VISUAL_MESHES = {"base_link": "meshes/base.stl", "head_2_link": "meshes/head.dae"}
+
+
 def link_xml(name, shapes, rgba="0.7 0.7 0.7 1"):
     parts = [f'  <link name="{name}">']
     for kind, size, xyz, rpy in shapes:
         origin = f'<origin xyz="{fmt(xyz)}" rpy="{fmt(rpy)}"/>'
-        parts.append(f'    <visual>{origin}<geometry>{geometry_xml(kind, size)}</geometry>'
+        visual = f'<mesh filename="{VISUAL_MESHES[name]}"/>' if name in VISUAL_MESHES else geometry_xml(kind, size)
+        parts.append(f'    <visual>{origin}<geometry>{visual}</geometry>'
                      f'<material name="m_{name}"><color rgba="{rgba}"/></material></visual>')
         parts.append(f'    <collision>{origin}<geometry>{geometry_xml(kind, size)}</geometry></collision>')
     parts.append("  </link>")
@@ -239,6 +296,9 @@ def write_problems(folder):
 
 def main():
     MODELS.mkdir(exist_ok=True)
+    (MODELS / "meshes").mkdir(exist_ok=True)
+    (MODELS / "meshes/base.stl").write_text(stl("base", cylinder_triangles(0.27, 0.26)))
+    (MODELS / "meshes/head.dae").write_text(collada("head", box_triangles(0.2, 0.15, 0.25)))
     (MODELS / "tiago.urdf").write_text(robot_urdf())
     # Frames at the bottom centre, so a Home Z equal to the counter height puts an object on it.
     (MODELS / "counter.urdf").write_text(single_body_urdf("counter", [box((0.6, 1.2, 0.9), (0, 0, 0.45))], "0.6 0.45 0.3 1"))

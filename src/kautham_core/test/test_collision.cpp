@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.h"
+#include "geometry.h"
+#include "robot_model.h"
 #include "problem.h"
 #include "scene.h"
 
@@ -142,4 +144,19 @@ TEST(Collision, SelfCollisionBetweenNonAdjacentLinks) {
   EXPECT_TRUE(scene.check(open).free);
   // Folded back, l2 lies along l1 (adjacent: not checked) and reaches into the base (checked).
   EXPECT_EQ(scene.check(folded).describe(), "fold/base collides with fold/l2");
+}
+
+TEST(Geometry, DemoRobotVisualMeshesLoadThroughAssimp) {
+  const RobotModel tiago = load_robot_model(demo_file("models/tiago.urdf"), 1, {});
+  ASSERT_EQ(tiago.links.size(), 18u);
+  int meshes = 0;
+  for (const Link& link : tiago.links)
+    for (const Shape& visual : link.visuals)
+      if (visual.kind == Shape::Kind::Mesh) {
+        ++meshes;
+        EXPECT_GE(load_mesh(visual.mesh).triangles.size(), 12u) << visual.mesh;
+      }
+  EXPECT_EQ(meshes, 2);  // base.stl and head.dae
+  for (const Link& link : tiago.links)
+    for (const Shape& shape : link.shapes) EXPECT_NE(shape.kind, Shape::Kind::Mesh) << "collision geometry stays primitive";
 }
