@@ -6,11 +6,11 @@ Prints the table; with --markdown FILE replaces its motion section.
 usage: bench/run_motion.py [--runs N] [--markdown docs/benchmarks.md]
 """
 import argparse
-import os
-import re
 import subprocess
 import sys
 from pathlib import Path
+
+from docs_section import replace_section
 
 ROOT = Path(__file__).resolve().parents[1]
 PROBLEMS = ["demo/tiago_kitchen/tiago_kitchen_arm_A.xml", "demo/tiago_kitchen/tiago_kitchen_base.xml"]
@@ -33,15 +33,7 @@ def main():
     table = HEADER + "\n" + "\n".join(rows) + "\n"
     print(table)
     if args.markdown:
-        path = Path(args.markdown)
-        old = path.read_text() if path.exists() else ""
-        begin, end = "<!-- motion:begin -->", "<!-- motion:end -->"
-        block = f"{begin}\n{table}{end}"
-        new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
-            else old + "\n" + block + "\n"
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(new)
-        os.replace(tmp, path)
+        replace_section(args.markdown, "motion", table)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,8 @@ import sys
 import time
 from pathlib import Path
 
+from docs_section import replace_section
+
 ROOT = Path(__file__).resolve().parents[1]
 LIB = ROOT / "install/flextamp/lib/flextamp"
 ARM = ROOT / "demo/tiago_kitchen/tiago_kitchen_arm_A.xml"
@@ -101,14 +103,7 @@ def main():
     table = "\n".join(lines) + "\n"
     print(table)
     if args.markdown:
-        path = Path(args.markdown)
-        old = path.read_text()
-        begin, end = "<!-- ros:begin -->", "<!-- ros:end -->"
-        block = f"{begin}\n{table}{end}"
-        new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
-            else old + "\n" + block + "\n"
-        path.with_suffix(".tmp").write_text(new)
-        os.replace(path.with_suffix(".tmp"), path)
+        replace_section(args.markdown, "ros", table)
 
 
 if __name__ == "__main__":

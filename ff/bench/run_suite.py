@@ -22,6 +22,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parents[1] / "bench"))
+from docs_section import replace_section  # noqa: E402
 
 
 def default_binary(name):
@@ -185,15 +187,7 @@ def report(rows, ref, markdown):
     out += "\nPeak RSS: {:.1f} MB at most.\n".format(max((r["rss_mb"] for r in rows), default=0))
     print("\n" + out)
     if markdown:
-        path = Path(markdown)
-        old = path.read_text() if path.exists() else ""
-        begin, end = "<!-- ff-suite:begin -->", "<!-- ff-suite:end -->"
-        block = f"{begin}\n{out}{end}"
-        new = re.sub(re.escape(begin) + ".*?" + re.escape(end), lambda _: block, old, flags=re.S) if begin in old \
-            else old + "\n" + block + "\n"
-        tmp = path.with_suffix(".tmp")
-        tmp.write_text(new)
-        os.replace(tmp, path)
+        replace_section(markdown, "ff-suite", out)
     return 1 if invalid else 0
 
 

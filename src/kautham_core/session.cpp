@@ -55,19 +55,21 @@ void Session::check_controls(const std::vector<double>& c, const std::string& wh
                   ", expected a value in [0, 1]");
 }
 
+// A query end: checked, and refused when it collides.
+std::vector<double> Session::free_end(const std::vector<double>& controls, const std::string& what) {
+  check_controls(controls, what);
+  const CollisionReport c = scene().check(controls.data());
+  if (!c.free) throw Error(what + " configuration is in collision: " + c.describe());
+  return controls;
+}
+
 void Session::set_init(const std::vector<double>& init) {
-  check_controls(init, "init");
-  const CollisionReport c = scene().check(init.data());
-  if (!c.free) throw Error("init configuration is in collision: " + c.describe());
-  init_ = init;
+  init_ = free_end(init, "init");
   invalidate();
 }
 
 void Session::set_goal(const std::vector<double>& goal) {
-  check_controls(goal, "goal");
-  const CollisionReport c = scene().check(goal.data());
-  if (!c.free) throw Error("goal configuration is in collision: " + c.describe());
-  goal_ = goal;
+  goal_ = free_end(goal, "goal");
   invalidate();
 }
 

@@ -46,6 +46,7 @@ class Session {
 
  private:
   void invalidate() { solved_ = false; }
+  std::vector<double> free_end(const std::vector<double>& controls, const std::string& what);
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<MotionPlanner> planner_;
   std::vector<double> init_, goal_, current_;
