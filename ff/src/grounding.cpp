@@ -120,6 +120,7 @@ class Grounder {
  public:
   explicit Grounder(const pddl::Task& task) : task_(task) {
     fluent_.assign(task.predicates.size(), false);
+    reached_by_predicate_.assign(task.predicates.size(), 0);
     for (const auto& a : task.actions)
       for (const auto& e : a.effects) fluent_[e.predicate] = true;
     for (const auto& atom : task.init) {
@@ -131,19 +132,22 @@ class Grounder {
     }
   }
 
-  // Rounds of enumeration: bindings whose positive fluent preconditions are reached so far, then
-  // relaxed reachability over all candidates, until no new atom is reached.
+  // Rounds of enumeration: bindings whose positive fluent preconditions are reached so far; each
+  // round's candidates join an incremental relaxed reachability analysis. Stops when a round
+  // reaches no new atom.
   GroundTask run() {
-    reachability();
-    for (size_t reached = 0;;) {
+    grow_atom_tables();
+    for (int a : init_atoms_) reach(a);
+    propagate();
+    for (size_t reached = init_atoms_.size();;) {
       for (int s = 0; s < static_cast<int>(task_.actions.size()); ++s) ground_schema(s);
-      reachability();
-      const size_t now = static_cast<size_t>(std::count(reached_.begin(), reached_.end(), true));
-      if (now == reached) break;
-      reached = now;
+      add_new_candidates();
+      if (reached_count_ == reached) break;
+      reached = reached_count_;
     }
     ground_goal();
-    reachability(true);
+    add_new_candidates();
+    drop_unfired_effects();
     return assemble();
   }
 
@@ -293,20 +297,37 @@ class Grounder {
     if (c.formula->kind == FormulaKind::Equal) {
       holds = resolve(c.formula->args[0], binding) == resolve(c.formula->args[1], binding);
     } else {
-      std::vector<int> args;
-      for (const Term& t : c.formula->args) args.push_back(resolve(t, binding));
+      scratch_key_.clear();  // the atom's key, built without allocating: this is the hot loop
+      scratch_key_.push_back(c.formula->predicate);
+      for (const Term& t : c.formula->args) scratch_key_.push_back(resolve(t, binding));
       if (fluent_[c.formula->predicate]) {
-        auto it = atom_ids_.find(key(c.formula->predicate, args));
+        auto it = atom_ids_.find(scratch_key_);
         holds = it != atom_ids_.end() && it->second < static_cast<int>(reached_.size()) && reached_[it->second];
       } else {
-        holds = static_true_.count(key(c.formula->predicate, args)) > 0;
+        holds = static_true_.count(scratch_key_) > 0;
       }
     }
     return holds != c.negated;
   }
 
+  // Predicates of the positive fluent atoms a precondition's top-level conjunction requires.
+  void required_fluents(const Formula& f, std::vector<int>& out) const {
+    if (f.kind == FormulaKind::And)
+      for (const Formula& c : f.children) required_fluents(c, out);
+    else if (f.kind == FormulaKind::Atom && fluent_[f.predicate])
+      out.push_back(f.predicate);
+  }
+
   void ground_schema(int s) {
     const pddl::Action& a = task_.actions[s];
+    // A later round finds new bindings only if a required fluent predicate gained atoms.
+    std::vector<int> required;
+    required_fluents(a.precondition, required);
+    schema_seen_.resize(task_.actions.size());
+    if (!schema_seen_[s].empty() && !required.empty() &&
+        std::none_of(required.begin(), required.end(), [&](int p) { return reached_by_predicate_[p] > schema_seen_[s][p]; }))
+      return;
+    schema_seen_[s] = reached_by_predicate_;
     std::vector<StaticCheck> checks;
     collect_checks(a.precondition, false, a.num_parameters, checks);
     std::vector<std::vector<const StaticCheck*>> checks_at(a.num_parameters + 1);
@@ -396,42 +417,79 @@ class Grounder {
     }
   }
 
-  // Relaxed reachability from the initial state; negative literals are taken as reachable.
-  // Only the final pass drops the effects that never fire: earlier rounds have not seen every action.
-  void reachability(bool final_pass = false) {
-    reached_.assign(atoms_.size(), false);
-    for (int a : init_atoms_) reached_[a] = true;
-    reachable_.assign(candidates_.size(), false);
-    std::vector<std::vector<bool>> fired(candidates_.size());
-    auto holds = [&](const Conjunction& c) {
-      for (const Literal& l : c)
-        if (l.positive && !reached_[l.atom]) return false;
-      return true;
-    };
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (size_t i = 0; i < candidates_.size(); ++i) {
-        const Candidate& c = candidates_[i];
-        if (!reachable_[i]) {
-          if (!holds(c.pre)) continue;
-          reachable_[i] = true;
-          fired[i].assign(c.effects.size(), false);
-        }
-        for (size_t k = 0; k < c.effects.size(); ++k) {
-          if (fired[i][k] || !holds(c.effects[k].condition)) continue;
-          fired[i][k] = true;
-          for (int atom : c.effects[k].add)
-            if (!reached_[atom]) { reached_[atom] = true; changed = true; }
+  // Relaxed reachability, incremental: precondition and effect-condition counters over the
+  // positive literals (negative ones are taken as reachable), woken by the atoms they wait for.
+  void grow_atom_tables() {
+    reached_.resize(atoms_.size(), 0);
+    waiting_.resize(atoms_.size());
+  }
+
+  void reach(int atom) {
+    if (reached_[atom]) return;
+    reached_[atom] = 1;
+    ++reached_count_;
+    if (atoms_[atom].predicate >= 0) ++reached_by_predicate_[atoms_[atom].predicate];
+    queue_.push_back(atom);
+  }
+
+  // Counts the unreached positive literals of c and makes each wake (candidate, effect) up.
+  int missing(const Conjunction& c, int candidate, int effect) {
+    int count = 0;
+    for (const Literal& l : c)
+      if (l.positive && !reached_[l.atom]) {
+        waiting_[l.atom].push_back({candidate, effect});
+        ++count;
+      }
+    return count;
+  }
+
+  void fire(int candidate, int effect) {
+    fired_[candidate][effect] = 1;
+    for (int atom : candidates_[candidate].effects[effect].add) reach(atom);
+  }
+
+  void make_reachable(int candidate) {
+    reachable_[candidate] = 1;
+    const Candidate& c = candidates_[candidate];
+    for (int k = 0; k < static_cast<int>(c.effects.size()); ++k)
+      if ((effect_missing_[candidate][k] = missing(c.effects[k].condition, candidate, k)) == 0) fire(candidate, k);
+  }
+
+  void add_new_candidates() {
+    grow_atom_tables();
+    for (int i = static_cast<int>(reachable_.size()); i < static_cast<int>(candidates_.size()); ++i) {
+      reachable_.push_back(0);
+      fired_.emplace_back(candidates_[i].effects.size(), 0);
+      effect_missing_.emplace_back(candidates_[i].effects.size(), 0);
+      pre_missing_.push_back(missing(candidates_[i].pre, i, -1));
+      if (pre_missing_[i] == 0) make_reachable(i);
+    }
+    propagate();
+  }
+
+  void propagate() {
+    while (!queue_.empty()) {
+      const int atom = queue_.back();
+      queue_.pop_back();
+      for (size_t w = 0; w < waiting_[atom].size(); ++w) {
+        const auto [candidate, effect] = waiting_[atom][w];
+        if (effect < 0) {
+          if (--pre_missing_[candidate] == 0) make_reachable(candidate);
+        } else if (--effect_missing_[candidate][effect] == 0) {
+          fire(candidate, effect);
         }
       }
+      waiting_[atom].clear();
     }
-    if (!final_pass) return;
+  }
+
+  void drop_unfired_effects() {
     for (size_t i = 0; i < candidates_.size(); ++i) {
       if (!reachable_[i]) continue;
       auto& effects = candidates_[i].effects;
       std::vector<Candidate::Effect> kept;
       for (size_t k = 0; k < effects.size(); ++k)
-        if (fired[i][k]) kept.push_back(std::move(effects[k]));
+        if (fired_[i][k]) kept.push_back(std::move(effects[k]));
       effects = std::move(kept);
     }
   }
@@ -606,7 +664,15 @@ class Grounder {
   std::unordered_set<std::vector<int>, IntVectorHash> seen_bindings_;  // (schema, parameters) instantiated
   std::vector<Conjunction> goal_dnf_;
   int goal_atom_ = -1;
-  std::vector<bool> reached_, reachable_;
+  std::vector<char> reached_, reachable_;   // per atom, per candidate
+  size_t reached_count_ = 0;
+  std::vector<int> scratch_key_;
+  std::vector<long> reached_by_predicate_;          // atoms reached so far, per predicate
+  std::vector<std::vector<long>> schema_seen_;      // per schema: reached_by_predicate_ when last enumerated (empty: never)
+  std::vector<std::vector<std::pair<int, int>>> waiting_;  // per atom: (candidate, effect or -1 for its precondition)
+  std::vector<int> queue_, pre_missing_;
+  std::vector<std::vector<char>> fired_;
+  std::vector<std::vector<int>> effect_missing_;
 };
 
 }  // namespace
