@@ -242,8 +242,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   for (size_t k = 0; k < path.getStateCount(); ++k) {
     const double* v = path.getState(k)->as<ob::RealVectorStateSpace::StateType>()->values;
     if (k > 0) {
-      const std::vector<double>& previous = out.controls.back();
-      const std::vector<double> from = previous;
+      const std::vector<double> from = out.controls.back();
       const int steps = static_cast<int>(std::ceil(scene_.max_displacement(from.data(), v) / resolution_));
       for (int s = 1; s < steps; ++s) {
         std::vector<double> between(n);

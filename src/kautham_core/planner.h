@@ -2,7 +2,6 @@
 // by their Kautham name. Validity: Scene::check. Motions: checked at intermediate states such that
 // no point of a robot moves more than `resolution` metres between two checks (Scene::max_displacement).
 #pragma once
-#include <functional>
 #include <map>
 #include <memory>
 #include <string>
