@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <deque>
 #include <queue>
+#include <tuple>
 #include <unordered_map>
 
 namespace ff {

@@ -5,6 +5,7 @@
 // N configurations evenly spread over the whole task (the animation).
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>

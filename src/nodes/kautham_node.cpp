@@ -9,6 +9,7 @@
 #include <ros/ros.h>
 
 #include <cmath>
+#include <map>
 #include <type_traits>
 
 #include "error.h"
