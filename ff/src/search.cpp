@@ -4,7 +4,6 @@
 #include <deque>
 #include <queue>
 #include <tuple>
-#include <unordered_map>
 
 namespace ff {
 
