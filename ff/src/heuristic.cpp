@@ -139,14 +139,25 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
           helpful_stamp_[units_[u].action] = stamp_;
           out.helpful.push_back(units_[u].action);
         }
-  // The order decides which improving successor enforced hill-climbing finds first: actions of the
-  // relaxed plan's first layer come first, then the other helpful ones, each in action order
-  // (schema order, then bindings).
+  // The order decides which improving successor enforced hill-climbing finds first: actions that
+  // achieve goals of the task itself come first (in Satellite, taking an image before turning
+  // away), then the relaxed plan's first-layer actions, then the other helpful ones, each group in
+  // action order (schema order, then bindings).
+  auto goals_added = [&](int a) {
+    int n = 0;
+    for (const GroundEffect& e : task_.actions[a].effects)
+      for (int f : e.add) n += target_stamp_[f] == stamp_ && fact_layer_[f] == 1 && fact_stamp_[f] == stamp_;
+    return n;
+  };
   auto in_relaxed_plan = [&](int a) { return selected_stamp_[a] == stamp_ && selected_layer_[a] == 0; };
-  std::sort(out.helpful.begin(), out.helpful.end(), [&](int a, int b) {
-    const bool ra = in_relaxed_plan(a), rb = in_relaxed_plan(b);
-    return ra != rb ? ra : a < b;
+  std::vector<std::pair<int, int>> keyed;  // (goals added, action)
+  for (int a : out.helpful) keyed.push_back({goals_added(a), a});
+  std::sort(keyed.begin(), keyed.end(), [&](const std::pair<int, int>& x, const std::pair<int, int>& y) {
+    if (x.first != y.first) return x.first > y.first;
+    const bool rx = in_relaxed_plan(x.second), ry = in_relaxed_plan(y.second);
+    return rx != ry ? rx : x.second < y.second;
   });
+  for (size_t i = 0; i < keyed.size(); ++i) out.helpful[i] = keyed[i].second;
   return h;
 }
 
