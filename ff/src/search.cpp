@@ -188,6 +188,8 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
   return result;
 }
 
+constexpr int kHeuristicWeight = 5;
+
 SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
                                size_t memory_limit_bytes) {
   SearchResult result;
@@ -196,8 +198,8 @@ SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, 
   std::vector<Word> buffer(words);
   bool is_new;
   const int start = registry.insert(initial_state(task, words).data(), is_new);
-  struct Parent { int state, action; };
-  std::vector<Parent> parents{{-1, -1}};  // per state id
+  struct Parent { int state, action, depth; };
+  std::vector<Parent> parents{{-1, -1, 0}};  // per state id
   std::vector<char> expanded{0};
   // Entries (h of the parent, insertion order, state): lazy evaluation at expansion.
   using Entry = std::tuple<int, long, int>;
@@ -237,10 +239,12 @@ SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, 
       apply_action(task.actions[a], registry.get(state), buffer.data(), words);
       const int child = registry.insert(buffer.data(), is_new);
       if (!is_new) continue;
-      parents.push_back({state, a});
+      const int depth = parents[state].depth + 1;
+      parents.push_back({state, a, depth});
+      const int key = kHeuristicWeight * eval.h + depth;  // FF's weighted A*: g + 5 h
       expanded.push_back(0);
-      open_all.push({eval.h, order, child});
-      if (helpful_mark[a]) open_helpful.push({eval.h, order, child});
+      open_all.push({key, order, child});
+      if (helpful_mark[a]) open_helpful.push({key, order, child});
       ++order;
     }
     for (int a : eval.helpful) helpful_mark[a] = 0;

@@ -36,8 +36,9 @@ constexpr long kMaxPlateauEvaluations = 2000;
 SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
 
-// Complete greedy best-first search with lazy evaluation and two open lists (all successors,
-// successors by helpful actions), the helpful one boosted after each progress in h.
+// Complete best-first search ordered by g + 5 h (FF's weighted A*), with lazy evaluation and two
+// open lists (all successors, successors by helpful actions), the helpful one boosted after each
+// progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
 SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
                                size_t memory_limit_bytes = 0);
