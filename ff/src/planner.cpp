@@ -68,7 +68,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   }
   if (found.status == SearchResult::Status::GaveUp) {
     result.search = "BFS";
-    found = greedy_best_first(task, h, deadline,
+    found = weighted_best_first(task, h, deadline,
                               options.memory_limit_mb > 0 ? static_cast<size_t>(options.memory_limit_mb * (1 << 20)) : 0);
   }
   result.search_time = seconds_since(clock);

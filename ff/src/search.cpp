@@ -190,7 +190,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
 
 constexpr int kHeuristicWeight = 5;
 
-SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
                                size_t memory_limit_bytes) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));

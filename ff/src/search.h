@@ -40,7 +40,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
 // open lists (all successors, successors by helpful actions), the helpful one boosted after each
 // progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
-SearchResult greedy_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
                                size_t memory_limit_bytes = 0);
 
 }  // namespace ff

@@ -68,7 +68,7 @@ TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
   RelaxedPlanHeuristic h(f.task);
   const Deadline none(0);
   SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task), none);
-  SearchResult bfs = greedy_best_first(f.task, h, none);
+  SearchResult bfs = weighted_best_first(f.task, h, none);
   for (const SearchResult* r : {&ehc, &bfs}) {
     ASSERT_EQ(r->status, SearchResult::Status::Solved);
     std::vector<Word> s = f.init, next(s.size());
@@ -105,5 +105,5 @@ TEST(Search, BestFirstProvesUnsolvableWhenTheRelaxationCannot) {
   EXPECT_EQ(e.h, 2);
   const Deadline none(0);
   EXPECT_EQ(enforced_hill_climbing(f.task, h, {f.task.goal}, none).status, SearchResult::Status::GaveUp);
-  EXPECT_EQ(greedy_best_first(f.task, h, none).status, SearchResult::Status::Unsolvable);
+  EXPECT_EQ(weighted_best_first(f.task, h, none).status, SearchResult::Status::Unsolvable);
 }
