@@ -45,30 +45,25 @@ def ik(motion, region, target):
     return conf
 
 
-def pick_xml(obj, kautham, region, grasps=None, transforms=False, pose=None):
-    lines = [f'    <Pick robot="TIAGO" object="{obj}" region="{region}">',
-             f"      <Obj>{kautham}</Obj> <Rob>0</Rob> <Link>14</Link>",
+def manipulation_xml(tag, obj, kautham, region, configurations, extra, link=True):
+    """A Pick or Place element: its geometry, the given configurations, then extra lines."""
+    lines = [f'    <{tag} robot="TIAGO" object="{obj}" region="{region}">',
+             f"      <Obj>{kautham}</Obj> <Rob>0</Rob>" + (" <Link>14</Link>" if link else ""),
              f"      <Cont>{ARM_CONTROLS[region]}</Cont>",
              f"      <Regioncontrols>{fmt(ARM_FOLDED)}</Regioncontrols>"]
-    for name, conf in (grasps or {}).items():
-        lines.append(f'      <Graspconf grasp="{name}">{fmt(conf)}</Graspconf>')
-    if transforms:
-        lines += [f'      <Grasptransf grasp="{n}">{fmt(t)}</Grasptransf>' for n, t in GRASPS.items()]
-    if pose:
-        lines.append(f"      <Pose>{fmt(pose)}</Pose>")
-    return "\n".join(lines + ["    </Pick>"])
+    lines += [f'      <Graspconf grasp="{name}">{fmt(conf)}</Graspconf>' for name, conf in (configurations or {}).items()]
+    return "\n".join(lines + extra + [f"    </{tag}>"])
+
+
+def pick_xml(obj, kautham, region, grasps=None, transforms=False, pose=None):
+    extra = [f'      <Grasptransf grasp="{n}">{fmt(t)}</Grasptransf>' for n, t in GRASPS.items()] if transforms else []
+    extra += [f"      <Pose>{fmt(pose)}</Pose>"] if pose else []
+    return manipulation_xml("Pick", obj, kautham, region, grasps, extra)
 
 
 def place_xml(obj, kautham, region, placements=None, pose_region=None):
-    lines = [f'    <Place robot="TIAGO" object="{obj}" region="{region}">',
-             f"      <Obj>{kautham}</Obj> <Rob>0</Rob>",
-             f"      <Cont>{ARM_CONTROLS[region]}</Cont>",
-             f"      <Regioncontrols>{fmt(ARM_FOLDED)}</Regioncontrols>"]
-    for name, conf in (placements or {}).items():
-        lines.append(f'      <Graspconf grasp="{name}">{fmt(conf)}</Graspconf>')
-    if pose_region:
-        lines.append(f"      <Poseregion>{fmt(pose_region)}</Poseregion>")
-    return "\n".join(lines + ["    </Place>"])
+    extra = [f"      <Poseregion>{fmt(pose_region)}</Poseregion>"] if pose_region else []
+    return manipulation_xml("Place", obj, kautham, region, placements, extra, link=False)
 
 
 MOVE = f"""    <Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB">
