@@ -117,6 +117,26 @@ class TampRunner:
         second = Segment(second_kind, rows_back, obj if second_kind == "Transfer" else None, a.robot, link)
         return [first, second], t1 + t2
 
+    def _first_feasible(self, index, step, a, candidates, what, first_kind, carried, change, undo):
+        """(index, name, segments, planning time) of the first candidate configuration that is
+        collision-free and reached and left by paths; else StepFailure listing each and why."""
+        tried = []
+        for k, (name, target, why) in enumerate(candidates):
+            if target is None:
+                tried.append((name, why))
+                continue
+            collision = self.motion.collision(target)
+            if collision:
+                tried.append((name, f"{what} configuration in collision: {collision}"))
+                continue
+            try:
+                new, t = self._two_paths(a, target, first_kind, carried, change, undo)
+            except MotionError as e:
+                tried.append((name, str(e)))
+                continue
+            return k, name, new, t
+        raise StepFailure(index, step, tried)
+
     def _ik_candidates(self, a, targets):
         """(name, controls or None, why not) for each (name, gripper pose) target."""
         for name, target in targets:
@@ -140,26 +160,13 @@ class TampRunner:
             candidates = list(self._ik_candidates(a, [("pose", a.pose)]))
         else:
             raise ConfigError(f"{self.config.file}:{a.line}: <Pick> needs <Graspconf>, <Grasptransf> or <Pose>")
-        tried = []
-        for k, (name, grasp, why) in enumerate(candidates):
-            if grasp is None:
-                tried.append((name, why))
-                continue
-            collision = self.motion.collision(grasp)
-            if collision:
-                tried.append((name, f"grasp configuration in collision: {collision}"))
-                continue
-            try:
-                new, t = self._two_paths(a, grasp, "Transit", (a.obj, a.link),
-                                         lambda: self.motion.attach(a.robot, a.link, a.obj), lambda: self.motion.detach(a.obj))
-            except MotionError as e:
-                tried.append((name, str(e)))
-                continue
-            segments.extend(new)
-            transform = a.grasp_transforms[k] if not a.grasps and a.grasp_transforms else None
-            self.holding[a.robot] = (a.obj, a.link, transform, name)
-            return StepReport(step, f"grasp '{name}'", t, sum(len(s.rows) for s in new))
-        raise StepFailure(index, step, tried)
+        k, name, new, t = self._first_feasible(index, step, a, candidates, "grasp", "Transit", (a.obj, a.link),
+                                               lambda: self.motion.attach(a.robot, a.link, a.obj),
+                                               lambda: self.motion.detach(a.obj))
+        segments.extend(new)
+        transform = a.grasp_transforms[k] if not a.grasps and a.grasp_transforms else None
+        self.holding[a.robot] = (a.obj, a.link, transform, name)
+        return StepReport(step, f"grasp '{name}'", t, sum(len(s.rows) for s in new))
 
     def place(self, index, step, a, segments):
         if a.robot not in self.holding:
@@ -185,25 +192,12 @@ class TampRunner:
                          for k in range(POSE_REGION_SAMPLES)]
             candidates = list(self._ik_candidates(a, [(f"{pose_name}, transform {k + 1}", compose(pose, t))
                                                       for pose_name, pose in poses for k, t in enumerate(transforms)]))
-        tried = []
-        for name, placement, why in candidates:
-            if placement is None:
-                tried.append((name, why))
-                continue
-            collision = self.motion.collision(placement)
-            if collision:
-                tried.append((name, f"placement configuration in collision: {collision}"))
-                continue
-            try:
-                new, t = self._two_paths(a, placement, "Transfer", (obj, link), lambda: self.motion.detach(obj),
-                                         lambda: self.motion.attach(a.robot, link, obj))
-            except MotionError as e:
-                tried.append((name, str(e)))
-                continue
-            segments.extend(new)
-            del self.holding[a.robot]
-            return StepReport(step, f"placement '{name}'", t, sum(len(s.rows) for s in new))
-        raise StepFailure(index, step, tried)
+        _, name, new, t = self._first_feasible(index, step, a, candidates, "placement", "Transfer", (obj, link),
+                                               lambda: self.motion.detach(obj),
+                                               lambda: self.motion.attach(a.robot, link, obj))
+        segments.extend(new)
+        del self.holding[a.robot]
+        return StepReport(step, f"placement '{name}'", t, sum(len(s.rows) for s in new))
 
     def move(self, index, step, a, segments):
         if len(a.confs) != 2:
