@@ -16,41 +16,59 @@ bool Deadline::passed() const { return active_ && std::chrono::steady_clock::now
 
 namespace {
 
-// Relaxed reachability from `start` without the actions in `excluded`: returns reached facts.
-std::vector<char> relaxed_reachable(const GroundTask& task, const std::vector<char>& start, const std::vector<char>& excluded) {
-  std::vector<char> reached = start;
-  std::vector<int> frontier;
-  for (size_t f = 0; f < reached.size(); ++f)
-    if (reached[f]) frontier.push_back(static_cast<int>(f));
-  // Units = (action, effect) with counters over action pre + effect condition.
-  std::vector<std::vector<std::pair<int, int>>> needing(task.facts.size());
-  std::vector<std::vector<int>> counters(task.actions.size());
-  std::vector<std::pair<int, int>> ready;
-  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a) {
-    if (excluded[a]) continue;
-    const GroundAction& action = task.actions[a];
-    counters[a].resize(action.effects.size());
-    for (int k = 0; k < static_cast<int>(action.effects.size()); ++k) {
-      int count = 0;
-      for (int f : action.pre) { needing[f].push_back({a, k}); ++count; }
-      for (int f : action.effects[k].condition) { needing[f].push_back({a, k}); ++count; }
-      counters[a][k] = count;
-      if (count == 0) ready.push_back({a, k});
+// Relaxed reachability over (action, effect) units, built once and run from many start states.
+class RelaxedReachability {
+ public:
+  explicit RelaxedReachability(const GroundTask& task) : task_(task), needing_start_(task.facts.size() + 1, 0) {
+    for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+      for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k) {
+        const int count = static_cast<int>(task.actions[a].pre.size() + task.actions[a].effects[k].condition.size());
+        units_.push_back({a, k});
+        initial_count_.push_back(count);
+      }
+    // Fact -> units needing it, in one flat array (CSR).
+    for_each_need([&](int f, int) { ++needing_start_[f + 1]; });
+    for (size_t f = 1; f < needing_start_.size(); ++f) needing_start_[f] += needing_start_[f - 1];
+    needing_.resize(needing_start_.back());
+    std::vector<int> fill(needing_start_.begin(), needing_start_.end() - 1);
+    for_each_need([&](int f, int u) { needing_[fill[f]++] = u; });
+  }
+
+  // Facts reachable from `reached` (updated in place) without the actions in `excluded`.
+  void run(std::vector<char>& reached, const std::vector<char>& excluded) {
+    count_ = initial_count_;
+    frontier_.clear();
+    for (size_t f = 0; f < reached.size(); ++f)
+      if (reached[f]) frontier_.push_back(static_cast<int>(f));
+    auto fire = [&](int u) {
+      if (excluded[units_[u].first]) return;
+      for (int f : task_.actions[units_[u].first].effects[units_[u].second].add)
+        if (!reached[f]) { reached[f] = 1; frontier_.push_back(f); }
+    };
+    for (int u = 0; u < static_cast<int>(units_.size()); ++u)
+      if (count_[u] == 0) fire(u);
+    while (!frontier_.empty()) {
+      const int f = frontier_.back();
+      frontier_.pop_back();
+      for (int i = needing_start_[f]; i < needing_start_[f + 1]; ++i)
+        if (--count_[needing_[i]] == 0) fire(needing_[i]);
     }
   }
-  auto fire = [&](int a, int k) {
-    for (int f : task.actions[a].effects[k].add)
-      if (!reached[f]) { reached[f] = 1; frontier.push_back(f); }
-  };
-  for (auto [a, k] : ready) fire(a, k);
-  while (!frontier.empty()) {
-    int f = frontier.back();
-    frontier.pop_back();
-    for (auto [a, k] : needing[f])
-      if (--counters[a][k] == 0) fire(a, k);
+
+ private:
+  template <class Body>
+  void for_each_need(const Body& body) const {
+    for (int u = 0; u < static_cast<int>(units_.size()); ++u) {
+      const GroundAction& action = task_.actions[units_[u].first];
+      for (int f : action.pre) body(f, u);
+      for (int f : action.effects[units_[u].second].condition) body(f, u);
+    }
   }
-  return reached;
-}
+
+  const GroundTask& task_;
+  std::vector<std::pair<int, int>> units_;  // (action, effect)
+  std::vector<int> initial_count_, count_, needing_start_, needing_, frontier_;
+};
 
 }  // namespace
 
@@ -59,34 +77,48 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task) {
   const int n = static_cast<int>(goals.size());
   if (n <= 1) return {goals};
   const size_t num_facts = task.facts.size();
-  std::vector<char> init(num_facts, 0);
-  for (int f : task.init) init[f] = 1;
+  std::vector<int> goal_index(num_facts, -1);
+  for (int g = 0; g < n; ++g) goal_index[goals[g]] = g;
+  // Per goal: the actions adding it and the actions deleting it (any of their effects).
+  std::vector<std::vector<int>> achievers(n), deleters(n);
+  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+    for (const GroundEffect& e : task.actions[a].effects) {
+      for (int f : e.add)
+        if (goal_index[f] >= 0 && (achievers[goal_index[f]].empty() || achievers[goal_index[f]].back() != a))
+          achievers[goal_index[f]].push_back(a);
+      for (int f : e.del)
+        if (goal_index[f] >= 0 && (deleters[goal_index[f]].empty() || deleters[goal_index[f]].back() != a))
+          deleters[goal_index[f]].push_back(a);
+    }
+  auto sorted_deletes = [&](int a) {
+    std::vector<int> dels;
+    for (const GroundEffect& e : task.actions[a].effects) dels.insert(dels.end(), e.del.begin(), e.del.end());
+    std::sort(dels.begin(), dels.end());
+    return dels;
+  };
+  RelaxedReachability reachability(task);
+  std::vector<char> reached(num_facts), excluded(task.actions.size(), 0);
   // before[a][b]: goal a must be achieved before goal b.
   std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
   for (int b = 0; b < n; ++b) {
     const int fb = goals[b];
     // False set of b: facts every achiever of b deletes.
     std::vector<int> false_set;
-    bool first = true;
-    std::vector<char> excluded(task.actions.size(), 0);
-    for (size_t a = 0; a < task.actions.size(); ++a) {
-      std::vector<int> adds, dels;
-      for (const GroundEffect& e : task.actions[a].effects) {
-        adds.insert(adds.end(), e.add.begin(), e.add.end());
-        dels.insert(dels.end(), e.del.begin(), e.del.end());
-      }
-      if (std::find(dels.begin(), dels.end(), fb) != dels.end()) excluded[a] = 1;
-      if (std::find(adds.begin(), adds.end(), fb) == adds.end()) continue;
-      std::sort(dels.begin(), dels.end());
-      if (first) { false_set = dels; first = false; continue; }
+    for (size_t i = 0; i < achievers[b].size(); ++i) {
+      std::vector<int> dels = sorted_deletes(achievers[b][i]);
+      if (i == 0) { false_set = std::move(dels); continue; }
       std::vector<int> common;
       std::set_intersection(false_set.begin(), false_set.end(), dels.begin(), dels.end(), std::back_inserter(common));
       false_set = std::move(common);
+      if (false_set.empty()) break;
     }
-    std::vector<char> start = init;
-    for (int f : false_set) start[f] = 0;
-    start[fb] = 1;
-    std::vector<char> reached = relaxed_reachable(task, start, excluded);
+    std::fill(reached.begin(), reached.end(), 0);
+    for (int f : task.init) reached[f] = 1;
+    for (int f : false_set) reached[f] = 0;
+    reached[fb] = 1;
+    for (int a : deleters[b]) excluded[a] = 1;
+    reachability.run(reached, excluded);
+    for (int a : deleters[b]) excluded[a] = 0;
     for (int a = 0; a < n; ++a)
       if (a != b && !reached[goals[a]]) before[a][b] = 1;
   }
