@@ -84,8 +84,17 @@ std::vector<Conjunction> to_dnf(const NNF& f, const Location& where) {
       return result;
     }
     case NNF::And: {
-      std::vector<Conjunction> result{Conjunction{}};
+      // The literal children make one conjunction at once; the others multiply it out.
+      Conjunction literals;
+      for (const NNF& c : f.children)
+        if (c.kind == NNF::Lit) literals.push_back(c.literal);
+      std::sort(literals.begin(), literals.end());
+      literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
+      for (size_t i = 1; i < literals.size(); ++i)
+        if (literals[i].atom == literals[i - 1].atom) return {};  // p and not p
+      std::vector<Conjunction> result{std::move(literals)};
       for (const NNF& c : f.children) {
+        if (c.kind == NNF::Lit) continue;
         std::vector<Conjunction> next;
         for (const Conjunction& d : to_dnf(c, where))
           for (const Conjunction& r : result) {
@@ -186,22 +195,35 @@ class Grounder {
       const Formula& f = *c->formula;
       if (c->negated || f.kind != FormulaKind::Atom || fluent_[f.predicate]) continue;
       size_t position = f.args.size(), occurrences = 0;
-      std::vector<int> args;
+      index_scratch_.assign({f.predicate, 0});  // index_key's layout, built without allocating
       for (size_t k = 0; k < f.args.size(); ++k) {
-        if (f.args[k].is_variable && f.args[k].index == i) { position = k; ++occurrences; args.push_back(-1); }
-        else args.push_back(resolve(f.args[k], binding));
+        if (f.args[k].is_variable && f.args[k].index == i) { position = k; ++occurrences; }
+        else index_scratch_.push_back(resolve(f.args[k], binding));
       }
       if (occurrences != 1) continue;
-      auto it = static_index_.find(index_key(f.predicate, position, args));
+      index_scratch_[1] = static_cast<int>(position);
+      auto it = static_index_.find(index_scratch_);
       return it == static_index_.end() ? &kNone : &it->second;
     }
     return &objects_of(a.variables[i]);
   }
 
-  int atom_id(int predicate, const std::vector<int>& args) {
-    auto [it, inserted] = atom_ids_.emplace(key(predicate, args), static_cast<int>(atoms_.size()));
-    if (inserted) atoms_.push_back({predicate, args});
-    return it->second;
+  int atom_id(int predicate, const std::vector<int>& args) { return atom_id(key(predicate, args)); }
+
+  // Id of the atom with key (predicate, args...); the key is copied only when the atom is new.
+  int atom_id(const std::vector<int>& atom_key) {
+    auto it = atom_ids_.find(atom_key);
+    if (it != atom_ids_.end()) return it->second;
+    atoms_.push_back({atom_key[0], std::vector<int>(atom_key.begin() + 1, atom_key.end())});
+    return atom_ids_.emplace(atom_key, static_cast<int>(atoms_.size()) - 1).first->second;
+  }
+
+  // The key of atom f under binding, built in scratch_key_ without allocating (the hot loops).
+  const std::vector<int>& scratch_key(int predicate, const std::vector<Term>& args, const std::vector<int>& binding) {
+    scratch_key_.clear();
+    scratch_key_.push_back(predicate);
+    for (const Term& t : args) scratch_key_.push_back(resolve(t, binding));
+    return scratch_key_;
   }
 
   int resolve(const Term& t, const std::vector<int>& binding) const {
@@ -227,14 +249,13 @@ class Grounder {
         return result;
       }
       case FormulaKind::Atom: {
-        std::vector<int> args;
-        for (const Term& t : f.args) args.push_back(resolve(t, binding));
+        const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
         if (!fluent_[f.predicate]) {
-          bool holds = static_true_.count(key(f.predicate, args)) > 0;
+          bool holds = static_true_.count(atom_key) > 0;
           result.kind = (holds != negated) ? NNF::True : NNF::False;
         } else {
           result.kind = NNF::Lit;
-          result.literal = {atom_id(f.predicate, args), !negated};
+          result.literal = {atom_id(atom_key), !negated};
         }
         return result;
       }
@@ -297,14 +318,12 @@ class Grounder {
     if (c.formula->kind == FormulaKind::Equal) {
       holds = resolve(c.formula->args[0], binding) == resolve(c.formula->args[1], binding);
     } else {
-      scratch_key_.clear();  // the atom's key, built without allocating: this is the hot loop
-      scratch_key_.push_back(c.formula->predicate);
-      for (const Term& t : c.formula->args) scratch_key_.push_back(resolve(t, binding));
+      const std::vector<int>& atom_key = scratch_key(c.formula->predicate, c.formula->args, binding);
       if (fluent_[c.formula->predicate]) {
-        auto it = atom_ids_.find(scratch_key_);
+        auto it = atom_ids_.find(atom_key);
         holds = it != atom_ids_.end() && it->second < static_cast<int>(reached_.size()) && reached_[it->second];
       } else {
-        holds = static_true_.count(scratch_key_) > 0;
+        holds = static_true_.count(atom_key) > 0;
       }
     }
     return holds != c.negated;
@@ -341,9 +360,9 @@ class Grounder {
   void bind_parameter(int s, int i, std::vector<int>& binding, const std::vector<std::vector<const StaticCheck*>>& checks_at) {
     const pddl::Action& a = task_.actions[s];
     if (i == a.num_parameters) {
-      std::vector<int> seen_key{s};
-      seen_key.insert(seen_key.end(), binding.begin(), binding.begin() + a.num_parameters);
-      if (seen_bindings_.insert(std::move(seen_key)).second) instantiate_action(s, binding);
+      index_scratch_.assign({s});
+      index_scratch_.insert(index_scratch_.end(), binding.begin(), binding.begin() + a.num_parameters);
+      if (seen_bindings_.insert(index_scratch_).second) instantiate_action(s, binding);
       return;
     }
     const std::vector<int>& typed = objects_of(a.variables[i]);
@@ -369,9 +388,7 @@ class Grounder {
       expand(e.forall, 0, binding, a.variables, [&] {
         std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where);
         if (conditions.empty()) return;
-        std::vector<int> args;
-        for (const Term& t : e.args) args.push_back(resolve(t, binding));
-        int atom = atom_id(e.predicate, args);
+        int atom = atom_id(scratch_key(e.predicate, e.args, binding));
         for (Conjunction& c : conditions) {
           Candidate::Effect& target = by_condition[c];
           (e.is_delete ? target.del : target.add).push_back(atom);
@@ -666,7 +683,7 @@ class Grounder {
   int goal_atom_ = -1;
   std::vector<char> reached_, reachable_;   // per atom, per candidate
   size_t reached_count_ = 0;
-  std::vector<int> scratch_key_;
+  std::vector<int> scratch_key_, index_scratch_;
   std::vector<long> reached_by_predicate_;          // atoms reached so far, per predicate
   std::vector<std::vector<long>> schema_seen_;      // per schema: reached_by_predicate_ when last enumerated (empty: never)
   std::vector<std::vector<std::pair<int, int>>> waiting_;  // per atom: (candidate, effect or -1 for its precondition)
