@@ -1,6 +1,7 @@
 #include "heuristic.h"
 
 #include <algorithm>
+#include <tuple>
 
 namespace ff {
 
@@ -33,7 +34,8 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const GroundTask& task) : task_(task)
     for (int f : units_[u].add) achievers_[f].push_back(u);
   }
   const size_t m = units_.size();
-  for (auto* v : {&fact_layer_, &fact_stamp_, &target_stamp_, &mark_hi_, &mark_lo_, &mark_stamp_, &goal_stamp_, &added_stamp_})
+  for (auto* v : {&fact_layer_, &fact_stamp_, &target_stamp_, &mark_hi_, &mark_lo_, &mark_stamp_, &goal_stamp_, &added_stamp_,
+                  &needed_stamp_})
     v->assign(n, 0);
   for (auto* v : {&unit_counter_, &unit_layer_, &unit_stamp_}) v->assign(m, 0);
   helpful_stamp_.assign(task.actions.size(), 0);
@@ -120,6 +122,7 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
         for (int d : unit.del)
           if (added_stamp_[d] == stamp_) out.deletes_added_goal = true;
       for (int p : unit.pre) {
+        needed_stamp_[p] = stamp_;
         const int layer = fact_layer_[p];
         if (layer == 0 || goal_stamp_[p] == stamp_ || marked_true(p, t - 1)) continue;
         goal_stamp_[p] = stamp_;
@@ -139,10 +142,24 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
           helpful_stamp_[units_[u].action] = stamp_;
           out.helpful.push_back(units_[u].action);
         }
+  return h;
+}
+
+void RelaxedPlanHeuristic::order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out) {
   // The order decides which improving successor enforced hill-climbing finds first: actions that
   // achieve goals of the task itself come first (in Satellite, taking an image before turning
-  // away), then the relaxed plan's first-layer actions, then the other helpful ones, each group in
-  // action order (schema order, then bindings).
+  // away), then actions deleting no goal and no precondition of the relaxed plan, then actions
+  // sharing an object with the previous action (in Satellite, going on with the satellite just
+  // calibrated rather than turning one whose pointing is still needed: 34 evaluations a step on
+  // p28 otherwise), then the relaxed plan's first-layer actions, then the other helpful ones, each
+  // group in action order (schema order, then bindings).
+  for (int g : goal) needed_stamp_[g] = stamp_;
+  auto deletes_needed = [&](int a) {
+    for (const GroundEffect& e : task_.actions[a].effects)
+      for (int f : e.del)
+        if (needed_stamp_[f] == stamp_) return true;
+    return false;
+  };
   auto goals_added = [&](int a) {
     int n = 0;
     for (const GroundEffect& e : task_.actions[a].effects)
@@ -150,19 +167,25 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
     return n;
   };
   auto in_relaxed_plan = [&](int a) { return selected_stamp_[a] == stamp_ && selected_layer_[a] == 0; };
-  std::vector<std::pair<int, int>> keyed;  // (goals added, action)
-  for (int a : out.helpful) keyed.push_back({goals_added(a), a});
-  std::sort(keyed.begin(), keyed.end(), [&](const std::pair<int, int>& x, const std::pair<int, int>& y) {
-    if (x.first != y.first) return x.first > y.first;
-    const bool rx = in_relaxed_plan(x.second), ry = in_relaxed_plan(y.second);
-    return rx != ry ? rx : x.second < y.second;
+  auto shares_object = [&](int a) {
+    if (previous_action < 0) return false;
+    const std::vector<int>& previous = task_.actions[previous_action].args;
+    for (int o : task_.actions[a].args)
+      if (std::find(previous.begin(), previous.end(), o) != previous.end()) return true;
+    return false;
+  };
+  struct Keyed { int goals_added; bool harmless, local, in_relaxed_plan; int action; };
+  std::vector<Keyed> keyed;
+  for (int a : out.helpful) keyed.push_back({goals_added(a), !deletes_needed(a), shares_object(a), in_relaxed_plan(a), a});
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
+    return std::tie(y.goals_added, y.harmless, y.local, y.in_relaxed_plan, x.action) <
+           std::tie(x.goals_added, x.harmless, x.local, x.in_relaxed_plan, y.action);
   });
-  for (size_t i = 0; i < keyed.size(); ++i) out.helpful[i] = keyed[i].second;
-  return h;
+  for (size_t i = 0; i < keyed.size(); ++i) out.helpful[i] = keyed[i].action;
 }
 
 void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals,
-                                    Evaluation& out) {
+                                    Evaluation& out, int previous_action) {
   ++stamp_;
   ++evaluations_;
   out.applicable.clear();
@@ -171,6 +194,7 @@ void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& g
   if (holds_all(state, goal)) { out.h = 0; return; }
   if (!build_graph(state, goal, out)) { out.h = Evaluation::kInfinity; return; }
   out.h = extract_plan(goal, added_goals, out);
+  order_helpful(goal, previous_action, out);
 }
 
 }  // namespace ff

@@ -20,7 +20,10 @@ class RelaxedPlanHeuristic {
  public:
   explicit RelaxedPlanHeuristic(const GroundTask& task);
   // added_goals (may be empty): goals the last action achieved, for added-goal deletion.
-  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
+  // previous_action (-1: none): the action that led to the state; helpful actions sharing one of
+  // its objects are ordered first among equals.
+  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out,
+                int previous_action = -1);
   long evaluations() const { return evaluations_; }
 
  private:
@@ -30,6 +33,7 @@ class RelaxedPlanHeuristic {
   };
   bool build_graph(const Word* state, const std::vector<int>& goal, Evaluation& out);
   int extract_plan(const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
+  void order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out);
   bool marked_true(int f, int t) const { return mark_stamp_[f] == stamp_ && (mark_hi_[f] == t || mark_lo_[f] == t); }
 
   const GroundTask& task_;
@@ -48,6 +52,7 @@ class RelaxedPlanHeuristic {
   std::vector<int> layer_units_;                  // units in order of layer
   std::vector<int> target_stamp_;                 // facts of the goal being evaluated
   std::vector<int> mark_hi_, mark_lo_, mark_stamp_, goal_stamp_, added_stamp_, helpful_stamp_;
+  std::vector<int> needed_stamp_;                 // goals and preconditions of the relaxed plan
   std::vector<int> selected_stamp_, selected_layer_;
   std::vector<std::vector<int>> goals_at_;
   int max_layer_ = 0;

@@ -193,7 +193,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
           for (const GroundEffect& e : task.actions[a].effects)
             for (int f : e.add)
               if (is_goal[f] && has_fact(child_state, f) && !has_fact(parent_state, f)) added.push_back(f);
-          h.evaluate(child_state, goal, added, eval);
+          h.evaluate(child_state, goal, added, eval, a);
           ++plateau_evaluations;
           nodes.push_back({child, node, a, {}});
           if (eval.h == Evaluation::kInfinity || eval.deletes_added_goal) continue;
