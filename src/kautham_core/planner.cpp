@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "error.h"
 
@@ -76,27 +77,51 @@ class SweptMotionValidator : public ob::MotionValidator {
 
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
     std::pair<ob::State*, double> unused{nullptr, 0};
-    return walk(s1, s2, unused);
+    return walk(s1, s2, unused, false);
   }
   bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
-    return walk(s1, s2, last_valid);
+    return walk(s1, s2, last_valid, true);
   }
 
  private:
   static const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
 
+  // The order samples 1..steps are checked in. To report the first collision they go from s1;
+  // otherwise the end state comes first, then the midpoints by bisection: an invalid motion (most
+  // of RRT-Connect's, ending in collision or crossing an obstacle) is rejected after a few checks.
+  static void sample_order(int steps, bool from_start, std::vector<int>& order) {
+    order.clear();
+    if (from_start) {
+      for (int k = 1; k <= steps; ++k) order.push_back(k);
+      return;
+    }
+    order.push_back(steps);
+    std::vector<std::pair<int, int>> intervals{{0, steps}};  // open intervals (lo, hi)
+    for (size_t i = 0; i < intervals.size(); ++i) {
+      const auto [lo, hi] = intervals[i];
+      if (hi - lo < 2) continue;
+      const int mid = (lo + hi) / 2;
+      order.push_back(mid);
+      intervals.push_back({lo, mid});
+      intervals.push_back({mid, hi});
+    }
+  }
+
   // States `resolution` apart are checked with the robots grown by resolution / 2, which makes
   // every motion between them free too. Where a grown check fails (near contact, as when a gripper
   // closes in on an object) the neighbourhood is checked exactly, ten times finer.
-  bool walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const {
+  bool walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid, bool first_failure) const {
     const int steps = std::max(1, static_cast<int>(std::ceil(scene_->max_displacement(values(s1), values(s2)) / resolution_)));
     ob::State* probe = si_->allocState();
     auto at = [&](double fraction) {
       si_->getStateSpace()->interpolate(s1, s2, std::clamp(fraction, 0.0, 1.0), probe);
       return values(probe);
     };
+    std::vector<int> order;
+    sample_order(steps, first_failure, order);
     double failed_at = -1;
-    for (int k = 1; k <= steps && failed_at < 0; ++k) {
+    for (size_t i = 0; i < order.size() && failed_at < 0; ++i) {
+      const int k = order[i];
       if (k == steps) {
         if (!scene_->check(at(1.0)).free) failed_at = 1.0;
       } else if (!scene_->check(at(static_cast<double>(k) / steps), true).free) {
@@ -107,7 +132,7 @@ class SweptMotionValidator : public ob::MotionValidator {
       }
     }
     const bool ok = failed_at < 0;
-    if (!ok) {
+    if (!ok && first_failure) {
       last_valid.second = std::max(0.0, failed_at - 0.1 / steps);
       if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
     }
