@@ -122,7 +122,8 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
         for (int d : unit.del)
           if (added_stamp_[d] == stamp_) out.deletes_added_goal = true;
       for (int p : unit.pre) {
-        needed_stamp_[p] = stamp_;
+        // Needed: kept true by this action. A fact it consumes (deletes) is not needed by it.
+        if (std::find(unit.del.begin(), unit.del.end(), p) == unit.del.end()) needed_stamp_[p] = stamp_;
         const int layer = fact_layer_[p];
         if (layer == 0 || goal_stamp_[p] == stamp_ || marked_true(p, t - 1)) continue;
         goal_stamp_[p] = stamp_;
@@ -148,7 +149,7 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
 void RelaxedPlanHeuristic::order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out) {
   // The order decides which improving successor enforced hill-climbing finds first: actions that
   // achieve goals of the task itself come first (in Satellite, taking an image before turning
-  // away), then actions deleting no goal and no precondition of the relaxed plan, then actions
+  // away), then actions deleting no goal and no fact a relaxed-plan action needs and keeps, then actions
   // sharing an object with the previous action (in Satellite, going on with the satellite just
   // calibrated rather than turning one whose pointing is still needed: 34 evaluations a step on
   // p28 otherwise), then the relaxed plan's first-layer actions, then the other helpful ones, each

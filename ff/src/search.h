@@ -36,7 +36,7 @@ constexpr long kMaxPlateauEvaluations = 2000;
 SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
 
-// Complete best-first search ordered by g + 5 h (FF's weighted A*), with lazy evaluation and two
+// Complete best-first search ordered by g + 10 h (FF's weighted A* uses 5), with lazy evaluation and two
 // open lists (all successors, successors by helpful actions), the helpful one boosted after each
 // progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).

@@ -49,6 +49,36 @@ TEST(Heuristic, SussmanRelaxedPlanIsHandChecked) {
   EXPECT_EQ(helpful, (std::vector<std::string>{"PICK-UP B", "UNSTACK C A"}));
 }
 
+TEST(Heuristic, HelpfulActionsHarmlessFirstThenSharingAnObjectWithThePreviousAction) {
+  // c1 must shoot a where it points, and x; c2 must turn from b to y. Turning c1 away from a
+  // deletes a precondition of the relaxed plan (shoot c1 a): it comes last.
+  const std::string domain = R"((define (domain cameras) (:requirements :strips :typing) (:types cam dir)
+    (:predicates (pointing ?c - cam ?d - dir) (can ?c - cam ?d - dir) (ready ?c - cam) (shot ?d - dir))
+    (:action turn :parameters (?c - cam ?to ?from - dir) :precondition (pointing ?c ?from)
+      :effect (and (pointing ?c ?to) (not (pointing ?c ?from))))
+    (:action prepare :parameters (?c - cam) :precondition (and) :effect (ready ?c))
+    (:action shoot :parameters (?c - cam ?d - dir) :precondition (and (can ?c ?d) (ready ?c) (pointing ?c ?d))
+      :effect (shot ?d))))";
+  const std::string problem = R"((define (problem p) (:domain cameras) (:objects c1 c2 - cam a b x y - dir)
+    (:init (pointing c1 a) (pointing c2 b) (can c1 a) (can c1 x) (can c2 y) (ready c2))
+    (:goal (and (shot a) (shot x) (shot y)))))";
+  Fixture f(domain, problem);
+  RelaxedPlanHeuristic h(f.task);
+  auto helpful = [&](int previous_action) {
+    Evaluation e;
+    h.evaluate(f.init.data(), f.task.goal, {}, e, previous_action);
+    std::vector<std::string> names;
+    for (int a : e.helpful) names.push_back(f.name(a));
+    return names;
+  };
+  EXPECT_EQ(helpful(-1), (std::vector<std::string>{"TURN C2 Y B", "PREPARE C1", "TURN C1 X A"}));
+  int prepare_c1 = -1;
+  for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
+    if (f.name(a) == "PREPARE C1") prepare_c1 = a;
+  ASSERT_GE(prepare_c1, 0);
+  EXPECT_EQ(helpful(prepare_c1), (std::vector<std::string>{"PREPARE C1", "TURN C2 Y B", "TURN C1 X A"}));
+}
+
 TEST(Heuristic, GoalStateIsZeroAndDeadEndIsInfinite) {
   Fixture f(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   RelaxedPlanHeuristic h(f.task);
