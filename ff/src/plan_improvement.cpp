@@ -1,5 +1,6 @@
 #include "plan_improvement.h"
 
+#include <algorithm>
 #include <map>
 
 #include "state.h"
@@ -7,7 +8,8 @@
 namespace ff {
 namespace {
 
-std::vector<int> remove_loops(const GroundTask& task, const std::vector<int>& plan) {
+// The states a plan goes through, the initial one first.
+std::vector<std::vector<Word>> trace(const GroundTask& task, const std::vector<int>& plan) {
   const int words = static_cast<int>(task.facts.size() / 64 + 1);
   std::vector<std::vector<Word>> states{initial_state(task, words)};
   for (int a : plan) {
@@ -15,6 +17,11 @@ std::vector<int> remove_loops(const GroundTask& task, const std::vector<int>& pl
     apply_action(task.actions[a], states.back().data(), next.data(), words);
     states.push_back(std::move(next));
   }
+  return states;
+}
+
+std::vector<int> remove_loops(const GroundTask& task, const std::vector<int>& plan) {
+  const std::vector<std::vector<Word>> states = trace(task, plan);
   // Last occurrence of every state; jump from each state to its last occurrence.
   std::map<std::vector<Word>, size_t> last;
   for (size_t i = 0; i < states.size(); ++i) last[states[i]] = i;
@@ -40,10 +47,50 @@ bool eliminate(const GroundTask& task, const std::vector<int>& plan, size_t skip
   return holds_all(state.data(), task.goal);
 }
 
+// Runs of 2 to kShortcutWindow consecutive actions replaced by one action leading to the same
+// state (Miconic: up f0 f1, up f1 f2 -> up f0 f2). The rest of the plan is untouched, so it stays
+// valid. Candidates are the actions adding a fact the run adds.
+constexpr size_t kShortcutWindow = 8;
+
+std::vector<int> shortcut(const GroundTask& task, std::vector<int> plan) {
+  const int words = static_cast<int>(task.facts.size() / 64 + 1);
+  std::vector<std::vector<int>> achievers(task.facts.size());
+  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+    for (const GroundEffect& e : task.actions[a].effects)
+      for (int f : e.add)
+        if (achievers[f].empty() || achievers[f].back() != a) achievers[f].push_back(a);
+  std::vector<std::vector<Word>> states = trace(task, plan);
+  std::vector<Word> next(words);
+  // One action from `from` to exactly `to`, or -1.
+  auto single_step = [&](const std::vector<Word>& from, const std::vector<Word>& to) {
+    int added = -1;
+    for (int w = 0; w < words && added < 0; ++w)
+      if (Word bits = to[w] & ~from[w]) added = w * 64 + __builtin_ctzll(bits);
+    if (added < 0) return -1;
+    for (int a : achievers[added]) {
+      if (!holds_all(from.data(), task.actions[a].pre)) continue;
+      apply_action(task.actions[a], from.data(), next.data(), words);
+      if (std::equal(next.begin(), next.end(), to.begin())) return a;
+    }
+    return -1;
+  };
+  for (size_t i = 0; i + 2 <= plan.size(); ++i) {
+    for (size_t j = std::min(plan.size(), i + kShortcutWindow); j >= i + 2; --j) {
+      const int a = single_step(states[i], states[j]);
+      if (a < 0) continue;
+      plan.erase(plan.begin() + i + 1, plan.begin() + j);
+      plan[i] = a;
+      states.erase(states.begin() + i + 1, states.begin() + j);
+      break;
+    }
+  }
+  return plan;
+}
+
 }  // namespace
 
 std::vector<int> improve_plan(const GroundTask& task, std::vector<int> plan) {
-  plan = remove_loops(task, plan);
+  plan = shortcut(task, remove_loops(task, plan));
   std::vector<int> shorter;
   for (size_t i = 0; i < plan.size();) {
     if (eliminate(task, plan, i, shorter)) plan.swap(shorter);

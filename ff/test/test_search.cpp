@@ -6,6 +6,7 @@
 #include "ff/task.h"
 #include "heuristic.h"
 #include "pddl_fixtures.h"
+#include "plan_improvement.h"
 #include "search.h"
 
 using namespace ff;
@@ -136,4 +137,32 @@ TEST(Search, BestFirstProvesUnsolvableWhenTheRelaxationCannot) {
   const Deadline none(0);
   EXPECT_EQ(enforced_hill_climbing(f.task, h, {f.task.goal}, none).status, SearchResult::Status::GaveUp);
   EXPECT_EQ(weighted_best_first(f.task, h, none).status, SearchResult::Status::Unsolvable);
+}
+
+TEST(PlanImprovement, LoopsCutAndRunsShortcut) {
+  // A lift going between any two floors.
+  const std::string domain = R"((define (domain lift) (:requirements :strips)
+    (:predicates (at ?f) (floor ?f))
+    (:action move :parameters (?from ?to) :precondition (and (floor ?from) (floor ?to) (at ?from))
+      :effect (and (at ?to) (not (at ?from))))))";
+  const std::string problem = R"((define (problem p) (:domain lift) (:objects f0 f1 f2 f3)
+    (:init (floor f0) (floor f1) (floor f2) (floor f3) (at f0)) (:goal (at f3))))";
+  Fixture f(domain, problem);
+  auto action = [&](const std::string& name) {
+    for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
+      if (f.name(a) == name) return a;
+    ADD_FAILURE() << "no action " << name;
+    return 0;
+  };
+  auto improved = [&](const std::vector<std::string>& names) {
+    std::vector<int> plan;
+    for (const std::string& n : names) plan.push_back(action(n));
+    std::vector<std::string> out;
+    for (int a : improve_plan(f.task, plan)) out.push_back(f.name(a));
+    return out;
+  };
+  // A loop: f0 -> f1 -> f0.
+  EXPECT_EQ(improved({"MOVE F0 F1", "MOVE F1 F0", "MOVE F0 F3"}), (std::vector<std::string>{"MOVE F0 F3"}));
+  // A run of moves reaching the state one move reaches; action elimination alone cannot shorten it.
+  EXPECT_EQ(improved({"MOVE F0 F1", "MOVE F1 F2", "MOVE F2 F3"}), (std::vector<std::string>{"MOVE F0 F3"}));
 }
