@@ -149,11 +149,11 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
 void RelaxedPlanHeuristic::order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out) {
   // The order decides which improving successor enforced hill-climbing finds first: actions that
   // achieve goals of the task itself come first (in Satellite, taking an image before turning
-  // away), then actions deleting no goal and no fact a relaxed-plan action needs and keeps, then actions
-  // sharing an object with the previous action (in Satellite, going on with the satellite just
-  // calibrated rather than turning one whose pointing is still needed: 34 evaluations a step on
-  // p28 otherwise), then the relaxed plan's first-layer actions, then the other helpful ones, each
-  // group in action order (schema order, then bindings).
+  // away), then actions deleting no goal and no fact a relaxed-plan action needs and keeps, then
+  // actions sharing an object with the previous action (in Satellite, going on with the satellite
+  // just calibrated rather than turning one whose pointing is still needed: 34 evaluations a step
+  // on p28 otherwise), then the relaxed plan's first-layer actions, then the other helpful ones,
+  // each group in action order (schema order, then bindings).
   for (int g : goal) needed_stamp_[g] = stamp_;
   auto deletes_needed = [&](int a) {
     for (const GroundEffect& e : task_.actions[a].effects)

@@ -52,7 +52,7 @@ class RelaxedPlanHeuristic {
   std::vector<int> layer_units_;                  // units in order of layer
   std::vector<int> target_stamp_;                 // facts of the goal being evaluated
   std::vector<int> mark_hi_, mark_lo_, mark_stamp_, goal_stamp_, added_stamp_, helpful_stamp_;
-  std::vector<int> needed_stamp_;                 // goals and preconditions of the relaxed plan
+  std::vector<int> needed_stamp_;                 // goals, and facts relaxed-plan actions need and keep
   std::vector<int> selected_stamp_, selected_layer_;
   std::vector<std::vector<int>> goals_at_;
   int max_layer_ = 0;
