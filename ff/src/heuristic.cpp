@@ -61,23 +61,15 @@ bool RelaxedPlanHeuristic::build_graph(const Word* state, const std::vector<int>
     target_stamp_[g] = stamp_;
     if (!reached(g)) ++goals_left;
   }
-  auto counter = [&](int u) -> int& {
-    if (unit_stamp_[u] != stamp_) {
-      unit_stamp_[u] = stamp_;
-      unit_counter_[u] = static_cast<int>(units_[u].pre.size());
-      unit_layer_[u] = Evaluation::kInfinity;
-    }
-    return unit_counter_[u];
-  };
   layer_start_.push_back(0);
   for (int t = 0;; ++t) {
     const size_t fact_end = layer_facts_.size();
     const size_t unit_begin = layer_units_.size();
     if (t == 0)
-      for (int u : units_without_pre_) { counter(u); unit_layer_[u] = 0; layer_units_.push_back(u); }
+      for (int u : units_without_pre_) { unreached_preconditions(u); unit_layer_[u] = 0; layer_units_.push_back(u); }
     for (size_t i = layer_start_[t]; i < fact_end; ++i)
       for (int u : units_needing_[layer_facts_[i]])
-        if (--counter(u) == 0) { unit_layer_[u] = t; layer_units_.push_back(u); }
+        if (--unreached_preconditions(u) == 0) { unit_layer_[u] = t; layer_units_.push_back(u); }
     layer_start_.push_back(static_cast<int>(fact_end));
     for (size_t k = unit_begin; k < layer_units_.size(); ++k) {
       const int u = layer_units_[k];
@@ -186,7 +178,7 @@ void RelaxedPlanHeuristic::order_helpful(const std::vector<int>& goal, int previ
 }
 
 void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals,
-                                    Evaluation& out, int previous_action) {
+                                    Evaluation& out) {
   ++stamp_;
   ++evaluations_;
   out.applicable.clear();
@@ -195,7 +187,25 @@ void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& g
   if (holds_all(state, goal)) { out.h = 0; return; }
   if (!build_graph(state, goal, out)) { out.h = Evaluation::kInfinity; return; }
   out.h = extract_plan(goal, added_goals, out);
-  order_helpful(goal, previous_action, out);
+}
+
+void RelaxedPlanHeuristic::extend_reachable(std::vector<char>& reached, const std::vector<char>& excluded) {
+  ++stamp_;
+  std::vector<int> frontier;
+  for (size_t f = 0; f < reached.size(); ++f)
+    if (reached[f]) frontier.push_back(static_cast<int>(f));
+  auto fire = [&](int u) {
+    if (excluded[units_[u].action]) return;
+    for (int f : units_[u].add)
+      if (!reached[f]) { reached[f] = 1; frontier.push_back(f); }
+  };
+  for (int u : units_without_pre_) fire(u);
+  while (!frontier.empty()) {
+    const int f = frontier.back();
+    frontier.pop_back();
+    for (int u : units_needing_[f])
+      if (--unreached_preconditions(u) == 0) fire(u);
+  }
 }
 
 }  // namespace ff

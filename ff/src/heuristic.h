@@ -20,10 +20,13 @@ class RelaxedPlanHeuristic {
  public:
   explicit RelaxedPlanHeuristic(const GroundTask& task);
   // added_goals (may be empty): goals the last action achieved, for added-goal deletion.
-  // previous_action (-1: none): the action that led to the state; helpful actions sharing one of
-  // its objects are ordered first among equals.
-  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out,
-                int previous_action = -1);
+  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
+  // Orders out.helpful, the helpful actions of the last evaluate() on goal, for enforced
+  // hill-climbing; previous_action (-1: none) is the action that led to the state.
+  void order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out);
+  // Extends `reached` (per fact) with every fact relaxed-reachable from it by the actions not in
+  // `excluded` (per action). Invalidates the last evaluation.
+  void extend_reachable(std::vector<char>& reached, const std::vector<char>& excluded);
   long evaluations() const { return evaluations_; }
 
  private:
@@ -33,7 +36,15 @@ class RelaxedPlanHeuristic {
   };
   bool build_graph(const Word* state, const std::vector<int>& goal, Evaluation& out);
   int extract_plan(const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
-  void order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out);
+  // Preconditions of unit u not reached yet in the current analysis (stamp_).
+  int& unreached_preconditions(int u) {
+    if (unit_stamp_[u] != stamp_) {
+      unit_stamp_[u] = stamp_;
+      unit_counter_[u] = static_cast<int>(units_[u].pre.size());
+      unit_layer_[u] = Evaluation::kInfinity;
+    }
+    return unit_counter_[u];
+  }
   bool marked_true(int f, int t) const { return mark_stamp_[f] == stamp_ && (mark_hi_[f] == t || mark_lo_[f] == t); }
 
   const GroundTask& task_;

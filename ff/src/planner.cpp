@@ -63,7 +63,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   found.status = SearchResult::Status::GaveUp;
   if (options.mode == SearchMode::EhcThenBestFirst) {
     result.search = "EHC";
-    const std::vector<std::vector<int>> agenda = options.goal_agenda ? goal_agenda(task) : std::vector<std::vector<int>>{task.goal};
+    const std::vector<std::vector<int>> agenda = options.goal_agenda ? goal_agenda(task, h) : std::vector<std::vector<int>>{task.goal};
     found = enforced_hill_climbing(task, h, agenda, deadline);
   }
   if (found.status == SearchResult::Status::GaveUp) {

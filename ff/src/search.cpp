@@ -14,65 +14,7 @@ Deadline::Deadline(double seconds)
 
 bool Deadline::passed() const { return active_ && std::chrono::steady_clock::now() >= at_; }
 
-namespace {
-
-// Relaxed reachability over (action, effect) units, built once and run from many start states.
-class RelaxedReachability {
- public:
-  explicit RelaxedReachability(const GroundTask& task) : task_(task), needing_start_(task.facts.size() + 1, 0) {
-    for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
-      for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k) {
-        const int count = static_cast<int>(task.actions[a].pre.size() + task.actions[a].effects[k].condition.size());
-        units_.push_back({a, k});
-        initial_count_.push_back(count);
-      }
-    // Fact -> units needing it, in one flat array (CSR).
-    for_each_need([&](int f, int) { ++needing_start_[f + 1]; });
-    for (size_t f = 1; f < needing_start_.size(); ++f) needing_start_[f] += needing_start_[f - 1];
-    needing_.resize(needing_start_.back());
-    std::vector<int> fill(needing_start_.begin(), needing_start_.end() - 1);
-    for_each_need([&](int f, int u) { needing_[fill[f]++] = u; });
-  }
-
-  // Facts reachable from `reached` (updated in place) without the actions in `excluded`.
-  void run(std::vector<char>& reached, const std::vector<char>& excluded) {
-    count_ = initial_count_;
-    frontier_.clear();
-    for (size_t f = 0; f < reached.size(); ++f)
-      if (reached[f]) frontier_.push_back(static_cast<int>(f));
-    auto fire = [&](int u) {
-      if (excluded[units_[u].first]) return;
-      for (int f : task_.actions[units_[u].first].effects[units_[u].second].add)
-        if (!reached[f]) { reached[f] = 1; frontier_.push_back(f); }
-    };
-    for (int u = 0; u < static_cast<int>(units_.size()); ++u)
-      if (count_[u] == 0) fire(u);
-    while (!frontier_.empty()) {
-      const int f = frontier_.back();
-      frontier_.pop_back();
-      for (int i = needing_start_[f]; i < needing_start_[f + 1]; ++i)
-        if (--count_[needing_[i]] == 0) fire(needing_[i]);
-    }
-  }
-
- private:
-  template <class Body>
-  void for_each_need(const Body& body) const {
-    for (int u = 0; u < static_cast<int>(units_.size()); ++u) {
-      const GroundAction& action = task_.actions[units_[u].first];
-      for (int f : action.pre) body(f, u);
-      for (int f : action.effects[units_[u].second].condition) body(f, u);
-    }
-  }
-
-  const GroundTask& task_;
-  std::vector<std::pair<int, int>> units_;  // (action, effect)
-  std::vector<int> initial_count_, count_, needing_start_, needing_, frontier_;
-};
-
-}  // namespace
-
-std::vector<std::vector<int>> goal_agenda(const GroundTask& task) {
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h) {
   const std::vector<int>& goals = task.goal;
   const int n = static_cast<int>(goals.size());
   if (n <= 1) return {goals};
@@ -96,7 +38,6 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task) {
     std::sort(dels.begin(), dels.end());
     return dels;
   };
-  RelaxedReachability reachability(task);
   std::vector<char> reached(num_facts), excluded(task.actions.size(), 0);
   // before[a][b]: goal a must be achieved before goal b.
   std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
@@ -117,7 +58,7 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task) {
     for (int f : false_set) reached[f] = 0;
     reached[fb] = 1;
     for (int a : deleters[b]) excluded[a] = 1;
-    reachability.run(reached, excluded);
+    h.extend_reachable(reached, excluded);
     for (int a : deleters[b]) excluded[a] = 0;
     for (int a = 0; a < n; ++a)
       if (a != b && !reached[goals[a]]) before[a][b] = 1;
@@ -158,6 +99,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
   for (const std::vector<int>& goal : agenda) {
     h.evaluate(registry.get(current), goal, added, eval);
     if (eval.h == Evaluation::kInfinity) { result.status = SearchResult::Status::GaveUp; return result; }
+    h.order_helpful(goal, -1, eval);
     int current_h = eval.h;
     std::vector<int> current_helpful = eval.helpful;
     std::vector<char> is_goal(task.facts.size(), 0);
@@ -193,10 +135,11 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
           for (const GroundEffect& e : task.actions[a].effects)
             for (int f : e.add)
               if (is_goal[f] && has_fact(child_state, f) && !has_fact(parent_state, f)) added.push_back(f);
-          h.evaluate(child_state, goal, added, eval, a);
+          h.evaluate(child_state, goal, added, eval);
           ++plateau_evaluations;
           nodes.push_back({child, node, a, {}});
           if (eval.h == Evaluation::kInfinity || eval.deletes_added_goal) continue;
+          h.order_helpful(goal, a, eval);
           if (eval.h < current_h) {
             found = static_cast<int>(nodes.size()) - 1;
             found_h = eval.h;

@@ -25,7 +25,8 @@ struct SearchResult {
 // Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
 // A goal A is ordered before B when, approximately, A cannot be reached once B holds without
 // destroying B. Each entry is the union of all goals up to that level.
-std::vector<std::vector<int>> goal_agenda(const GroundTask& task);
+// The reachability tests run on h's relaxed actions.
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h);
 
 // Enforced hill-climbing over helpful actions, with breadth-first search out of plateaus and
 // added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search

@@ -67,7 +67,8 @@ TEST(Heuristic, HelpfulActionsHarmlessFirstThenSharingAnObjectWithThePreviousAct
   RelaxedPlanHeuristic h(f.task);
   auto helpful = [&](int previous_action) {
     Evaluation e;
-    h.evaluate(f.init.data(), f.task.goal, {}, e, previous_action);
+    h.evaluate(f.init.data(), f.task.goal, {}, e);
+    h.order_helpful(f.task.goal, previous_action, e);
     std::vector<std::string> names;
     for (int a : e.helpful) names.push_back(f.name(a));
     return names;
@@ -98,7 +99,7 @@ TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
   Fixture f(test::kBlocksDomain, test::kSussman);
   RelaxedPlanHeuristic h(f.task);
   const Deadline none(0);
-  SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task), none);
+  SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task, h), none);
   SearchResult bfs = weighted_best_first(f.task, h, none);
   for (const SearchResult* r : {&ehc, &bfs}) {
     ASSERT_EQ(r->status, SearchResult::Status::Solved);
@@ -119,7 +120,8 @@ TEST(Search, GoalAgendaOrdersATowerBottomUp) {
     (:init (clear a) (clear b) (clear c) (clear d) (ontable a) (ontable b) (ontable c) (ontable d) (handempty))
     (:goal (and (on a b) (on b c) (on c d)))))";
   Fixture f(test::kBlocksDomain, problem);
-  std::vector<std::vector<int>> agenda = goal_agenda(f.task);
+  RelaxedPlanHeuristic h(f.task);
+  std::vector<std::vector<int>> agenda = goal_agenda(f.task, h);
   ASSERT_EQ(agenda.size(), 3u);
   EXPECT_EQ(f.task.facts[agenda[0][0]], "(ON C D)");
   EXPECT_EQ(agenda[2].size(), 3u);
