@@ -33,6 +33,11 @@ namespace og = ompl::geometric;
 
 namespace {
 
+// Intervals a motion is cut into so that no robot point moves more than `resolution` in one.
+int intervals_between(const Scene& scene, const double* from, const double* to, double resolution) {
+  return std::max(1, static_cast<int>(std::ceil(scene.max_displacement(from, to) / resolution)));
+}
+
 using Factory = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
 template <class P>
 ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
@@ -111,7 +116,7 @@ class SweptMotionValidator : public ob::MotionValidator {
   // every motion between them free too. Where a grown check fails (near contact, as when a gripper
   // closes in on an object) the neighbourhood is checked exactly, ten times finer.
   bool walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid, bool first_failure) const {
-    const int steps = std::max(1, static_cast<int>(std::ceil(scene_->max_displacement(values(s1), values(s2)) / resolution_)));
+    const int steps = intervals_between(*scene_, values(s1), values(s2), resolution_);
     ob::State* probe = si_->allocState();
     auto at = [&](double fraction) {
       si_->getStateSpace()->interpolate(s1, s2, std::clamp(fraction, 0.0, 1.0), probe);
@@ -268,7 +273,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     const double* v = path.getState(k)->as<ob::RealVectorStateSpace::StateType>()->values;
     if (k > 0) {
       const std::vector<double> from = out.controls.back();
-      const int steps = static_cast<int>(std::ceil(scene_.max_displacement(from.data(), v) / resolution_));
+      const int steps = intervals_between(scene_, from.data(), v, resolution_);
       for (int s = 1; s < steps; ++s) {
         std::vector<double> between(n);
         for (int i = 0; i < n; ++i) between[i] = from[i] + (v[i] - from[i]) * s / steps;
