@@ -47,7 +47,7 @@ bool RelaxedPlanHeuristic::build_graph(const Word* state, const std::vector<int>
   layer_facts_.clear();
   layer_start_.clear();
   layer_units_.clear();
-  const int words = static_cast<int>(task_.facts.size() / 64 + 1);
+  const int words = state_words(task_.facts.size());
   auto reach = [&](int f, int t) {
     fact_stamp_[f] = stamp_;
     fact_layer_[f] = t;

@@ -10,7 +10,7 @@ namespace {
 
 // The states a plan goes through, the initial one first.
 std::vector<std::vector<Word>> trace(const GroundTask& task, const std::vector<int>& plan) {
-  const int words = static_cast<int>(task.facts.size() / 64 + 1);
+  const int words = state_words(task.facts.size());
   std::vector<std::vector<Word>> states{initial_state(task, words)};
   for (int a : plan) {
     std::vector<Word> next(words);
@@ -33,7 +33,7 @@ std::vector<int> remove_loops(const GroundTask& task, const std::vector<int>& pl
 // Plan with action `skip` removed, and every later action that is then inapplicable; empty
 // optional-like flag when the goal no longer holds.
 bool eliminate(const GroundTask& task, const std::vector<int>& plan, size_t skip, std::vector<int>& out) {
-  const int words = static_cast<int>(task.facts.size() / 64 + 1);
+  const int words = state_words(task.facts.size());
   std::vector<Word> state = initial_state(task, words), next(words);
   out.clear();
   for (size_t i = 0; i < plan.size(); ++i) {
@@ -53,12 +53,8 @@ bool eliminate(const GroundTask& task, const std::vector<int>& plan, size_t skip
 constexpr size_t kShortcutWindow = 8;
 
 std::vector<int> shortcut(const GroundTask& task, std::vector<int> plan) {
-  const int words = static_cast<int>(task.facts.size() / 64 + 1);
-  std::vector<std::vector<int>> achievers(task.facts.size());
-  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
-    for (const GroundEffect& e : task.actions[a].effects)
-      for (int f : e.add)
-        if (achievers[f].empty() || achievers[f].back() != a) achievers[f].push_back(a);
+  const int words = state_words(task.facts.size());
+  const std::vector<std::vector<int>> achievers = actions_by_fact(task, false);
   std::vector<std::vector<Word>> states = trace(task, plan);
   std::vector<Word> next(words);
   // One action from `from` to exactly `to`, or -1.

@@ -19,19 +19,7 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   const int n = static_cast<int>(goals.size());
   if (n <= 1) return {goals};
   const size_t num_facts = task.facts.size();
-  std::vector<int> goal_index(num_facts, -1);
-  for (int g = 0; g < n; ++g) goal_index[goals[g]] = g;
-  // Per goal: the actions adding it and the actions deleting it (any of their effects).
-  std::vector<std::vector<int>> achievers(n), deleters(n);
-  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
-    for (const GroundEffect& e : task.actions[a].effects) {
-      for (int f : e.add)
-        if (goal_index[f] >= 0 && (achievers[goal_index[f]].empty() || achievers[goal_index[f]].back() != a))
-          achievers[goal_index[f]].push_back(a);
-      for (int f : e.del)
-        if (goal_index[f] >= 0 && (deleters[goal_index[f]].empty() || deleters[goal_index[f]].back() != a))
-          deleters[goal_index[f]].push_back(a);
-    }
+  const std::vector<std::vector<int>> achievers = actions_by_fact(task, false), deleters = actions_by_fact(task, true);
   auto sorted_deletes = [&](int a) {
     std::vector<int> dels;
     for (const GroundEffect& e : task.actions[a].effects) dels.insert(dels.end(), e.del.begin(), e.del.end());
@@ -45,8 +33,8 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
     const int fb = goals[b];
     // False set of b: facts every achiever of b deletes.
     std::vector<int> false_set;
-    for (size_t i = 0; i < achievers[b].size(); ++i) {
-      std::vector<int> dels = sorted_deletes(achievers[b][i]);
+    for (size_t i = 0; i < achievers[fb].size(); ++i) {
+      std::vector<int> dels = sorted_deletes(achievers[fb][i]);
       if (i == 0) { false_set = std::move(dels); continue; }
       std::vector<int> common;
       std::set_intersection(false_set.begin(), false_set.end(), dels.begin(), dels.end(), std::back_inserter(common));
@@ -57,9 +45,9 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
     for (int f : task.init) reached[f] = 1;
     for (int f : false_set) reached[f] = 0;
     reached[fb] = 1;
-    for (int a : deleters[b]) excluded[a] = 1;
+    for (int a : deleters[fb]) excluded[a] = 1;
     h.extend_reachable(reached, excluded);
-    for (int a : deleters[b]) excluded[a] = 0;
+    for (int a : deleters[fb]) excluded[a] = 0;
     for (int a = 0; a < n; ++a)
       if (a != b && !reached[goals[a]]) before[a][b] = 1;
   }

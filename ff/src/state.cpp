@@ -8,6 +8,15 @@ std::vector<Word> initial_state(const GroundTask& task, int words) {
   return s;
 }
 
+std::vector<std::vector<int>> actions_by_fact(const GroundTask& task, bool deletes) {
+  std::vector<std::vector<int>> index(task.facts.size());
+  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+    for (const GroundEffect& e : task.actions[a].effects)
+      for (int f : deletes ? e.del : e.add)
+        if (index[f].empty() || index[f].back() != a) index[f].push_back(a);
+  return index;
+}
+
 void apply_action(const GroundAction& a, const Word* s, Word* out, int words) {
   std::memcpy(out, s, sizeof(Word) * words);
   for (const GroundEffect& e : a.effects)
@@ -18,7 +27,7 @@ void apply_action(const GroundAction& a, const Word* s, Word* out, int words) {
       for (int f : e.add) set_fact(out, f);
 }
 
-StateRegistry::StateRegistry(int num_facts) : words_(num_facts / 64 + 1), table_(1024, -1) {}
+StateRegistry::StateRegistry(int num_facts) : words_(state_words(num_facts)), table_(1024, -1) {}
 
 size_t StateRegistry::hash(const Word* s) const {
   uint64_t h = 0x9E3779B97F4A7C15ull;

@@ -20,7 +20,13 @@ inline bool holds_all(const Word* s, const std::vector<int>& facts) {
   return true;
 }
 
+// Words of a state bitset over n facts.
+inline int state_words(size_t num_facts) { return static_cast<int>(num_facts / 64 + 1); }
+
 std::vector<Word> initial_state(const GroundTask& task, int words);
+
+// Per fact: the actions adding it (deletes = false) or deleting it (true) in any effect, in order.
+std::vector<std::vector<int>> actions_by_fact(const GroundTask& task, bool deletes);
 
 // Successor: effects whose conditions hold in s fire; deletes are applied before adds.
 void apply_action(const GroundAction& a, const Word* s, Word* out, int words);

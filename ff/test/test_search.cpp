@@ -19,7 +19,7 @@ struct Fixture {
   std::vector<Word> init;
   Fixture(const std::string& domain, const std::string& problem)
       : lifted(pddl::parse(domain, "d", problem, "p")), task(ground(lifted)),
-        init(initial_state(task, static_cast<int>(task.facts.size() / 64 + 1))) {}
+        init(initial_state(task, state_words(task.facts.size()))) {}
   std::string name(int action) const { return task.actions[action].name; }
 };
 
