@@ -1,8 +1,6 @@
 // kautham_bench: planning-time statistics of a problem's query over seeded runs, and the rate of
 // collision checks. Prints one markdown table row per problem (used by bench/run_motion.py).
 //   kautham_bench PROBLEM.xml [--runs N] [--time S]
-#include <ompl/util/RandomNumbers.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +14,7 @@
 #include "planner.h"
 #include "problem.h"
 #include "scene.h"
+#include "session.h"
 
 namespace {
 
@@ -40,7 +39,7 @@ int main(int argc, char** argv) {
     else if (arg == "--time") time = argv[i + 1];
   }
   try {
-    ompl::RNG::setSeed(1);
+    kautham::Session::set_seed(1);
     const auto load_start = std::chrono::steady_clock::now();
     kautham::Scene scene(kautham::read_problem(argv[1]));
     kautham::MotionPlanner planner(scene);

@@ -3,8 +3,6 @@
 //   kautham_snapshot PROBLEM.xml TASK.xml OUT.json [--frames N]
 // Frames: the first configuration of every Transit/Transfer and the last one (the storyboard), then
 // N configurations evenly spread over the whole task (the animation).
-#include <tinyxml2.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -16,23 +14,11 @@
 
 #include "error.h"
 #include "geometry.h"
-#include "problem.h"
-#include "scene.h"
+#include "pose.h"
+#include "session.h"
+#include "task_file.h"
 
 namespace {
-
-struct Segment {
-  std::string kind, object;
-  int robot = 0, link = 0;
-  std::vector<std::vector<double>> rows;
-};
-
-std::vector<double> numbers(const char* text) {
-  std::vector<double> v;
-  std::istringstream in(text ? text : "");
-  for (double x; in >> x;) v.push_back(x);
-  return v;
-}
 
 // Mesh triangles in the world, each mesh file read once (assimp, or Coin3D for .iv/.wrl).
 std::string triangles(const kautham::PlacedShape& p) {
@@ -54,7 +40,7 @@ std::string triangles(const kautham::PlacedShape& p) {
   return out.str();
 }
 
-void write_frame(std::ostream& out, kautham::Scene& scene, const std::string& label, bool& first) {
+void write_frame(std::ostream& out, const kautham::Scene& scene, const std::string& label, bool& first) {
   out << (first ? "" : ",\n") << "{\"label\": \"" << label << "\", \"shapes\": [";
   first = false;
   bool first_shape = true;
@@ -81,53 +67,32 @@ int main(int argc, char** argv) {
   }
   const int frames = argc > 5 && std::string(argv[4]) == "--frames" ? std::atoi(argv[5]) : 40;
   try {
-    kautham::Scene scene(kautham::read_problem(argv[1]));
-    tinyxml2::XMLDocument doc;
-    if (doc.LoadFile(argv[2]) != tinyxml2::XML_SUCCESS) throw kautham::Error(argv[2], "", "cannot read the task file");
-    const tinyxml2::XMLElement* task = doc.RootElement();
-    std::vector<Segment> segments;
-    for (const tinyxml2::XMLElement* e = task->FirstChildElement(); e; e = e->NextSiblingElement()) {
-      const std::string tag = e->Name();
-      if (tag == "Initialstate") {
-        for (const tinyxml2::XMLElement* o = e->FirstChildElement("Object"); o; o = o->NextSiblingElement("Object")) {
-          const std::vector<double> p = numbers(o->GetText());
-          const int index = scene.obstacle_index(o->Attribute("object") ? o->Attribute("object") : "");
-          if (index < 0 || p.size() != 7) throw kautham::Error(argv[2], "line " + std::to_string(o->GetLineNum()), "bad <Object>");
-          Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-          pose.translate(Eigen::Vector3d(p[0], p[1], p[2]));
-          const Eigen::Vector3d axis(p[3], p[4], p[5]);
-          if (axis.norm() > 1e-12) pose.rotate(Eigen::AngleAxisd(p[6], axis.normalized()));
-          scene.set_obstacle_pose(index, pose);
-        }
-      } else if (tag == "Transit" || tag == "Transfer") {
-        Segment s;
-        s.kind = tag;
-        s.object = e->Attribute("object") ? e->Attribute("object") : "";
-        s.robot = e->IntAttribute("robot", 0);
-        s.link = e->IntAttribute("link", 0);
-        for (const tinyxml2::XMLElement* c = e->FirstChildElement("Conf"); c; c = c->NextSiblingElement("Conf")) s.rows.push_back(numbers(c->GetText()));
-        if (!s.rows.empty()) segments.push_back(std::move(s));
-      }
-    }
+    kautham::Session session;
+    session.open(argv[1], {});
+    const kautham::Scene& scene = session.scene();
+    const kautham::TaskFile task = kautham::read_task_file(argv[2]);
+    for (const auto& [name, pose] : task.objects)
+      session.set_obstacle_pose(name, kautham::pose_from_axis_angle(std::vector<double>(pose.begin(), pose.end()), "an <Object> pose"));
     size_t total = 0;
-    for (const Segment& s : segments) total += s.rows.size();
+    for (const kautham::TaskSegment& s : task.segments) total += s.rows.size();
     const size_t stride = std::max<size_t>(1, total / std::max(1, frames));
     std::ostringstream storyboard, animation;
     bool first_story = true, first_frame = true;
     size_t count = 0;
-    for (size_t k = 0; k < segments.size(); ++k) {
-      const Segment& s = segments[k];
-      const int obstacle = s.kind == "Transfer" ? scene.obstacle_index(s.object) : -1;
-      scene.check_states(scene.states_from_row(s.rows.front()));
-      if (obstacle >= 0) scene.attach(s.robot, s.link, obstacle);
-      write_frame(storyboard, scene, std::to_string(k + 1) + ". " + s.kind + (obstacle >= 0 ? " " + s.object : ""), first_story);
+    for (size_t k = 0; k < task.segments.size(); ++k) {
+      const kautham::TaskSegment& s = task.segments[k];
+      if (s.rows.empty()) continue;
+      const bool carries = s.kind == "Transfer";
+      session.set_robots_config(s.rows.front());
+      if (carries) session.attach(s.robot, s.link, s.object);
+      write_frame(storyboard, scene, std::to_string(k + 1) + ". " + s.kind + (carries ? " " + s.object : ""), first_story);
       for (size_t i = 0; i < s.rows.size(); ++i, ++count) {
         if (count % stride) continue;
-        scene.check_states(scene.states_from_row(s.rows[i]));
+        session.set_robots_config(s.rows[i]);
         write_frame(animation, scene, s.kind, first_frame);
       }
-      scene.check_states(scene.states_from_row(s.rows.back()));
-      if (obstacle >= 0) scene.detach(obstacle);
+      session.set_robots_config(s.rows.back());
+      if (carries) session.detach(s.object);
     }
     write_frame(storyboard, scene, "end", first_story);
     std::ofstream out(argv[3]);

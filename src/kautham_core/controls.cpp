@@ -6,32 +6,19 @@
 #include <map>
 
 #include "error.h"
+#include "xml_input.h"
 
 namespace kautham {
 
 namespace {
-std::string at(const tinyxml2::XMLElement* e) { return "line " + std::to_string(e->GetLineNum()) + ", <" + e->Name() + ">"; }
-
-double number(const tinyxml2::XMLElement* e, const char* name, const std::string& file, double fallback, bool required) {
-  const char* text = e->Attribute(name);
-  if (!text) {
-    if (required) throw Error(file, at(e), std::string("missing attribute '") + name + "'");
-    return fallback;
-  }
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (*end || !std::isfinite(v)) throw Error(file, at(e), std::string("attribute '") + name + "' must be a number, found '" + text + "'");
-  return v;
-}
-
 int parameter_index(const tinyxml2::XMLElement* dof, const std::map<std::string, int>& index, const std::string& file) {
   const char* name = dof->Attribute("name");
-  if (!name) throw Error(file, at(dof), "missing attribute 'name'");
+  if (!name) throw Error(file, where(dof), "missing attribute 'name'");
   auto it = index.find(name);
   if (it == index.end()) {
     std::string known;
     for (const auto& [n, i] : index) known += (known.empty() ? "" : ", ") + n;
-    throw Error(file, at(dof), std::string("unknown DOF '") + name + "' (known: " + known + ")");
+    throw Error(file, where(dof), "unknown DOF '" + excerpt(name) + "' (known: " + known + ")");
   }
   return it->second;
 }
@@ -56,20 +43,20 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
     if (tag == "Offset") {
       for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF")) {
         const int i = parameter_index(d, index, path);
-        set.offset_[i] = number(d, "value", path, 0, true);
+        set.offset_[i] = number_attribute(d, "value", path, true, 0);
         explicit_offset[i] = true;
       }
     } else if (tag == "Control") {
       const char* name = e->Attribute("name");
-      if (!name) throw Error(path, at(e), "missing attribute 'name'");
-      const double eig = number(e, "eigValue", path, 1, false);
+      if (!name) throw Error(path, where(e), "missing attribute 'name'");
+      const double eig = number_attribute(e, "eigValue", path, false, 1);
       Eigen::VectorXd column = Eigen::VectorXd::Zero(static_cast<int>(parameter_names.size()));
       for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF"))
-        column[parameter_index(d, index, path)] = eig * number(d, "value", path, 0, true);
+        column[parameter_index(d, index, path)] = eig * number_attribute(d, "value", path, true, 0);
       set.names_.push_back(name);
       columns.push_back(column);
     } else {
-      throw Error(path, at(e), "unknown element: expected <Offset> or <Control>");
+      throw Error(path, where(e), "unknown element: expected <Offset> or <Control>");
     }
   }
   if (columns.empty()) throw Error(path, "", "no <Control> in the control set");

@@ -83,21 +83,22 @@ TriangleMesh load_mesh(const std::string& path) {
   return mesh;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s, double pad) {
+std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& s, double pad) {
   std::shared_ptr<fcl::CollisionGeometryd> primitive;
   switch (s.kind) {
     case Shape::Kind::Box: primitive = std::make_shared<fcl::Boxd>(s.size[0] + 2 * pad, s.size[1] + 2 * pad, s.size[2] + 2 * pad); break;
     case Shape::Kind::Cylinder: primitive = std::make_shared<fcl::Cylinderd>(s.size[0] + pad, s.size[1] + 2 * pad); break;
     case Shape::Kind::Sphere: primitive = std::make_shared<fcl::Sphered>(s.size[0] + pad); break;
-    case Shape::Kind::Mesh: break;
+    case Shape::Kind::Mesh: return nullptr;
   }
-  if (primitive) {
-    primitive->computeLocalAABB();
-    return primitive;
-  }
+  primitive->computeLocalAABB();
+  return primitive;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {
+  if (auto primitive = primitive_geometry(s)) return primitive;
   const std::pair<std::string, std::array<double, 3>> key{s.mesh, {s.mesh_scale[0], s.mesh_scale[1], s.mesh_scale[2]}};
-  auto it = meshes_.find(key);
-  if (it != meshes_.end()) return it->second;
+  if (auto held = meshes_[key].lock()) return held;
   TriangleMesh mesh = load_mesh(s.mesh);
   for (fcl::Vector3d& v : mesh.vertices) v = v.cwiseProduct(s.mesh_scale);
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
@@ -105,8 +106,15 @@ std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s,
   model->addSubModel(mesh.vertices, mesh.triangles);
   model->endModel();
   model->computeLocalAABB();
+  for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.expired() ? meshes_.erase(it) : std::next(it);
   meshes_[key] = model;
   return model;
+}
+
+size_t GeometryCache::meshes_loaded() const {
+  size_t held = 0;
+  for (const auto& entry : meshes_) held += !entry.second.expired();
+  return held;
 }
 
 double bounding_radius(const fcl::CollisionGeometryd& g) {

@@ -21,14 +21,18 @@ struct TriangleMesh {
 // Throws kautham::Error naming the file when it cannot be read or holds no triangles.
 TriangleMesh load_mesh(const std::string& path);
 
+// A box, cylinder or sphere grown by `padding` on every side; nullptr for a mesh (meshes are not grown).
+std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& shape, double padding = 0);
+
+// Mesh geometry shared by every part that uses the same file at the same scale, for as long as one
+// does: the mesh of a removed obstacle is released with its last part.
 class GeometryCache {
  public:
-  // padding > 0 grows a primitive by that much on every side (meshes are not grown).
-  std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape, double padding = 0);
-  size_t meshes_loaded() const { return meshes_.size(); }
+  std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape);
+  size_t meshes_loaded() const;  // meshes held by some part now
 
  private:
-  std::map<std::pair<std::string, std::array<double, 3>>, std::shared_ptr<fcl::CollisionGeometryd>> meshes_;
+  std::map<std::pair<std::string, std::array<double, 3>>, std::weak_ptr<fcl::CollisionGeometryd>> meshes_;
 };
 
 // Radius of a ball around the shape's origin containing it.

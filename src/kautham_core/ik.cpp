@@ -9,7 +9,7 @@ Eigen::Isometry3d link_pose(const Scene& scene, int robot, int link, const doubl
   thread_local std::vector<RobotState> states;
   thread_local std::vector<Eigen::Isometry3d> poses;
   scene.states_from_controls(controls, states);
-  scene.link_poses(states[robot], robot, poses);
+  scene.robot(robot).forward(states[robot].root, states[robot].joints.data(), poses);
   return poses[link];
 }
 
@@ -26,7 +26,7 @@ Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& target, const Ei
 
 }  // namespace
 
-IKResult solve_ik(Scene& scene, const IKRequest& req) {
+IKResult solve_ik(const Scene& scene, const IKRequest& req) {
   IKResult result;
   const int n = scene.num_controls();
   if (req.robot < 0 || req.robot >= scene.num_robots()) { result.message = "no robot " + std::to_string(req.robot); return result; }

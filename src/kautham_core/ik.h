@@ -29,7 +29,7 @@ struct IKResult {
   int attempts = 0;
 };
 
-IKResult solve_ik(Scene& scene, const IKRequest& request);
+IKResult solve_ik(const Scene& scene, const IKRequest& request);
 
 // Pose of a robot link at the given controls.
 Eigen::Isometry3d link_pose(const Scene& scene, int robot, int link, const double* controls);

@@ -1,6 +1,5 @@
 #include "planner.h"
 
-#include <ompl/base/MotionValidator.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -19,24 +18,19 @@
 #include <ompl/geometric/planners/rrt/pRRT.h>
 #include <ompl/geometric/planners/sbl/SBL.h>
 #include <ompl/util/Console.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
 
 #include "error.h"
+#include "motion_validator.h"
 
 namespace kautham {
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace {
-
-// Intervals a motion is cut into so that no robot point moves more than `resolution` in one.
-int intervals_between(const Scene& scene, const double* from, const double* to, double resolution) {
-  return std::max(1, static_cast<int>(std::ceil(scene.max_displacement(from, to) / resolution)));
-}
 
 using Factory = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
 template <class P>
@@ -75,81 +69,6 @@ std::string ompl_name(const std::string& kautham) {
   return n;
 }
 
-class SweptMotionValidator : public ob::MotionValidator {
- public:
-  SweptMotionValidator(const ob::SpaceInformationPtr& si, Scene* scene, double resolution)
-      : ob::MotionValidator(si), scene_(scene), resolution_(resolution) {}
-
-  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    std::pair<ob::State*, double> unused{nullptr, 0};
-    return walk(s1, s2, unused, false);
-  }
-  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
-    return walk(s1, s2, last_valid, true);
-  }
-
- private:
-  static const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
-
-  // The order samples 1..steps are checked in. To report the first collision they go from s1;
-  // otherwise the end state comes first, then the midpoints by bisection: an invalid motion (most
-  // of RRT-Connect's, ending in collision or crossing an obstacle) is rejected after a few checks.
-  static void sample_order(int steps, bool from_start, std::vector<int>& order) {
-    order.clear();
-    if (from_start) {
-      for (int k = 1; k <= steps; ++k) order.push_back(k);
-      return;
-    }
-    order.push_back(steps);
-    std::vector<std::pair<int, int>> intervals{{0, steps}};  // open intervals (lo, hi)
-    for (size_t i = 0; i < intervals.size(); ++i) {
-      const auto [lo, hi] = intervals[i];
-      if (hi - lo < 2) continue;
-      const int mid = (lo + hi) / 2;
-      order.push_back(mid);
-      intervals.push_back({lo, mid});
-      intervals.push_back({mid, hi});
-    }
-  }
-
-  // States `resolution` apart are checked with the robots grown by resolution / 2, which makes
-  // every motion between them free too. Where a grown check fails (near contact, as when a gripper
-  // closes in on an object) the neighbourhood is checked exactly, ten times finer.
-  bool walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid, bool first_failure) const {
-    const int steps = intervals_between(*scene_, values(s1), values(s2), resolution_);
-    ob::State* probe = si_->allocState();
-    auto at = [&](double fraction) {
-      si_->getStateSpace()->interpolate(s1, s2, std::clamp(fraction, 0.0, 1.0), probe);
-      return values(probe);
-    };
-    std::vector<int> order;
-    sample_order(steps, first_failure, order);
-    double failed_at = -1;
-    for (size_t i = 0; i < order.size() && failed_at < 0; ++i) {
-      const int k = order[i];
-      if (k == steps) {
-        if (!scene_->check(at(1.0)).free) failed_at = 1.0;
-      } else if (!scene_->check(at(static_cast<double>(k) / steps), true).free) {
-        for (int j = -5; j <= 5 && failed_at < 0; ++j) {
-          const double fraction = (k + j / 10.0) / steps;
-          if (!scene_->check(at(fraction)).free) failed_at = fraction;
-        }
-      }
-    }
-    const bool ok = failed_at < 0;
-    if (!ok && first_failure) {
-      last_valid.second = std::max(0.0, failed_at - 0.1 / steps);
-      if (last_valid.first) si_->getStateSpace()->interpolate(s1, s2, last_valid.second, last_valid.first);
-    }
-    si_->freeState(probe);
-    ok ? ++valid_ : ++invalid_;
-    return ok;
-  }
-
-  Scene* scene_;
-  double resolution_;
-};
-
 }  // namespace
 
 struct MotionPlanner::Impl {
@@ -157,7 +76,7 @@ struct MotionPlanner::Impl {
   int dimension = 0;
 };
 
-MotionPlanner::MotionPlanner(Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+MotionPlanner::MotionPlanner(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   set_planner(scene.spec().planner);
   for (const auto& [name, value] : scene.spec().planner_parameters) set_parameter(name, value);
@@ -202,8 +121,6 @@ void MotionPlanner::set_parameter(const std::string& name, const std::string& va
   reset();
 }
 
-void MotionPlanner::set_seed(unsigned long seed) { ompl::RNG::setSeed(seed); }
-
 void MotionPlanner::reset() { impl_->setup.reset(); }
 
 PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vector<double>& goal) {
@@ -232,12 +149,11 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     impl_->setup = std::make_unique<og::SimpleSetup>(space);
     impl_->dimension = n;
     const ob::SpaceInformationPtr& si = impl_->setup->getSpaceInformation();
-    Scene* scene = &scene_;
+    const Scene* scene = &scene_;
     impl_->setup->setStateValidityChecker([scene](const ob::State* s) {
       return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free;
     });
-    if (scene_.padding() != resolution_ / 2) scene_.set_padding(resolution_ / 2);
-    si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene, resolution_));
+    si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
     ob::PlannerPtr planner = registry().at(planner_name_)(si);
     if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");
     for (const auto& [name, value] : parameters_)

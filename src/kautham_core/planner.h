@@ -1,6 +1,6 @@
 // Sampling-based motion planning with OMPL in the scene's control space ([0,1]^n), planners chosen
-// by their Kautham name. Validity: Scene::check. Motions: checked at intermediate states such that
-// no point of a robot moves more than `resolution` metres between two checks (Scene::max_displacement).
+// by their Kautham name. Validity: Scene::check (const: parallel planners are safe). Motions:
+// SweptMotionValidator, no point of a robot moving more than `resolution` metres between two checks.
 #pragma once
 #include <map>
 #include <memory>
@@ -25,7 +25,7 @@ class MotionPlanner {
   // check cannot pass unseen through an obstacle 1 cm thick.
   static constexpr double kDefaultResolution = 0.01;
 
-  explicit MotionPlanner(Scene& scene);
+  explicit MotionPlanner(const Scene& scene);
   ~MotionPlanner();
 
   // Kautham names (omplRRTConnect, ...): throws kautham::Error listing the known ones.
@@ -37,7 +37,6 @@ class MotionPlanner {
   void set_parameter(const std::string& name, const std::string& value);
   void set_resolution(double metres) { resolution_ = metres; }
   double resolution() const { return resolution_; }
-  void set_seed(unsigned long seed);
   static std::vector<std::string> known_planners();
 
   // Plans between two control vectors. Errors in the query (wrong length, out of [0,1], colliding
@@ -48,7 +47,7 @@ class MotionPlanner {
 
  private:
   struct Impl;
-  Scene& scene_;
+  const Scene& scene_;
   std::string planner_name_ = "omplRRTConnect";
   std::map<std::string, std::string> parameters_;
   double max_time_ = 10;

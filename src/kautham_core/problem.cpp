@@ -4,9 +4,9 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include "error.h"
+#include "xml_input.h"
 
 namespace kautham {
 namespace fs = std::filesystem;
@@ -36,60 +36,29 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
   throw Error(referrer + ": file '" + name + "' not found" + (fs::path(stripped).is_absolute() ? "" : " (searched " + searched + ")"));
 }
 
-std::vector<double> parse_numbers(const std::string& text, const std::string& file, const std::string& where) {
-  std::vector<double> values;
-  std::istringstream in(text);
-  std::string word;
-  while (in >> word) {
-    char* end = nullptr;
-    const double v = std::strtod(word.c_str(), &end);
-    if (*end || !std::isfinite(v)) throw Error(file, where, "expected numbers, found '" + word + "'");
-    values.push_back(v);
-  }
-  return values;
-}
-
 namespace {
 
-std::string at(const tinyxml2::XMLElement* e) {
-  return "line " + std::to_string(e->GetLineNum()) + ", <" + e->Name() + ">";
-}
-
-double number_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& file, bool required,
-                        double fallback = 0) {
-  const char* text = e->Attribute(name);
-  if (!text) {
-    if (required) throw Error(file, at(e), std::string("missing attribute '") + name + "'");
-    return fallback;
-  }
-  std::vector<double> v = parse_numbers(text, file, at(e) + " attribute '" + name + "'");
-  if (v.size() != 1) throw Error(file, at(e), std::string("attribute '") + name + "' must be one number");
-  return v[0];
-}
-
-std::string text_of(const tinyxml2::XMLElement* e) { return e->GetText() ? e->GetText() : ""; }
-
 BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, const std::string& file,
-                   const std::vector<std::string>& dirs) {
+                   const std::vector<std::string>& dirs, std::vector<std::string>& warnings) {
   BodySpec body;
   body.line = e->GetLineNum();
   const char* urdf = e->Attribute(file_attribute);
-  if (!urdf) throw Error(file, at(e), std::string("missing attribute '") + file_attribute + "' (the URDF file)");
+  if (!urdf) throw Error(file, where(e), std::string("missing attribute '") + file_attribute + "' (the URDF file)");
   const std::string name(urdf);
   if (name.size() < 5 || name.substr(name.size() - 5) != ".urdf")
-    throw Error(file, at(e), "'" + name + "': robots and obstacles must be URDF files (.urdf)");
-  body.urdf = resolve_file(name, dirs, file + ": " + at(e));
+    throw Error(file, where(e), "'" + name + "': robots and obstacles must be URDF files (.urdf)");
+  body.urdf = resolve_file(name, dirs, file + ": " + where(e));
   body.scale = number_attribute(e, "scale", file, false, 1);
-  if (!(body.scale > 0)) throw Error(file, at(e), "scale must be positive");
+  if (!(body.scale > 0)) throw Error(file, where(e), "scale must be positive");
   for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string tag = c->Name();
     if (tag == "Limits") {
       const char* axis = c->Attribute("name");
       const std::string a = axis ? axis : "";
       const int i = a == "X" ? 0 : a == "Y" ? 1 : a == "Z" ? 2 : -1;
-      if (i < 0) throw Error(file, at(c), "name must be X, Y or Z, found '" + a + "'");
+      if (i < 0) throw Error(file, where(c), "name must be X, Y or Z, found '" + a + "'");
       body.limits[i] = {number_attribute(c, "min", file, true), number_attribute(c, "max", file, true)};
-      if (body.limits[i].min > body.limits[i].max) throw Error(file, at(c), "min is greater than max");
+      if (body.limits[i].min > body.limits[i].max) throw Error(file, where(c), "min is greater than max");
     } else if (tag == "Home") {
       HomePose& h = body.home;
       h.x = number_attribute(c, "X", file, false);
@@ -99,18 +68,16 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
       h.wy = number_attribute(c, "WY", file, false);
       h.wz = number_attribute(c, "WZ", file, false, 1);
       h.th = number_attribute(c, "TH", file, false);
-      if (h.wx == 0 && h.wy == 0 && h.wz == 0) {
-        if (h.th != 0) throw Error(file, at(c), "rotation axis (WX, WY, WZ) is zero but TH is not");
-        h.wz = 1;
-      }
+      if (h.wx == 0 && h.wy == 0 && h.wz == 0 && h.th != 0)
+        warnings.push_back(file + ": " + where(c) + ": rotation axis (WX, WY, WZ) is zero: TH is ignored (no rotation, as in Kautham)");
     } else if (tag == "KauthamName") {
       const char* n = c->Attribute("name");
-      if (!n || !*n) throw Error(file, at(c), "missing attribute 'name'");
+      if (!n || !*n) throw Error(file, where(c), "missing attribute 'name'");
       body.name = n;
     } else if (tag == "Collision") {
       const char* enabled = c->Attribute("enabled");
       const std::string v = enabled ? enabled : "";
-      if (v != "true" && v != "false") throw Error(file, at(c), "enabled must be 'true' or 'false'");
+      if (v != "true" && v != "false") throw Error(file, where(c), "enabled must be 'true' or 'false'");
       body.collision_enabled = v == "true";
     } else if (tag == "InvKinematic") {
       body.ik_link = c->Attribute("name") ? c->Attribute("name") : "";
@@ -123,16 +90,16 @@ void read_query(const tinyxml2::XMLElement* q, const std::string& file, ProblemS
   Query query;
   for (const tinyxml2::XMLElement* c = q->FirstChildElement(); c; c = c->NextSiblingElement()) {
     const std::string tag = c->Name();
-    if (tag == "Init") query.init = parse_numbers(text_of(c), file, at(c));
-    else if (tag == "Goal") query.goal = parse_numbers(text_of(c), file, at(c));
-    else if (tag == "InitObs") query.init_obstacles = parse_numbers(text_of(c), file, at(c));
+    if (tag == "Init") query.init = parse_numbers(text_of(c), file, where(c));
+    else if (tag == "Goal") query.goal = parse_numbers(text_of(c), file, where(c));
+    else if (tag == "InitObs") query.init_obstacles = parse_numbers(text_of(c), file, where(c));
     else if (tag == "RobotControl") {
       const char* name = c->Attribute("name");
-      if (!name) throw Error(file, at(c), "missing attribute 'name'");
+      if (!name) throw Error(file, where(c), "missing attribute 'name'");
       spec.named_robot_controls.push_back(
           {name, {number_attribute(c, "init", file, true), number_attribute(c, "goal", file, true)}});
     } else if (tag != "ObstacleControl") {
-      throw Error(file, at(c), "unknown element in <Query>: expected Init, Goal, InitObs, RobotControl or ObstacleControl");
+      throw Error(file, where(c), "unknown element in <Query>: expected Init, Goal, InitObs, RobotControl or ObstacleControl");
     }
   }
   spec.queries.push_back(std::move(query));
@@ -158,15 +125,15 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
 
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
-    if (tag == "Robot") spec.robots.push_back(read_body(e, "robot", path, spec.search_dirs));
-    else if (tag == "Obstacle") spec.obstacles.push_back(read_body(e, "obstacle", path, spec.search_dirs));
+    if (tag == "Robot") spec.robots.push_back(read_body(e, "robot", path, spec.search_dirs, spec.warnings));
+    else if (tag == "Obstacle") spec.obstacles.push_back(read_body(e, "obstacle", path, spec.search_dirs, spec.warnings));
     else if (tag == "Controls") {
-      if (const char* r = e->Attribute("robot"); r && *r) spec.robot_controls = resolve_file(r, spec.search_dirs, path + ": " + at(e));
-      if (const char* o = e->Attribute("obstacle"); o && *o) spec.obstacle_controls = resolve_file(o, spec.search_dirs, path + ": " + at(e));
+      if (const char* r = e->Attribute("robot"); r && *r) spec.robot_controls = resolve_file(r, spec.search_dirs, path + ": " + where(e));
+      if (const char* o = e->Attribute("obstacle"); o && *o) spec.obstacle_controls = resolve_file(o, spec.search_dirs, path + ": " + where(e));
     } else if (tag == "InitialAttachedObstacle") {
       AttachSpec a;
       for (const char* name : {"robot", "link", "obstacle"})
-        if (!e->Attribute(name)) throw Error(path, at(e), std::string("missing attribute '") + name + "'");
+        if (!e->Attribute(name)) throw Error(path, where(e), std::string("missing attribute '") + name + "'");
       a.robot = e->Attribute("robot");
       a.link = e->Attribute("link");
       a.obstacle = e->Attribute("obstacle");
@@ -175,11 +142,11 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
       const tinyxml2::XMLElement* params = e->FirstChildElement("Parameters");
       if (params) {
         const tinyxml2::XMLElement* name = params->FirstChildElement("Name");
-        if (!name || text_of(name).empty()) throw Error(path, at(params), "missing <Name> of the planner");
+        if (!name || text_of(name).empty()) throw Error(path, where(params), "missing <Name> of the planner");
         spec.planner = text_of(name);
         for (const tinyxml2::XMLElement* p = params->FirstChildElement("Parameter"); p; p = p->NextSiblingElement("Parameter")) {
           const char* n = p->Attribute("name");
-          if (!n) throw Error(path, at(p), "missing attribute 'name'");
+          if (!n) throw Error(path, where(p), "missing attribute 'name'");
           spec.planner_parameters[n] = text_of(p);
         }
       }
@@ -187,7 +154,7 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
         for (const tinyxml2::XMLElement* q = queries->FirstChildElement("Query"); q; q = q->NextSiblingElement("Query"))
           read_query(q, path, spec);
     } else {
-      throw Error(path, at(e), "unknown element: expected Robot, Obstacle, Controls, Planner or InitialAttachedObstacle");
+      throw Error(path, where(e), "unknown element: expected Robot, Obstacle, Controls, Planner or InitialAttachedObstacle");
     }
   }
   if (spec.robots.empty()) throw Error(path, "", "the problem has no <Robot>");

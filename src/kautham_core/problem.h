@@ -8,7 +8,7 @@ namespace kautham {
 
 struct HomePose {
   double x = 0, y = 0, z = 0;
-  double wx = 0, wy = 0, wz = 1, th = 0;  // axis-angle
+  double wx = 0, wy = 0, wz = 1, th = 0;  // axis-angle, as pose_from_axis_angle reads it
 };
 
 struct Limit {
@@ -47,6 +47,7 @@ struct ProblemSpec {
   // RobotControl/ObstacleControl query form: per control name; turned into vectors once the
   // control file is known.
   std::vector<std::pair<std::string, std::pair<double, double>>> named_robot_controls;
+  std::vector<std::string> warnings;              // what was read in a way the user should know of
 };
 
 // Reads a problem file. Relative file names are searched in the caller's dirs, then the problem's
@@ -55,7 +56,5 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
 
 // Finds a file along the search path; throws naming what referred to it.
 std::string resolve_file(const std::string& name, const std::vector<std::string>& dirs, const std::string& referrer);
-
-std::vector<double> parse_numbers(const std::string& text, const std::string& file, const std::string& where);
 
 }  // namespace kautham

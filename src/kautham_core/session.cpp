@@ -1,11 +1,17 @@
 #include "session.h"
 
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "error.h"
 #include "problem.h"
+#include "xml_input.h"
 
 namespace kautham {
+
+void Session::set_seed(unsigned long seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); }
 
 void Session::open(const std::string& problem, const std::vector<std::string>& dirs) {
   close();
@@ -13,14 +19,14 @@ void Session::open(const std::string& problem, const std::vector<std::string>& d
   auto planner = std::make_unique<MotionPlanner>(*scene);
   scene_ = std::move(scene);
   planner_ = std::move(planner);
-  current_.assign(scene_->num_controls(), 0.5);
+  std::vector<double> start(scene_->num_controls(), 0.5);
   if (!scene_->spec().queries.empty()) {
     const Query& q = scene_->spec().queries[0];
     init_ = q.init;
     goal_ = q.goal;
-    current_ = q.init;
+    start = q.init;
   }
-  scene_->states_from_controls(current_.data(), current_states_);
+  move_robots(start);
 }
 
 void Session::close() {
@@ -33,14 +39,43 @@ void Session::close() {
   solved_ = false;
 }
 
-Scene& Session::scene() const {
-  if (!scene_) throw Error("no problem is open: call OpenProblem first");
+const Scene& Session::scene() const {
+  if (!scene_) throw Error("no problem is open");
   return *scene_;
 }
 
-MotionPlanner& Session::planner() const {
+Scene& Session::mutable_scene() {
+  scene();
+  return *scene_;
+}
+
+const MotionPlanner& Session::planner() const {
   scene();
   return *planner_;
+}
+
+// The geometry changed: the solution and what an incremental planner kept no longer hold.
+void Session::scene_changed() {
+  solved_ = false;
+  planner_->reset();
+}
+
+void Session::move_robots(std::vector<double> controls) {
+  current_ = std::move(controls);
+  scene_->states_from_controls(current_.data(), current_states_);
+  scene_->set_configuration(current_states_);
+}
+
+void Session::set_planner(const std::string& name) {
+  scene();
+  planner_->set_planner(name);
+  solved_ = false;
+}
+
+void Session::set_parameter(const std::string& name, const std::string& value) {
+  scene();
+  planner_->set_parameter(name, value);
+  solved_ = false;
 }
 
 void Session::check_controls(const std::vector<double>& c, const std::string& what) const {
@@ -56,7 +91,7 @@ void Session::check_controls(const std::vector<double>& c, const std::string& wh
 }
 
 // A query end: checked, and refused when it collides.
-std::vector<double> Session::free_end(const std::vector<double>& controls, const std::string& what) {
+std::vector<double> Session::free_end(const std::vector<double>& controls, const std::string& what) const {
   check_controls(controls, what);
   const CollisionReport c = scene().check(controls.data());
   if (!c.free) throw Error(what + " configuration is in collision: " + c.describe());
@@ -65,25 +100,26 @@ std::vector<double> Session::free_end(const std::vector<double>& controls, const
 
 void Session::set_init(const std::vector<double>& init) {
   init_ = free_end(init, "init");
-  invalidate();
+  solved_ = false;
 }
 
 void Session::set_goal(const std::vector<double>& goal) {
   goal_ = free_end(goal, "goal");
-  invalidate();
+  solved_ = false;
 }
 
 void Session::set_query(const std::vector<double>& init, const std::vector<double>& goal) {
-  check_controls(init, "init");
-  check_controls(goal, "goal");
-  set_init(init);
-  set_goal(goal);
+  std::vector<double> checked_init = free_end(init, "init"), checked_goal = free_end(goal, "goal");
+  init_ = std::move(checked_init);
+  goal_ = std::move(checked_goal);
+  solved_ = false;
 }
 
 const PlanOutcome& Session::solve() {
+  scene();
   if (solved_) return solution_;
-  if (init_.empty() || goal_.empty()) throw Error("no query: call SetQuery first");
-  PlanOutcome out = planner().solve(init_, goal_);
+  if (init_.empty() || goal_.empty()) throw Error("no query is set");
+  PlanOutcome out = planner_->solve(init_, goal_);
   last_planning_time_ = out.planning_time;
   if (!out.solved) throw Error(out.message);
   solution_ = std::move(out);
@@ -102,43 +138,16 @@ std::vector<std::vector<double>> Session::path_rows() {
   return rows;
 }
 
-void Session::set_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal) {
-  Scene& s = scene();
-  const std::string path = resolve_file(file, s.spec().search_dirs, "controls");
-  s.set_controls_file(path);
-  planner().reset();
+void Session::use_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal) {
+  Scene& s = mutable_scene();
+  ControlSet controls = s.parametrisation().read_controls(resolve_file(file, s.spec().search_dirs, "controls"));
+  s.set_controls(std::move(controls));
+  planner_->reset();
   init_.clear();
   goal_.clear();
-  invalidate();
-  // The robots stay where they are, expressed in the new controls.
-  const Eigen::VectorXd c = s.controls().controls_for(s.parameters_from_states(current_states_));
-  current_.assign(c.data(), c.data() + c.size());
+  solved_ = false;
+  move_robots(s.parametrisation().controls_for(current_states_));
   if (init && goal) set_query(*init, *goal);
-}
-
-CollisionReport Session::check(const std::vector<double>& values) {
-  Scene& s = scene();
-  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) return s.check_states(s.states_from_row(values));
-  check_controls(values, "config");
-  return s.check(values.data());
-}
-
-std::vector<RobotState> Session::set_robots_config(const std::vector<double>& values) {
-  Scene& s = scene();
-  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) {
-    // A whole configuration: the robots go exactly there; current_ holds its nearest controls.
-    current_states_ = s.states_from_row(values);
-    const Eigen::VectorXd c = s.controls().controls_for(s.parameters_from_states(current_states_));
-    current_.assign(c.data(), c.data() + c.size());
-    s.check_states(current_states_);
-  } else {
-    check_controls(values, "controls");
-    current_ = values;
-    s.states_from_controls(current_.data(), current_states_);
-    s.check(current_.data());
-  }
-  invalidate();
-  return current_states_;
 }
 
 int Session::obstacle(const std::string& name) const {
@@ -146,46 +155,134 @@ int Session::obstacle(const std::string& name) const {
   if (i < 0) {
     std::string known;
     for (int k = 0; k < scene().num_obstacles(); ++k) known += (known.empty() ? "" : ", ") + scene().obstacle_name(k);
-    throw Error("unknown obstacle '" + name + "' (known: " + known + ")");
+    throw Error("unknown obstacle '" + excerpt(name) + "' (known: " + known + ")");
   }
   return i;
 }
 
-void Session::attach(int robot, int link, const std::string& name) {
-  Scene& s = scene();
-  if (robot < 0 || robot >= s.num_robots()) throw Error("no robot " + std::to_string(robot) + " (the problem has " + std::to_string(s.num_robots()) + ")");
-  if (link < 0 || link >= static_cast<int>(s.robot(robot).links.size()))
-    throw Error("no link " + std::to_string(link) + " in robot " + s.robot_name(robot) + " (it has " + std::to_string(s.robot(robot).links.size()) + " links)");
+int Session::robot(long long index) const {
+  const int n = scene().num_robots();
+  if (index < 0 || index >= n) throw Error("no robot " + std::to_string(index) + " (the problem has " + std::to_string(n) + ")");
+  return static_cast<int>(index);
+}
+
+int Session::link(int r, long long index) const {
+  const long long n = static_cast<long long>(scene().robot(r).links.size());
+  if (index < 0 || index >= n)
+    throw Error("no link " + std::to_string(index) + " in robot " + scene().robot_name(r) + " (it has " + std::to_string(n) + " links)");
+  return static_cast<int>(index);
+}
+
+int Session::link(int r, const std::string& name) const {
+  const int by_name = scene().robot(r).link_index(name);
+  if (by_name >= 0) return by_name;
+  if (!name.empty() && name.size() < 12 && std::all_of(name.begin(), name.end(), ::isdigit)) return link(r, std::stoll(name));
+  throw Error("robot " + scene().robot_name(r) + " has no link '" + excerpt(name) + "'");
+}
+
+void Session::set_obstacle_pose(const std::string& name, const Eigen::Isometry3d& pose) {
+  mutable_scene().set_obstacle_pose(obstacle(name), pose);
+  scene_changed();
+}
+
+Eigen::Isometry3d Session::obstacle_pose(const std::string& name) const { return scene().obstacle_pose(obstacle(name)); }
+
+int Session::add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose) {
+  const int index = mutable_scene().add_obstacle(urdf, "", scale, pose);
+  scene_changed();
+  return index;
+}
+
+void Session::remove_obstacle(const std::string& name) {
+  mutable_scene().remove_obstacle(obstacle(name));
+  scene_changed();
+}
+
+void Session::attach(int r, int l, const std::string& name) {
   const int o = obstacle(name);
-  s.check_states(current_states_);  // attach where the robots are now
-  s.attach(robot, link, o);
-  invalidate();
+  mutable_scene().attach(robot(r), link(robot(r), l), o);
+  scene_changed();
 }
 
 void Session::detach(const std::string& name) {
-  const int o = obstacle(name);
-  scene().check_states(current_states_);
-  scene().detach(o);
-  invalidate();
+  mutable_scene().detach(obstacle(name));
+  scene_changed();
 }
 
-IKResult Session::find_ik(int robot, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget,
-                          const std::string& link) {
-  Scene& s = scene();
-  if (robot < 0 || robot >= s.num_robots()) throw Error("no robot " + std::to_string(robot));
-  if (!seed.empty()) check_controls(seed, "IK seed");
-  const std::string& name = link.empty() ? s.spec().robots[robot].ik_link : link;
-  if (name.empty()) throw Error("robot " + s.robot_name(robot) + " has no IK link: give <InvKinematic name=\"LINK\"/> in the problem or set ~ik_link");
+void Session::set_robot_home(int r, const Eigen::Isometry3d& home) {
+  mutable_scene().set_robot_home(robot(r), home);
+  move_robots(current_);  // the same controls, from the new Home
+  scene_changed();
+}
+
+// Controls, or a whole row: a row is told by its length (and wins when both lengths agree only if
+// it is not a valid control vector).
+std::vector<RobotState> Session::states_of(const std::vector<double>& values, const std::string& what) const {
+  const Scene& s = scene();
+  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) return s.states_from_row(values);
+  check_controls(values, what);
+  return s.states_at(values);
+}
+
+std::vector<RobotState> Session::set_robots_config(const std::vector<double>& values) {
+  const Scene& s = scene();
+  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) {
+    // A whole configuration: the robots go exactly there; current_ holds its nearest controls.
+    current_states_ = s.states_from_row(values);
+    current_ = s.parametrisation().controls_for(current_states_);
+    scene_->set_configuration(current_states_);
+  } else {
+    check_controls(values, "controls");
+    move_robots(values);
+  }
+  return current_states_;
+}
+
+CollisionReport Session::check(const std::vector<double>& values) const { return scene().check_states(states_of(values, "config")); }
+
+Eigen::Isometry3d Session::link_pose(int r, int l, const std::vector<double>& values) const {
+  const int checked_robot = robot(r), checked_link = link(checked_robot, l);
+  const std::vector<RobotState> states = values.empty() ? current_states_ : states_of(values, "config");
+  std::vector<Eigen::Isometry3d> poses;
+  scene().robot(checked_robot).forward(states[checked_robot].root, states[checked_robot].joints.data(), poses);
+  return poses[checked_link];
+}
+
+int Session::ik_link(int r) const {
+  const RobotModel& model = scene().robot(robot(r));
+  const int named = model.link_index(scene().spec().robots[r].ik_link);
+  if (named >= 0) return named;
+  // Depth of each link in moving joints, and how deep its subtree goes.
+  const int n = static_cast<int>(model.links.size());
+  std::vector<int> below(n, 0);
+  for (auto it = model.order.rbegin(); it != model.order.rend(); ++it) {
+    const Link& l = model.links[*it];
+    if (l.parent >= 0) below[l.parent] = std::max(below[l.parent], below[*it] + (l.type != JointType::Fixed));
+  }
+  // Down the deepest branch, until it ends or splits into branches as deep as each other (fingers).
+  int tip = 0;
+  for (;;) {
+    std::vector<int> deepest;
+    for (int c = 0; c < n; ++c)
+      if (model.links[c].parent == tip && below[c] + (model.links[c].type != JointType::Fixed) == below[tip] && below[tip] > 0)
+        deepest.push_back(c);
+    if (deepest.size() != 1) return tip;
+    tip = deepest[0];
+  }
+}
+
+IKResult Session::find_ik(int r, int l, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget) const {
+  const Scene& s = scene();
   IKRequest request;
-  request.robot = robot;
-  request.link = s.robot(robot).link_index(name);
-  if (request.link < 0) throw Error("IK link '" + name + "' is not a link of robot " + s.robot_name(robot));
+  request.robot = robot(r);
+  request.link = l < 0 ? ik_link(request.robot) : link(request.robot, l);
+  if (!seed.empty()) check_controls(seed, "IK seed");
   request.target = target;
   request.seed = seed.empty() ? current_ : seed;
   request.time_budget = time_budget;
-  IKResult r = solve_ik(s, request);
-  if (!r.found) throw Error("FindIK: " + r.message);
-  return r;
+  IKResult result = solve_ik(s, request);
+  if (!result.found) throw Error("no IK solution for link " + s.robot(request.robot).links[request.link].name + ": " + result.message);
+  return result;
 }
 
 }  // namespace kautham

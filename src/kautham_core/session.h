@@ -1,6 +1,8 @@
-// The state a planning server keeps between requests: the open problem, its planner, the query,
-// the last solution and the robots' current configuration. Every failure throws kautham::Error
-// with the reason; the session stays usable.
+// One planning session, as a server keeps it between requests: the open problem (Scene), its
+// planner, the query, the last solution and the robots' current configuration. Session is the only
+// thing that changes them, and each change drops exactly the results that depend on it: a scene
+// change drops the solution and the planner's incremental data, a planner change and a query change
+// the solution. Every failure throws kautham::Error with the reason; the session stays usable.
 #pragma once
 #include <memory>
 #include <string>
@@ -14,39 +16,66 @@ namespace kautham {
 
 class Session {
  public:
+  // Seeds OMPL's random numbers, which are process-wide: every session of the process shares them.
+  static void set_seed(unsigned long seed);
+
   void open(const std::string& problem, const std::vector<std::string>& dirs);
   void close();
   bool is_open() const { return scene_ != nullptr; }
-  Scene& scene() const;
-  MotionPlanner& planner() const;
+  const Scene& scene() const;             // throws when no problem is open
+  const MotionPlanner& planner() const;
 
-  // Query: lengths, values in [0, 1] and collisions are checked; a colliding end is refused.
+  // Planner: by Kautham name; parameters as MotionPlanner::set_parameter.
+  void set_planner(const std::string& name);
+  void set_parameter(const std::string& name, const std::string& value);
+
+  // Query (controls): lengths, values in [0, 1] and collisions are checked; a colliding end is refused.
   void set_query(const std::vector<double>& init, const std::vector<double>& goal);
   void set_init(const std::vector<double>& init);
   void set_goal(const std::vector<double>& goal);
-  // Plans the query unless it is already solved; throws why no path was found.
+  // Plans the query unless it is solved already in the scene as it is; throws why no path was found.
   const PlanOutcome& solve();
   std::vector<std::vector<double>> path_rows();
   double last_planning_time() const { return last_planning_time_; }
 
-  // Switches the robots' control set; the query is reset (given, or cleared).
-  void set_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal);
-  // controls, or a whole configuration row (as GetPath gives them): told apart by their length.
-  CollisionReport check(const std::vector<double>& controls_or_row);
-  // Moves the robots (and what they carry) to the controls, or to a whole configuration row;
-  // returns their states.
+  // Switches the robots' control set; the robots stay where they are; the query is reset (given, or cleared).
+  void use_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal);
+
+  // The scene.
+  void set_obstacle_pose(const std::string& obstacle, const Eigen::Isometry3d& pose);
+  Eigen::Isometry3d obstacle_pose(const std::string& obstacle) const;
+  int add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose);
+  void remove_obstacle(const std::string& obstacle);
+  void attach(int robot, int link, const std::string& obstacle);  // where the robots are now
+  void detach(const std::string& obstacle);
+  void set_robot_home(int robot, const Eigen::Isometry3d& home);
+
+  // The robots: controls, or a whole configuration row (as GetPath gives them), told apart by length.
   std::vector<RobotState> set_robots_config(const std::vector<double>& controls_or_row);
   const std::vector<RobotState>& robot_states() const { return current_states_; }
-  void attach(int robot, int link, const std::string& obstacle);
-  void detach(const std::string& obstacle);
-  int obstacle(const std::string& name) const;  // throws for an unknown name, listing the known ones
-  IKResult find_ik(int robot, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget, const std::string& link);
+  CollisionReport check(const std::vector<double>& controls_or_row) const;
+  // World pose of a link at a configuration (controls or a row; empty: the current one).
+  Eigen::Isometry3d link_pose(int robot, int link, const std::vector<double>& controls_or_row) const;
+  // IK of a link (-1: the problem's IK link, see ik_link); the robots do not move.
+  IKResult find_ik(int robot, int link, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget) const;
+  // The link IK places when the caller names none: the problem's <InvKinematic> when it names a
+  // link of the robot, else the tip of the robot's longest chain of moving joints.
+  int ik_link(int robot) const;
 
+  // Indices and names checked, with the reason when they are wrong.
+  int obstacle(const std::string& name) const;
+  int robot(long long index) const;
+  int link(int robot, const std::string& name_or_index) const;
+  int link(int robot, long long index) const;
   void check_controls(const std::vector<double>& controls, const std::string& what) const;
 
  private:
-  void invalidate() { solved_ = false; }
-  std::vector<double> free_end(const std::vector<double>& controls, const std::string& what);
+  Scene& mutable_scene();
+  void scene_changed();
+  void move_robots(std::vector<double> controls);
+  std::vector<RobotState> states_of(const std::vector<double>& controls_or_row, const std::string& what) const;
+  std::vector<double> free_end(const std::vector<double>& controls, const std::string& what) const;
+
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<MotionPlanner> planner_;
   std::vector<double> init_, goal_, current_;

@@ -2,9 +2,8 @@
 // its request, calls the session, and translates back; a failure sets the response to false (-1,
 // or empty), logs the reason at ERROR and keeps it for ~GetLastError. The node never dies on a request.
 // Parameters: ~planner_time_limit (s; used when the problem sets no _Max Planning Time), ~seed
-// (fixes OMPL's random numbers when >= 0), ~log_level (debug, info, warn, error), ~ik_link (the
-// link FindIK places when the problem has no <InvKinematic>), ~ik_time (s, default 1).
-#include <ompl/util/RandomNumbers.h>
+// (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
+// ~ik_time (s, default 1).
 #include <ros/console.h>
 #include <ros/ros.h>
 
@@ -19,8 +18,10 @@
 #include "flextamp/CloseProblem.h"
 #include "flextamp/DetachObstacle.h"
 #include "flextamp/FindIK.h"
+#include "flextamp/FindLinkIK.h"
 #include "flextamp/GetLastError.h"
 #include "flextamp/GetLastPlanComputationTime.h"
+#include "flextamp/GetLinkPose.h"
 #include "flextamp/GetObstaclesNames.h"
 #include "flextamp/GetPath.h"
 #include "flextamp/ObsPos.h"
@@ -39,6 +40,7 @@
 #include "flextamp/SetRobControlsNoQuery.h"
 #include "flextamp/SetRobotsConfig.h"
 #include "flextamp/Solve.h"
+#include "pose.h"
 #include "session.h"
 
 namespace {
@@ -66,27 +68,8 @@ std::vector<double> doubles(const std::vector<float>& v, const std::string& what
   return out;
 }
 
-std::vector<float> floats(const std::vector<double>& v) { return std::vector<float>(v.begin(), v.end()); }
-
-Eigen::Isometry3d pose_from_axis_angle(const std::vector<double>& p) {  // x y z ax ay az angle
-  if (p.size() != 7) throw kautham::Error("a pose needs 7 values (x y z ax ay az angle), given " + std::to_string(p.size()));
-  Eigen::Vector3d axis(p[3], p[4], p[5]);
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(p[0], p[1], p[2]));
-  if (axis.norm() > 1e-12) t.rotate(Eigen::AngleAxisd(p[6], axis.normalized()));
-  else if (std::abs(p[6]) > 1e-12) throw kautham::Error("a pose's rotation axis is zero but its angle is not");
-  return t;
-}
-
-Eigen::Isometry3d pose_from_quaternion(const std::vector<double>& p) {  // x y z qx qy qz qw
-  if (p.size() != 7) throw kautham::Error("a pose needs 7 values (x y z qx qy qz qw), given " + std::to_string(p.size()));
-  const Eigen::Quaterniond q(p[6], p[3], p[4], p[5]);
-  if (q.norm() < 1e-9) throw kautham::Error("a pose's quaternion is zero");
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translate(Eigen::Vector3d(p[0], p[1], p[2]));
-  t.rotate(q.normalized());
-  return t;
-}
+template <class Values>
+std::vector<float> floats(const Values& v) { return std::vector<float>(std::begin(v), std::end(v)); }
 
 class KauthamNode {
  public:
@@ -100,7 +83,7 @@ class KauthamNode {
       ros::console::notifyLoggerLevelsChanged();
     int seed = -1;
     nh_.param("seed", seed, -1);
-    if (seed >= 0) ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+    if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
     advertise();
     ROS_INFO("kautham_node: %zu services under %s", servers_.size(), nh_.getNamespace().c_str());
   }
@@ -125,13 +108,14 @@ class KauthamNode {
     double limit = 0;
     nh_.param("planner_time_limit", limit, 0.0);
     if (limit > 0 && !session_.scene().spec().planner_parameters.count("_Max Planning Time"))
-      session_.planner().set_parameter("_Max Planning Time", std::to_string(limit));
+      session_.set_parameter("_Max Planning Time", std::to_string(limit));
   }
 
   void advertise() {
     using namespace flextamp;
     serve<OpenProblem>("OpenProblem", [this](OpenProblem::Request& req, OpenProblem::Response& res) {
       session_.open(req.problem, req.dir);
+      for (const std::string& warning : session_.scene().spec().warnings) ROS_WARN("kautham_node: %s", warning.c_str());
       apply_default_time_limit();
       ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", req.problem.c_str(),
                session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
@@ -140,11 +124,11 @@ class KauthamNode {
     serve<CloseProblem>("CloseProblem", [this](CloseProblem::Request&, CloseProblem::Response&) { session_.close(); });
     serve<ProblemOpened>("ProblemOpened", [this](ProblemOpened::Request&, ProblemOpened::Response& res) { res.response = session_.is_open(); });
     serve<SetPlannerByName>("SetPlannerByName", [this](SetPlannerByName::Request& req, SetPlannerByName::Response& res) {
-      session_.planner().set_planner(req.name);
+      session_.set_planner(req.name);
       res.response = true;
     });
     serve<SetPlannerParameter>("SetPlannerParameter", [this](SetPlannerParameter::Request& req, SetPlannerParameter::Response& res) {
-      session_.planner().set_parameter(req.parameter, req.value);
+      session_.set_parameter(req.parameter, req.value);
       res.response = true;
     });
     serve<SetQuery>("SetQuery", [this](SetQuery::Request& req, SetQuery::Response& res) {
@@ -180,11 +164,11 @@ class KauthamNode {
     });
     serve<SetRobControls>("SetRobControls", [this](SetRobControls::Request& req, SetRobControls::Response& res) {
       const std::vector<double> init = doubles(req.init, "init"), goal = doubles(req.goal, "goal");
-      session_.set_controls(req.controls, &init, &goal);
+      session_.use_controls(req.controls, &init, &goal);
       res.response = true;
     });
     serve<SetRobControlsNoQuery>("SetRobControlsNoQuery", [this](SetRobControlsNoQuery::Request& req, SetRobControlsNoQuery::Response& res) {
-      session_.set_controls(req.controls, nullptr, nullptr);
+      session_.use_controls(req.controls, nullptr, nullptr);
       res.response = true;
     });
     serve<SetObsControls>("SetObsControls", [this](SetObsControls::Request&, SetObsControls::Response&) {
@@ -200,26 +184,27 @@ class KauthamNode {
       res.collidedObs = c.other;
     });
     serve<ObsPos>("SetObstaclePos", [this](ObsPos::Request& req, ObsPos::Response& res) {
-      session_.scene().set_obstacle_pose(session_.obstacle(req.obsname), pose_from_axis_angle(doubles(req.setPos, "setPos")));
-      res.getPos = obstacle_pose(req.obsname);
+      session_.set_obstacle_pose(req.obsname, kautham::pose_from_axis_angle(doubles(req.setPos, "setPos"), "setPos"));
+      res.getPos = floats(kautham::axis_angle_of(session_.obstacle_pose(req.obsname)));
       res.response = true;
     });
     serve<ObsPos>("GetObstaclePos", [this](ObsPos::Request& req, ObsPos::Response& res) {
-      res.getPos = obstacle_pose(req.obsname);
+      res.getPos = floats(kautham::axis_angle_of(session_.obstacle_pose(req.obsname)));
       res.response = true;
     });
     serve<RobPos>("SetRobotPos", [this](RobPos::Request& req, RobPos::Response& res) {
-      const int r = robot_index(req.index);
-      session_.scene().set_robot_home(r, pose_from_quaternion(doubles(req.setPos, "setPos")));
+      const int r = session_.robot(req.index);
+      session_.set_robot_home(r, kautham::pose_from_quaternion(doubles(req.setPos, "setPos"), "setPos"));
       res.getPos = robot_pose(r);
       res.response = true;
     });
     serve<RobPos>("GetRobotPos", [this](RobPos::Request& req, RobPos::Response& res) {
-      res.getPos = robot_pose(robot_index(req.index));
+      res.getPos = robot_pose(session_.robot(req.index));
       res.response = true;
     });
     serve<AttachObstacle2RobotLink>("AttachObstacle2RobotLink", [this](AttachObstacle2RobotLink::Request& req, AttachObstacle2RobotLink::Response& res) {
-      session_.attach(static_cast<int>(req.robot), static_cast<int>(req.link), req.obs);
+      const int robot = session_.robot(req.robot);
+      session_.attach(robot, session_.link(robot, static_cast<long long>(req.link)), req.obs);
       res.response = true;
     });
     serve<DetachObstacle>("DetachObstacle", [this](DetachObstacle::Request& req, DetachObstacle::Response& res) {
@@ -227,20 +212,32 @@ class KauthamNode {
       res.response = true;
     });
     serve<AddObstacle>("AddObstacle", [this](AddObstacle::Request& req, AddObstacle::Response& res) {
-      res.response = session_.scene().add_obstacle(req.obsname, "", req.scale, pose_from_axis_angle(doubles(req.home, "home")));
+      res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
     });
     serve<RemoveObstacle>("RemoveObstacle", [this](RemoveObstacle::Request& req, RemoveObstacle::Response& res) {
-      session_.scene().remove_obstacle(session_.obstacle(req.obsname));
+      session_.remove_obstacle(req.obsname);
       res.response = true;
     });
     serve<FindIK>("FindIK", [this](FindIK::Request& req, FindIK::Response& res) {
-      std::string link;
-      double time = 1;
-      nh_.param<std::string>("ik_link", link, "");
-      nh_.param("ik_time", time, 1.0);
-      const kautham::IKResult r = session_.find_ik(robot_index(req.robIndx), pose_from_quaternion(doubles(req.pos, "pos")),
-                                                   doubles(req.conf, "conf"), time, link);
+      const kautham::IKResult r = session_.find_ik(session_.robot(req.robIndx), -1, kautham::pose_from_quaternion(doubles(req.pos, "pos"), "pos"),
+                                                   doubles(req.conf, "conf"), ik_time());
       res.conf = floats(r.controls);
+      res.response = true;
+    });
+    serve<FindLinkIK>("FindLinkIK", [this](FindLinkIK::Request& req, FindLinkIK::Response& res) {
+      const int robot = session_.robot(req.robIndx);
+      const int link = req.link.empty() ? session_.ik_link(robot) : session_.link(robot, req.link);
+      if (!(req.time_limit >= 0) || !std::isfinite(req.time_limit)) throw kautham::Error("time_limit must be a finite number >= 0 (0: ~ik_time)");
+      const kautham::IKResult r = session_.find_ik(robot, link, kautham::pose_from_quaternion(doubles(req.pos, "pos"), "pos"),
+                                                   doubles(req.conf, "conf"), req.time_limit > 0 ? req.time_limit : ik_time());
+      res.conf = floats(r.controls);
+      res.link = session_.scene().robot(robot).links[link].name;
+      res.message = r.message;
+      res.response = true;
+    });
+    serve<GetLinkPose>("GetLinkPose", [this](GetLinkPose::Request& req, GetLinkPose::Response& res) {
+      const int robot = session_.robot(req.robot);
+      res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, session_.link(robot, req.link), doubles(req.config, "config"))));
       res.response = true;
     });
     serve<GetLastPlanComputationTime>("GetLastPlanComputationTime",
@@ -253,24 +250,17 @@ class KauthamNode {
     serve<GetLastError>("GetLastError", [this](GetLastError::Request&, GetLastError::Response& res) { res.message = last_error_; });
   }
 
-  int robot_index(int64_t index) const {
-    if (index < 0 || index >= session_.scene().num_robots())
-      throw kautham::Error("no robot " + std::to_string(index) + " (the problem has " + std::to_string(session_.scene().num_robots()) + ")");
-    return static_cast<int>(index);
+  double ik_time() const {
+    double time = 1;
+    nh_.param("ik_time", time, 1.0);
+    return time;
   }
 
-  std::vector<float> obstacle_pose(const std::string& name) const {
-    const Eigen::Isometry3d& t = session_.scene().obstacle_pose(session_.obstacle(name));
-    const Eigen::AngleAxisd a(t.linear());
-    return floats({t.translation().x(), t.translation().y(), t.translation().z(), a.axis().x(), a.axis().y(), a.axis().z(), a.angle()});
-  }
-
+  // The root link's pose with the quaternion of the rows (the control mapping's sign).
   std::vector<float> robot_pose(int r) const {
-    std::vector<kautham::RobotState> states = session_.robot_states();
-    const std::vector<double> row = session_.scene().row(states);
-    size_t offset = 0;
-    for (int k = 0; k < r; ++k) offset += 7 + states[k].joints.size();
-    return floats(std::vector<double>(row.begin() + offset, row.begin() + offset + 7));
+    const kautham::RobotState& s = session_.robot_states()[r];
+    const Eigen::Vector3d t = s.root.translation();
+    return floats(std::vector<double>{t.x(), t.y(), t.z(), s.orientation.x(), s.orientation.y(), s.orientation.z(), s.orientation.w()});
   }
 
   static flextamp::robconf robconf_of(const kautham::RobotState& s) {

@@ -5,6 +5,7 @@
 #include "robot_model.h"
 #include "problem.h"
 #include "scene.h"
+#include "session.h"
 
 using namespace kautham;
 using namespace kautham::test;
@@ -15,7 +16,7 @@ namespace {
 // touch it when it stands at x = 0.8.
 double control_for_x(double x) { return (x + 2) / 4; }
 
-CollisionReport check_at(Scene& scene, double x) {
+CollisionReport check_at(const Scene& scene, double x) {
   const double c[2] = {control_for_x(x), control_for_x(0)};
   return scene.check(c);
 }
@@ -110,19 +111,22 @@ TEST(Collision, AttachedObjectMovesWithItsLinkAndIsCheckedAgainstTheWorld) {
   dir.write("wall.urdf", body_urdf("wall", "<box size=\"2 0.2 1\"/>"));
   // The can overlaps the hand a little (as a grasped object does); the wall lies across y = 0.7,
   // out of the hand's reach at 90 degrees (0.55 m) but not of the can's (0.63 m).
-  Scene scene(read_problem(dir.write("p.xml", planar_problem("arm.urdf", 0, 0, {{"can.urdf", "can", 0.58, 0, 0}, {"wall.urdf", "wall", 0, 0.7, 0}}))));
-  ASSERT_EQ(scene.num_controls(), 1);
-  const double straight = arm_control(0), turned = arm_control(M_PI / 2);
-  EXPECT_EQ(scene.check(&straight).describe(), "arm/hand collides with can");
-  EXPECT_TRUE(scene.check(&turned).free);  // the can stays behind; the hand clears the wall
-  scene.check(&straight);
-  scene.attach(0, 1, scene.obstacle_index("can"));
-  EXPECT_TRUE(scene.check(&straight).free) << "an attached object is not checked against the link holding it";
-  EXPECT_EQ(scene.check(&turned).describe(), "can (attached) collides with wall");
-  scene.check(&straight);
-  scene.detach(scene.obstacle_index("can"));
-  EXPECT_TRUE(scene.check(&turned).free);
-  EXPECT_NEAR(scene.obstacle_pose(scene.obstacle_index("can")).translation().x(), 0.58, 1e-9);
+  Session session;
+  session.open(dir.write("p.xml", planar_problem("arm.urdf", 0, 0, {{"can.urdf", "can", 0.58, 0, 0}, {"wall.urdf", "wall", 0, 0.7, 0}})), {});
+  ASSERT_EQ(session.scene().num_controls(), 1);
+  const std::vector<double> straight{arm_control(0)}, turned{arm_control(M_PI / 2)};
+  EXPECT_EQ(session.check(straight).describe(), "arm/hand collides with can");
+  EXPECT_TRUE(session.check(turned).free);  // the can stays behind; the hand clears the wall
+  session.set_robots_config(straight);
+  session.attach(0, 1, "can");
+  EXPECT_TRUE(session.check(straight).free) << "an attached object is not checked against the link holding it";
+  EXPECT_EQ(session.check(turned).describe(), "can (attached) collides with wall");
+  session.set_robots_config(turned);
+  EXPECT_NEAR(session.obstacle_pose("can").translation().y(), 0.58, 1e-9) << "a carried object is where its link holds it";
+  session.set_robots_config(straight);
+  session.detach("can");
+  EXPECT_TRUE(session.check(turned).free);
+  EXPECT_NEAR(session.obstacle_pose("can").translation().x(), 0.58, 1e-9);
 }
 
 TEST(Collision, SelfCollisionBetweenNonAdjacentLinks) {

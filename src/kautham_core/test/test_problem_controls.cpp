@@ -73,7 +73,7 @@ TEST(Controls, CoupledControlsAndTheLeastSquaresInverse) {
   // p = 0.5 + 0.5 * (0.9 - 0.5) = 0.7 for both DOFs.
   EXPECT_NEAR(states[0].joints[0], 0.7 * 0.35, 1e-9);
   EXPECT_NEAR(states[0].joints[1], -1 + 0.7 * 2, 1e-9);
-  const Eigen::VectorXd back = scene.controls().controls_for(scene.parameters_from_states(states));
+  const Eigen::VectorXd back = scene.controls().controls_for(scene.parametrisation().parameters(states));
   EXPECT_NEAR(back[0], 0.9, 1e-9);
   // Clamping: p never leaves [0, 1].
   const double high = 1.0;
@@ -95,10 +95,10 @@ TEST(Controls, SwitchingTheControlFileKeepsTheProblem) {
   const std::string arm = dir.write("arm.cntr", R"(<ControlSet><Control name="arm"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
   Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}))));
   EXPECT_EQ(scene.num_controls(), 4);
-  scene.set_controls_file(arm);
+  scene.set_controls(scene.parametrisation().read_controls(arm));
   EXPECT_EQ(scene.num_controls(), 1);
   const std::string bad = dir.write("bad.cntr", R"(<ControlSet><Control name="x"><DOF name="tiago/elbow" value="1"/></Control></ControlSet>)");
-  EXPECT_NE(error_of([&] { scene.set_controls_file(bad); }).find("line 1, <DOF>: unknown DOF 'tiago/elbow'"), std::string::npos);
+  EXPECT_NE(error_of([&] { scene.set_controls(scene.parametrisation().read_controls(bad)); }).find("line 1, <DOF>: unknown DOF 'tiago/elbow'"), std::string::npos);
   EXPECT_EQ(scene.num_controls(), 1);  // unchanged after the failure
 }
 
@@ -127,8 +127,19 @@ TEST(ProblemErrors, EveryBadInputIsNamed) {
             std::string::npos);
   dir.write("broken.urdf", "<robot name=\"x\"><link name=\"a\"/><joint name=\"j\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>");
   EXPECT_NE(problem_error(planar_problem("broken.urdf", -1, 1, {})).find("broken.urdf: invalid URDF"), std::string::npos);
-  EXPECT_NE(problem_error(planar_problem("tiago.urdf", -1, 1, {{"box.urdf", "b", 3, 3, 0}, {"box.urdf", "b", 5, 5, 0}})).find("two obstacles are named 'b'"),
-            std::string::npos);
+}
+
+// Kautham keeps one of two obstacles of the same name; every one stays here, the later ones renamed.
+TEST(ProblemFiles, ObstaclesOfOneNameAreKeptAndRenamed) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("box.urdf", body_urdf("box", "<box size=\"0.2 0.2 0.2\"/>"));
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {{"box.urdf", "b", 3, 3, 0}, {"box.urdf", "b", 5, 5, 0}}))));
+  ASSERT_EQ(scene.num_obstacles(), 2);
+  EXPECT_EQ(scene.obstacle_name(1), "b_2");
+  EXPECT_NEAR(scene.obstacle_pose(1).translation().x(), 5, 1e-12);
+  ASSERT_EQ(scene.spec().warnings.size(), 1u);
+  EXPECT_NE(scene.spec().warnings[0].find("line 1: a second obstacle named 'b' is named 'b_2'"), std::string::npos) << scene.spec().warnings[0];
 }
 
 TEST(ProblemErrors, PlannerNamesAndParameters) {
@@ -160,7 +171,7 @@ TEST(Controls, ControlledYawIsCentredUncontrolledYawKeepsHome) {
   scene.states_from_controls(&quarter, states);
   EXPECT_NEAR(states[0].orientation.z(), std::sin(M_PI / 4), 1e-9);
   EXPECT_NEAR(states[0].orientation.w(), std::cos(M_PI / 4), 1e-9);
-  scene.set_controls_file(dir.path("arm.cntr"));
+  scene.set_controls(scene.parametrisation().read_controls(dir.path("arm.cntr")));
   scene.states_from_controls(&quarter, states);
   EXPECT_NEAR(states[0].orientation.w(), 1.0, 1e-9);  // no yaw control: the Home orientation
 }

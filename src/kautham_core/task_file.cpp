@@ -1,0 +1,102 @@
+#include "task_file.h"
+
+#include <tinyxml2.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "error.h"
+#include "xml_input.h"
+
+namespace kautham {
+
+TaskFile read_task_file(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", "cannot read the task file: " + std::string(doc.ErrorName()));
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  if (!root || std::string(root->Name()) != "Task") throw Error(path, "", "expected the root element <Task>");
+  TaskFile task;
+  task.name = root->Attribute("name") ? root->Attribute("name") : "";
+  for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string tag = e->Name();
+    if (tag == "Initialstate") {
+      for (const tinyxml2::XMLElement* o = e->FirstChildElement(); o; o = o->NextSiblingElement()) {
+        if (std::string(o->Name()) != "Object" || !o->Attribute("object")) throw Error(path, where(o), "expected <Object object=\"NAME\">");
+        const std::vector<double> p = parse_numbers(text_of(o), path, where(o));
+        if (p.size() != 7) throw Error(path, where(o), "a pose needs 7 numbers (x y z ax ay az angle), found " + std::to_string(p.size()));
+        std::array<double, 7> pose;
+        std::copy(p.begin(), p.end(), pose.begin());
+        task.objects.push_back({o->Attribute("object"), pose});
+      }
+    } else if (tag == "Transit" || tag == "Transfer") {
+      TaskSegment s;
+      s.kind = tag;
+      if (tag == "Transfer") {
+        if (!e->Attribute("object")) throw Error(path, where(e), "missing attribute 'object'");
+        s.object = e->Attribute("object");
+        s.robot = static_cast<int>(number_attribute(e, "robot", path, false, 0));
+        s.link = static_cast<int>(number_attribute(e, "link", path, false, 0));
+      }
+      for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+        if (std::string(c->Name()) != "Conf") throw Error(path, where(c), "expected <Conf>");
+        s.rows.push_back(parse_numbers(text_of(c), path, where(c)));
+      }
+      task.segments.push_back(std::move(s));
+    } else {
+      throw Error(path, where(e), "unknown element: expected Initialstate, Transit or Transfer");
+    }
+  }
+  return task;
+}
+
+void write_task_file(const std::string& path, const TaskFile& task) {
+  auto numbers = [](auto begin, auto end) {
+    std::ostringstream text;
+    text << std::setprecision(9) << ' ';
+    for (auto it = begin; it != end; ++it) text << *it << ' ';
+    return text.str();
+  };
+  tinyxml2::XMLPrinter xml;  // escapes names
+  xml.PushHeader(false, true);
+  xml.OpenElement("Task");
+  xml.PushAttribute("name", task.name.c_str());
+  xml.OpenElement("Initialstate");
+  for (const auto& [name, pose] : task.objects) {
+    xml.OpenElement("Object");
+    xml.PushAttribute("object", name.c_str());
+    xml.PushText(numbers(pose.begin(), pose.end()).c_str());
+    xml.CloseElement();
+  }
+  xml.CloseElement();
+  for (const TaskSegment& s : task.segments) {
+    xml.OpenElement(s.kind.c_str());
+    if (s.kind == "Transfer") {
+      xml.PushAttribute("object", s.object.c_str());
+      xml.PushAttribute("robot", s.robot);
+      xml.PushAttribute("link", s.link);
+    }
+    for (const std::vector<double>& row : s.rows) {
+      xml.OpenElement("Conf");
+      xml.PushText(numbers(row.begin(), row.end()).c_str());
+      xml.CloseElement();
+    }
+    xml.CloseElement();
+  }
+  xml.CloseElement();
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    f << xml.CStr();
+    if (!f) {
+      std::remove(tmp.c_str());
+      throw Error(path, "", "cannot write the task file");
+    }
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace kautham

@@ -1,0 +1,23 @@
+// Reading numbers from Kautham's XML files (problems, control sets, task files), with errors that
+// name the file, the line and the element. One helper for every reader.
+#pragma once
+#include <tinyxml2.h>
+
+#include <string>
+#include <vector>
+
+namespace kautham {
+
+// "line 12, <Home>"
+std::string where(const tinyxml2::XMLElement* e);
+// Every whitespace-separated word of `text` as a finite number; throws naming file and place.
+std::vector<double> parse_numbers(const std::string& text, const std::string& file, const std::string& place);
+// The attribute as one finite number; `fallback` when absent and not required.
+double number_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& file, bool required, double fallback = 0);
+// Text of an element, "" when it has none.
+std::string text_of(const tinyxml2::XMLElement* e);
+// Input quoted in a message: at most a short printable excerpt, so that no file is disclosed
+// through an error and no control character reaches a log.
+std::string excerpt(const std::string& input, size_t max_length = 32);
+
+}  // namespace kautham
