@@ -7,7 +7,6 @@
     <param name="planner_time_limit" value="$(arg planner_time_limit)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="log_level" value="$(arg log_level)"/>
-    <param name="ik_link" value="arm_tool_link"/>
     <param name="ik_time" value="3"/>
   </node>
 </launch>

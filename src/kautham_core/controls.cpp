@@ -84,7 +84,8 @@ ControlSet ControlSet::one_per_parameter(const std::vector<std::string>& paramet
 }
 
 void ControlSet::finish() {
-  pseudo_inverse_ = map_.completeOrthogonalDecomposition().pseudoInverse();
+  // Eigen's decomposition does not take an empty matrix (a problem whose robots have nothing to move).
+  pseudo_inverse_ = map_.cols() == 0 ? Eigen::MatrixXd(0, map_.rows()) : Eigen::MatrixXd(map_.completeOrthogonalDecomposition().pseudoInverse());
 }
 
 Eigen::VectorXd ControlSet::parameters(const double* controls) const {

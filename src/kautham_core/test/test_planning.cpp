@@ -4,36 +4,13 @@
 
 #include "fixtures.h"
 #include "ik.h"
+#include "path_check.h"
 #include "planner.h"
 #include "problem.h"
 #include "scene.h"
 
 using namespace kautham;
 using namespace kautham::test;
-
-namespace {
-
-// Re-checks a path state by state and edge by edge, four times finer than the planner did.
-void expect_collision_free(Scene& scene, const PlanOutcome& path, double resolution) {
-  ASSERT_FALSE(path.controls.empty());
-  const int n = scene.num_controls();
-  std::vector<double> probe(n);
-  for (size_t k = 0; k < path.controls.size(); ++k) {
-    const CollisionReport at_state = scene.check(path.controls[k].data());
-    ASSERT_TRUE(at_state.free) << "state " << k << " of " << path.controls.size() << ": " << at_state.describe();
-    if (k == 0) continue;
-    const std::vector<double>& a = path.controls[k - 1];
-    const std::vector<double>& b = path.controls[k];
-    const int steps = std::max(1, static_cast<int>(std::ceil(scene.max_displacement(a.data(), b.data()) / (resolution / 4))));
-    for (int s = 1; s < steps; ++s) {
-      for (int i = 0; i < n; ++i) probe[i] = a[i] + (b[i] - a[i]) * s / steps;
-      const CollisionReport c = scene.check(probe.data());
-      ASSERT_TRUE(c.free) << "edge " << k << " step " << s << "/" << steps << ": " << c.describe();
-    }
-  }
-}
-
-}  // namespace
 
 TEST(Planning, MazeSuccessRateOver20Runs) {
   TempDir dir;
