@@ -26,6 +26,7 @@ SERVICES = {
     "DetachObstacle": srv.DetachObstacle, "AddObstacle": srv.AddObstacle, "RemoveObstacle": srv.RemoveObstacle,
     "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
     "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
+    "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose,
 }
 ARM_INIT = [0, 0.0208, 0.0854, 0.6807, 0.9973, 0.3884, 0.2707, 0.5, 0.5]
 BASE_A = [0.541667, 0.5, 0.0]           # base at counter A
@@ -117,19 +118,68 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
         self.assertTrue(self.call["Solve"]().response, self.last_error())
 
-    def test_find_ik_returns_a_pose_it_reaches(self):
+    def link_pose(self, link, config):
+        res = self.call["GetLinkPose"](robot=0, link=link, config=config)
+        self.assertTrue(res.response, self.last_error())
+        return list(res.pose)
+
+    def assert_reaches(self, link, conf, target):
+        reached = self.link_pose(link, conf)
+        self.assertLess(math.dist(reached[:3], target[:3]), 2e-3, (reached, target))
+        dot = abs(sum(a * b for a, b in zip(reached[3:], target[3:])))
+        self.assertGreater(dot, math.cos(0.02 / 2), (reached, target))  # within 0.02 rad
+        res = self.call["CheckCollision"](config=conf)
+        self.assertTrue(res.collisionFree, res.msg)
+
+    def test_find_ik_reaches_the_pose_it_is_given(self):
         self.open(ARM)
         init, goal = self.query()
-        # Where the tool is at the goal: the robot moves there, and the path's last row tells.
-        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response)
-        res = self.call["FindIK"](pos=[0.6, -0.3, 1.05, 0, 0, 0, 1], robIndx=0, armType=False, maintSameWrist=False, conf=init)
-        if res.response:
-            self.assertEqual(len(res.conf), 9)
-            self.assertTrue(self.call["CheckCollision"](config=res.conf).collisionFree)
-        else:
-            self.assertIn("FindIK", self.last_error())
+        # A pose the tool reaches: where it is at the query's goal.
+        target = self.link_pose("arm_tool_link", goal)
+        res = self.call["FindLinkIK"](pos=target, robIndx=0, link="arm_tool_link", conf=init, time_limit=5)
+        self.assertTrue(res.response, self.last_error())
+        self.assertEqual(res.link, "arm_tool_link")
+        self.assertEqual(len(res.conf), 9)
+        self.assert_reaches("arm_tool_link", res.conf, target)
+        # Kautham's FindIK places the problem's IK link; FindLinkIK with no link says which that is.
+        default = self.call["FindLinkIK"](pos=target, robIndx=0, link="", conf=init, time_limit=0.05).link
+        self.assertTrue(default, self.last_error())
+        target = self.link_pose(default, goal)
+        res = self.call["FindIK"](pos=target, robIndx=0, armType=False, maintSameWrist=False, conf=init)
+        self.assertTrue(res.response, self.last_error())
+        self.assert_reaches(default, res.conf, target)
         self.assert_fails(self.call["FindIK"](pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, armType=False, maintSameWrist=False,
-                                              conf=init).response, "FindIK")
+                                              conf=init).response, "no IK solution")
+
+    def test_a_path_after_an_obstacle_moves_onto_it_is_planned_again(self):
+        self.open(BASE)
+        self.assertTrue(self.call["SetQuery"](init=BASE_A, goal=BASE_B).response, self.last_error())
+        self.assertTrue(self.call["Solve"]().response, self.last_error())
+        rows = self.call["GetPath"]().response
+        middle = rows[len(rows) // 2].v
+        box = [middle[0], middle[1], 0.3, 0, 0, 1, 0]
+        self.assertTrue(self.call["SetObstaclePos"](obsname="glassB", setPos=box).response, self.last_error())
+        self.assertFalse(self.call["CheckCollision"](config=middle).collisionFree, "the glass blocks the old path")
+        after = self.call["GetPath"]().response
+        if not after:
+            self.assertIn("GetPath", self.last_error())  # a clear failure, not the old path
+        for row in after:
+            res = self.call["CheckCollision"](config=row.v)
+            self.assertTrue(res.collisionFree, res.msg)
+
+    def test_robot_pose_follows_set_robot_pos(self):
+        self.open(ARM)
+        init, _ = self.query()  # where the robots stand after OpenProblem
+        moved = self.call["SetRobotPos"](index=0, setPos=[1, 2, 0, 0, 0, 0, 1])
+        self.assertTrue(moved.response, self.last_error())
+        after = self.call["GetRobotPos"](index=0, setPos=[]).getPos
+        self.assertEqual(list(moved.getPos), list(after))
+        # The base where the core's parametrisation puts it for the same controls from the new Home.
+        base = self.call["SetRobotsConfig"](controls=init).config[0].base
+        expected = [base.position.x, base.position.y, base.position.z,
+                    base.orientation.x, base.orientation.y, base.orientation.z, base.orientation.w]
+        for a, b in zip(after, expected):
+            self.assertAlmostEqual(a, b, delta=1e-5)
 
     def test_bad_requests_are_refused_and_explained(self):
         self.call["CloseProblem"]()
@@ -149,7 +199,11 @@ class KauthamNodeTest(unittest.TestCase):
         self.assert_fails(self.call["DetachObstacle"](obsname="spoon").response, "unknown obstacle 'spoon' (known:")
         self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=3, link=0, obs="redcan").response, "no robot 3")
         self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=0, link=99, obs="redcan").response, "no link 99")
-        self.assert_fails(self.call["SetObstaclePos"](obsname="redcan", setPos=[1, 2]).response, "a pose needs 7 values")
+        self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=0, link=4294967310, obs="redcan").response,
+                          "no link 4294967310")
+        self.assert_fails(self.call["AttachObstacle2RobotLink"](robot=4294967296, link=0, obs="redcan").response,
+                          "no robot 4294967296")
+        self.assert_fails(self.call["SetObstaclePos"](obsname="redcan", setPos=[1, 2]).response, "setPos needs 7 values")
         self.assert_fails(self.call["SetRobControlsNoQuery"](controls="controls/missing.cntr").response, "not found")
         self.assert_fails(self.call["CheckCollision"](config=[0.5] * 5).response, "config has 5 values")
         self.assertEqual(self.call["AddObstacle"](obsname="models/nothing.urdf", scale=1, home=[0] * 7).response, -1)
