@@ -46,7 +46,7 @@ def write_task(path, kautham_problem, objects, segments):
 def read_task(path):
     """(objects, segments) of a task file, for checks and pictures."""
     root = etree.parse(path).getroot()
-    objects = [(o.get("object"), [float(x) for x in o.text.split()]) for o in root.find("Initialstate")]
+    objects = [(o.get("object"), [float(x) for x in o.text.split()]) for o in root.find("Initialstate").iterfind("Object")]
     segments = []
     for e in root:
         if e.tag in ("Transit", "Transfer"):

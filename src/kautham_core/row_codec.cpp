@@ -26,7 +26,7 @@ std::vector<double> RowCodec::row(const std::vector<RobotState>& states) const {
 
 std::vector<RobotState> RowCodec::states(const std::vector<double>& row) const {
   if (row.size() != names_.size())
-    throw Error("a configuration row has " + std::to_string(names_.size()) + " values (see PathDofNames), given " + std::to_string(row.size()));
+    throw Error("a configuration row has " + std::to_string(names_.size()) + " values (one per row name), given " + std::to_string(row.size()));
   std::vector<RobotState> states(robot_names_.size());
   size_t k = 0;
   for (size_t i = 0; i < robot_names_.size(); ++i) {
