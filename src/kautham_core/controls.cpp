@@ -36,7 +36,7 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
   ControlSet set;
   set.file_ = path;
   set.offset_ = default_offsets;
-  std::vector<bool> explicit_offset(parameter_names.size(), false);
+  set.named_.assign(parameter_names.size(), false);
   std::vector<Eigen::VectorXd> columns;
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
@@ -44,15 +44,18 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
       for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF")) {
         const int i = parameter_index(d, index, path);
         set.offset_[i] = number_attribute(d, "value", path, true, 0);
-        explicit_offset[i] = true;
+        set.named_[i] = true;
       }
     } else if (tag == "Control") {
       const char* name = e->Attribute("name");
       if (!name) throw Error(path, where(e), "missing attribute 'name'");
       const double eig = number_attribute(e, "eigValue", path, false, 1);
       Eigen::VectorXd column = Eigen::VectorXd::Zero(static_cast<int>(parameter_names.size()));
-      for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF"))
-        column[parameter_index(d, index, path)] = eig * number_attribute(d, "value", path, true, 0);
+      for (const tinyxml2::XMLElement* d = e->FirstChildElement("DOF"); d; d = d->NextSiblingElement("DOF")) {
+        const int i = parameter_index(d, index, path);
+        column[i] = eig * number_attribute(d, "value", path, true, 0);
+        set.named_[i] = true;
+      }
       set.names_.push_back(name);
       columns.push_back(column);
     } else {
@@ -62,9 +65,6 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
   if (columns.empty()) throw Error(path, "", "no <Control> in the control set");
   set.map_.resize(static_cast<int>(parameter_names.size()), static_cast<int>(columns.size()));
   for (size_t j = 0; j < columns.size(); ++j) set.map_.col(static_cast<int>(j)) = columns[j];
-  // A controlled DOF without an offset is centred (0.5), so that its control spans its range.
-  for (int i = 0; i < set.map_.rows(); ++i)
-    if (!explicit_offset[i] && set.map_.row(i).cwiseAbs().maxCoeff() > 0) set.offset_[i] = 0.5;
   set.finish();
   return set;
 }
@@ -73,11 +73,13 @@ ControlSet ControlSet::one_per_parameter(const std::vector<std::string>& paramet
                                          const Eigen::VectorXd& default_offsets) {
   ControlSet set;
   set.offset_ = default_offsets;
+  set.named_.assign(parameter_names.size(), false);
   set.map_ = Eigen::MatrixXd::Zero(static_cast<int>(parameter_names.size()), static_cast<int>(controlled.size()));
   for (size_t j = 0; j < controlled.size(); ++j) {
     set.names_.push_back(parameter_names[controlled[j]]);
     set.map_(controlled[j], static_cast<int>(j)) = 1;
     set.offset_[controlled[j]] = 0.5;
+    set.named_[controlled[j]] = true;
   }
   set.finish();
   return set;

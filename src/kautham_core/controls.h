@@ -10,7 +10,7 @@ namespace kautham {
 class ControlSet {
  public:
   // parameter_names: every DOF parameter of the scene ("robot/X", ..., "robot/<child link>").
-  // default_offsets: the offset of each parameter when the file gives none.
+  // default_offsets: the offset of each parameter when the file gives none (Kautham: 0.5 for all).
   static ControlSet read(const std::string& path, const std::vector<std::string>& parameter_names,
                          const Eigen::VectorXd& default_offsets);
   // One control per given parameter index.
@@ -21,6 +21,9 @@ class ControlSet {
   const std::vector<std::string>& names() const { return names_; }
   const std::string& file() const { return file_; }
   const Eigen::MatrixXd& matrix() const { return map_; }
+  // Whether the file names the parameter (in <Offset> or in a <Control>): a robot's base moves only
+  // when its control set names one of its base DOFs.
+  bool names(int parameter) const { return named_[parameter]; }
 
   Eigen::VectorXd parameters(const double* controls) const;          // clamped to [0, 1]
   Eigen::VectorXd parameters_unclamped(const Eigen::VectorXd& controls) const;
@@ -33,6 +36,7 @@ class ControlSet {
   Eigen::MatrixXd map_;       // parameters x controls: eigValue * value
   Eigen::VectorXd offset_;
   Eigen::MatrixXd pseudo_inverse_;
+  std::vector<bool> named_;
   void finish();
 };
 

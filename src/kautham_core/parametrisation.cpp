@@ -15,8 +15,7 @@ void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d
   std::vector<double> offsets(default_offsets_.data(), default_offsets_.data() + default_offsets_.size());
   for (const char* base : {"X", "Y", "Z", "X1", "X2", "X3"}) {
     parameter_names_.push_back(name + "/" + base);
-    // Orientation offsets default to 0: the base keeps its Home orientation.
-    offsets.push_back(base[1] ? 0.0 : 0.5);
+    offsets.push_back(0.5);  // Kautham's default for every DOF, X1 X2 X3 included
   }
   for (size_t l = 1; l < model.links.size(); ++l) {
     parameter_names_.push_back(name + "/" + model.links[l].name);
@@ -27,11 +26,24 @@ void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d
   robots_.push_back(std::move(r));
 }
 
+// The world-frame Limits corners in the Home frame; an axis whose bounds coincide there (or that
+// has no Limits) stays at Home.
 void Parametrisation::update_base_range(RobotDofs& r) const {
+  Eigen::Vector3d low, high;
   for (int a = 0; a < 3; ++a) {
-    r.base_min[a] = r.limits[a].min;
-    r.base_max[a] = r.limits[a].max;
+    low[a] = r.limits[a].given ? r.limits[a].min : r.home.translation()[a];
+    high[a] = r.limits[a].given ? r.limits[a].max : r.home.translation()[a];
   }
+  r.base_min = r.home.inverse() * low;
+  r.base_max = r.home.inverse() * high;
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(r.base_max[a] - r.base_min[a]) < 1e-12) r.base_min[a] = r.base_max[a] = 0;
+}
+
+bool Parametrisation::base_moves(int robot) const {
+  for (int k = 0; k < kBaseParameters; ++k)
+    if (controls_.names(robots_[robot].first_parameter + k)) return true;
+  return false;
 }
 
 void Parametrisation::set_home(int robot, const Eigen::Isometry3d& home) {
@@ -43,7 +55,11 @@ ControlSet Parametrisation::read_controls(const std::string& path) const {
   return ControlSet::read(path, parameter_names_, default_offsets_);
 }
 
+// One control per moving DOF: every base axis with a range, and every joint that is not fixed.
+// The base orientation is not controlled and keeps Home's (offsets X1 X2 X3 of 0).
 ControlSet Parametrisation::default_controls() const {
+  Eigen::VectorXd offsets = default_offsets_;
+  for (const RobotDofs& r : robots_) offsets.segment<3>(r.first_parameter + 3).setZero();
   std::vector<int> controlled;
   for (const RobotDofs& r : robots_) {
     for (int a = 0; a < 3; ++a)
@@ -51,7 +67,7 @@ ControlSet Parametrisation::default_controls() const {
     for (size_t j = 0; j < r.joints.size(); ++j)
       if (r.joints[j].type != JointType::Fixed) controlled.push_back(r.first_parameter + kBaseParameters + static_cast<int>(j));
   }
-  return ControlSet::one_per_parameter(parameter_names_, controlled, default_offsets_);
+  return ControlSet::one_per_parameter(parameter_names_, controlled, offsets);
 }
 
 void Parametrisation::states(const double* controls, std::vector<RobotState>& out) const {
@@ -69,10 +85,13 @@ void Parametrisation::states_from_parameters(const Eigen::VectorXd& p, std::vect
                                                     std::sqrt(p1) * std::cos(2 * M_PI * p2), std::sqrt(1 - p1) * std::sin(M_PI * p3))
                                      .normalized();
     RobotState& s = out[i];
+    const bool moves = base_moves(static_cast<int>(i));
     s.root = r.home;
-    s.root.translate(position);
-    s.root.rotate(q);
-    s.orientation = Eigen::Quaterniond(r.home.linear()) * q;
+    if (moves) {
+      s.root.translate(position);
+      s.root.rotate(q);
+    }
+    s.orientation = moves ? Eigen::Quaterniond(r.home.linear()) * q : Eigen::Quaterniond(r.home.linear());
     s.joints.resize(r.joints.size());
     for (size_t j = 0; j < r.joints.size(); ++j) {
       const RobotDofs::Joint& joint = r.joints[j];

@@ -28,8 +28,10 @@ struct RobotDofs {
   };
   std::string name;
   Eigen::Isometry3d home = Eigen::Isometry3d::Identity();
-  Limit limits[3];                  // X, Y, Z as the problem gives them
-  Eigen::Vector3d base_min = Eigen::Vector3d::Zero(), base_max = Eigen::Vector3d::Zero();  // in the Home frame
+  Limit limits[3];                  // X, Y, Z as the problem gives them: world-frame bounds
+  // The Limits' corners in the Home frame: the base position in that frame is
+  // base_min + p (base_max - base_min) per axis, and the root's world pose Home * (that, R(X1 X2 X3)).
+  Eigen::Vector3d base_min = Eigen::Vector3d::Zero(), base_max = Eigen::Vector3d::Zero();
   std::vector<Joint> joints;        // per non-root link
   int first_parameter = 0;
 };
@@ -42,6 +44,8 @@ class Parametrisation {
   int num_robots() const { return static_cast<int>(robots_.size()); }
   const RobotDofs& robot(int r) const { return robots_[r]; }
   void set_home(int r, const Eigen::Isometry3d& home);
+  // The base moves only when the active control set names one of its DOFs X Y Z X1 X2 X3.
+  bool base_moves(int r) const;
 
   // Every DOF parameter ("robot/X", ..., "robot/<child link>") and its offset when a file gives none.
   const std::vector<std::string>& parameter_names() const { return parameter_names_; }

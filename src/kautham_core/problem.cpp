@@ -57,7 +57,7 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
       const std::string a = axis ? axis : "";
       const int i = a == "X" ? 0 : a == "Y" ? 1 : a == "Z" ? 2 : -1;
       if (i < 0) throw Error(file, where(c), "name must be X, Y or Z, found '" + a + "'");
-      body.limits[i] = {number_attribute(c, "min", file, true), number_attribute(c, "max", file, true)};
+      body.limits[i] = {number_attribute(c, "min", file, true), number_attribute(c, "max", file, true), true};
       if (body.limits[i].min > body.limits[i].max) throw Error(file, where(c), "min is greater than max");
     } else if (tag == "Home") {
       HomePose& h = body.home;

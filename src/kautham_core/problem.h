@@ -12,7 +12,8 @@ struct HomePose {
 };
 
 struct Limit {
-  double min = 0, max = 0;  // min == max fixes the coordinate
+  double min = 0, max = 0;  // world-frame bounds of the base position on one axis
+  bool given = false;       // an axis without <Limits> stays at Home
 };
 
 struct BodySpec {           // a <Robot> or an <Obstacle>
@@ -20,7 +21,7 @@ struct BodySpec {           // a <Robot> or an <Obstacle>
   std::string name;         // KauthamName, else the URDF's robot name (filled when loaded)
   double scale = 1;
   HomePose home;
-  Limit limits[3];          // X, Y, Z in the Home frame
+  Limit limits[3];          // X, Y, Z in the world frame
   bool collision_enabled = true;
   std::string ik_link;      // <InvKinematic name=...>
   int line = 0;             // of the element, for messages

@@ -62,6 +62,8 @@
     <collision><origin xyz="0 0 0.03" rpy="0 0 0"/><geometry><cylinder radius="0.035" length="0.04"/></geometry></collision>
   </link>
   <link name="arm_tool_link">
+    <visual><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.006 0.006 0.006"/></geometry><material name="m_arm_tool_link"><color rgba="0.7 0.7 0.7 1"/></material></visual>
+    <collision><origin xyz="0 0 0" rpy="0 0 0"/><geometry><box size="0.006 0.006 0.006"/></geometry></collision>
   </link>
   <link name="gripper_link">
     <visual><origin xyz="0 0 -0.06" rpy="0 0 0"/><geometry><box size="0.05 0.12 0.09"/></geometry><material name="m_gripper_link"><color rgba="0.7 0.7 0.7 1"/></material></visual>

@@ -4,6 +4,7 @@
 #include "fixtures.h"
 #include "planner.h"
 #include "problem.h"
+#include "pose.h"
 #include "scene.h"
 
 using namespace kautham;
@@ -34,12 +35,13 @@ std::string error_of(const std::function<void()>& f) {
 
 }  // namespace
 
-// The checked numbers of the notes: offsets X 0.603, Y 0.602, X3 0.740 on [-3, 3], torso 0.759.
+// The checked numbers of the notes: offsets X 0.603, Y 0.602, X3 0.740 on [-3, 3], torso 0.759
+// (with X1 = X2 = 0 written out: Kautham's default 0.5 would tilt the base).
 TEST(Controls, MappingReproducesTheCheckedNumbers) {
   TempDir dir;
   dir.write("tiago.urdf", kTorsoRobot);
   dir.write("base.cntr", R"(<ControlSet><Offset><DOF name="tiago/X" value="0.603"/><DOF name="tiago/Y" value="0.602"/>
-    <DOF name="tiago/X3" value="0.740"/><DOF name="tiago/torso_lift_link" value="0.759"/></Offset>
+    <DOF name="tiago/X1" value="0"/><DOF name="tiago/X2" value="0"/><DOF name="tiago/X3" value="0.740"/><DOF name="tiago/torso_lift_link" value="0.759"/></Offset>
     <Control name="arm" eigValue="1"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
   const std::string problem = dir.write("p.xml", planar_problem("tiago.urdf", -3, 3, {}, "<Controls robot=\"base.cntr\"/>"));
   Scene scene(read_problem(problem));
@@ -160,18 +162,73 @@ TEST(ProblemErrors, PlannerNamesAndParameters) {
   EXPECT_NE(planner.solve({0.5, 0.5, 0.5, std::nan("")}, {0.5, 0.5, 0.5, 0.5}).message.find("outside [0, 1]"), std::string::npos);
 }
 
-TEST(Controls, ControlledYawIsCentredUncontrolledYawKeepsHome) {
+// Offsets default to 0.5 for every DOF, X1 X2 X3 included; the base moves only when the control
+// set names one of its DOFs.
+TEST(Controls, OffsetsDefaultToOneHalfAndTheBaseMovesOnlyWhenNamed) {
   TempDir dir;
   dir.write("tiago.urdf", kTorsoRobot);
   dir.write("yaw.cntr", R"(<ControlSet><Control name="yaw"><DOF name="tiago/X3" value="1"/></Control></ControlSet>)");
+  dir.write("upright.cntr", R"(<ControlSet><Offset><DOF name="tiago/X1" value="0"/><DOF name="tiago/X2" value="0"/></Offset>
+    <Control name="yaw"><DOF name="tiago/X3" value="1"/></Control></ControlSet>)");
   dir.write("arm.cntr", R"(<ControlSet><Control name="arm"><DOF name="tiago/arm_link" value="1"/></Control></ControlSet>)");
+  // Limits X, Y [-1, 1] and Z [0, 0], Home at the origin.
   Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}, "<Controls robot=\"yaw.cntr\"/>"))));
-  const double quarter = 0.25;  // yaw = 2 pi * 0.25
+  const double quarter = 0.25;
   std::vector<RobotState> states;
+  // X1 = X2 = 0.5, X3 = 0.5 + (0.25 - 0.5) = 0.25: q = (sqrt(.5) sin(pi), sqrt(.5) cos(pi), sqrt(.5) sin(pi/4),
+  // sqrt(.5) cos(pi/4)) = (0, -0.7071, 0.5, 0.5); X, Y at p = 0.5: the middle of [-1, 1].
   scene.states_from_controls(&quarter, states);
+  EXPECT_TRUE(states[0].orientation.coeffs().isApprox(Eigen::Vector4d(0, -std::sqrt(0.5), 0.5, 0.5), 1e-9)) << states[0].orientation.coeffs().transpose();
+  EXPECT_TRUE(states[0].root.translation().isZero(1e-12));
+  scene.set_controls(scene.parametrisation().read_controls(dir.path("upright.cntr")));
+  scene.states_from_controls(&quarter, states);  // X1 = 0: a pure yaw of 2 pi 0.25
   EXPECT_NEAR(states[0].orientation.z(), std::sin(M_PI / 4), 1e-9);
   EXPECT_NEAR(states[0].orientation.w(), std::cos(M_PI / 4), 1e-9);
   scene.set_controls(scene.parametrisation().read_controls(dir.path("arm.cntr")));
-  scene.states_from_controls(&quarter, states);
-  EXPECT_NEAR(states[0].orientation.w(), 1.0, 1e-9);  // no yaw control: the Home orientation
+  scene.set_robot_home(0, Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.2, 0.1)));
+  scene.states_from_controls(&quarter, states);  // no base DOF named: the base at Home
+  EXPECT_TRUE(states[0].root.isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.3, 0.2, 0.1))));
+  EXPECT_NEAR(states[0].orientation.w(), 1.0, 1e-12);
+}
+
+// Kautham's own warehouse task file: TIAGo with Limits X [0, 5.8], Y [0, 11.6], Z [0.0985, 0.0986],
+// Home (5, 3, 0.0985), controls for X, Y, X3 and offsets X1 = X2 = 0. Controls (0.722, 0.555, 0.75):
+// x = 0 + 0.722 * 5.8 = 4.1876, y = 0.555 * 11.6 = 6.438, z = 0.0985 + 0.5 * 0.0001 = 0.09855
+// (the world-frame Limits; Home's translation does not shift them).
+TEST(Controls, LimitsAreWorldFrameBounds) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  dir.write("mobile.cntr", R"(<ControlSet><Offset><DOF name="tiago/X1" value="0"/><DOF name="tiago/X2" value="0"/></Offset>
+    <Control name="x"><DOF name="tiago/X" value="1"/></Control><Control name="y"><DOF name="tiago/Y" value="1"/></Control>
+    <Control name="yaw"><DOF name="tiago/X3" value="1"/></Control></ControlSet>)");
+  Scene scene(read_problem(dir.write("p.xml", R"(<Problem name="warehouse"><Robot robot="tiago.urdf">
+    <Limits name="X" min="0" max="5.8"/><Limits name="Y" min="0" max="11.6"/><Limits name="Z" min="0.0985" max="0.0986"/>
+    <Home X="5" Y="3" Z="0.0985" WX="0" WY="0" WZ="1" TH="0"/></Robot><Controls robot="mobile.cntr"/></Problem>)")));
+  const std::vector<RobotState> states = scene.states_at({0.722, 0.555, 0.75});
+  EXPECT_NEAR(states[0].root.translation().x(), 4.1876, 1e-9);
+  EXPECT_NEAR(states[0].root.translation().y(), 6.438, 1e-9);
+  EXPECT_NEAR(states[0].root.translation().z(), 0.09855, 1e-9);
+  // The inverse gives the controls back.
+  const std::vector<double> back = scene.parametrisation().controls_for(states);
+  EXPECT_NEAR(back[0], 0.722, 1e-9);
+  EXPECT_NEAR(back[1], 0.555, 1e-9);
+  // Home turned a quarter about z: the corners move into the Home frame, Pmin_H = R^-1 (0 - 5, 0 - 3)
+  // = (-3, 5), Pmax_H = R^-1 (5.8 - 5, 11.6 - 3) = (8.6, -0.8); at p = (0, 1), t_H = (-3, -0.8) and the
+  // world position Home * t_H = (5 + 0.8, 3 - 3) = (5.8, 0): still a corner of the world-frame box.
+  scene.set_robot_home(0, pose_from_axis_angle(5, 3, 0.0985, 0, 0, 1, M_PI / 2));
+  const std::vector<RobotState> turned = scene.states_at({0.0, 1.0, 0.5});
+  EXPECT_NEAR(turned[0].root.translation().x(), 5.8, 1e-9);
+  EXPECT_NEAR(turned[0].root.translation().y(), 0.0, 1e-9);
+}
+
+// A Home with a zero axis and TH != 0 (Kautham's UR5 demos): the identity, with a warning.
+TEST(ProblemFiles, HomeWithAZeroAxisIsTheIdentity) {
+  TempDir dir;
+  dir.write("tiago.urdf", kTorsoRobot);
+  const ProblemSpec spec = read_problem(dir.write("p.xml", R"(<Problem name="ur"><Robot robot="tiago.urdf">
+    <Home X="0.5" Y="0" Z="0" WX="0" WY="0" WZ="0" TH="1"/></Robot></Problem>)"));
+  ASSERT_EQ(spec.warnings.size(), 1u);
+  EXPECT_NE(spec.warnings[0].find("line 2, <Home>: rotation axis (WX, WY, WZ) is zero"), std::string::npos) << spec.warnings[0];
+  Scene scene(spec);
+  EXPECT_TRUE(scene.robot_home(0).isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0))));
 }
