@@ -21,21 +21,36 @@
 namespace kautham {
 namespace {
 
-TriangleMesh load_with_assimp(const std::string& path) {
-  Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_PreTransformVertices | aiProcess_SortByPType);
-  if (!scene) throw Error(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
-  TriangleMesh mesh;
-  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
-    const aiMesh* a = scene->mMeshes[m];
+std::string lower_extension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  return ext;
+}
+
+// Triangles of a node (whose pose in the mesh's frame is `transform`) and of its children.
+void add_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& transform, TriangleMesh& mesh) {
+  for (unsigned k = 0; k < node->mNumMeshes; ++k) {
+    const aiMesh* a = scene->mMeshes[node->mMeshes[k]];
     const size_t base = mesh.vertices.size();
-    for (unsigned v = 0; v < a->mNumVertices; ++v)
-      mesh.vertices.emplace_back(a->mVertices[v].x, a->mVertices[v].y, a->mVertices[v].z);
+    for (unsigned v = 0; v < a->mNumVertices; ++v) {
+      const aiVector3D p = transform * a->mVertices[v];
+      mesh.vertices.emplace_back(p.x, p.y, p.z);
+    }
     for (unsigned f = 0; f < a->mNumFaces; ++f)
       if (a->mFaces[f].mNumIndices == 3)
         mesh.triangles.emplace_back(base + a->mFaces[f].mIndices[0], base + a->mFaces[f].mIndices[1], base + a->mFaces[f].mIndices[2]);
   }
+  for (unsigned c = 0; c < node->mNumChildren; ++c) add_node(scene, node->mChildren[c], transform * node->mChildren[c]->mTransformation, mesh);
+}
+
+TriangleMesh load_with_assimp(const std::string& path) {
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (!scene || !scene->mRootNode) throw Error(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
+  // assimp folds a COLLADA file's <unit> and <up_axis> into the root node's transform; Kautham
+  // takes the vertices as written (only the URDF's scale applies), so that transform is left out.
+  TriangleMesh mesh;
+  add_node(scene, scene->mRootNode, lower_extension(path) == ".dae" ? aiMatrix4x4() : scene->mRootNode->mTransformation, mesh);
   return mesh;
 }
 
@@ -75,9 +90,7 @@ const std::map<std::string, MeshLoader> kLoadersByExtension = {
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  auto it = kLoadersByExtension.find(ext);
+  auto it = kLoadersByExtension.find(lower_extension(path));
   TriangleMesh mesh = (it == kLoadersByExtension.end() ? load_with_assimp : it->second)(path);
   if (mesh.triangles.empty()) throw Error(path, "", "the mesh has no triangles");
   return mesh;

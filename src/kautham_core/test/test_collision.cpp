@@ -164,3 +164,40 @@ TEST(Geometry, DemoRobotVisualMeshesLoadThroughAssimp) {
   for (const Link& link : tiago.links)
     for (const Shape& shape : link.shapes) EXPECT_NE(shape.kind, Shape::Kind::Mesh) << "collision geometry stays primitive";
 }
+
+// A COLLADA table written Z_UP in inches (<unit meter="0.0254">), its URDF scale 0.0254: Kautham takes
+// the vertices as written, times the URDF scale only: x, y in [-0.508, 0.508], top at 35.433 in =
+// 0.9 m. (Through assimp's root transform it would stand on its side and 39 times smaller.)
+TEST(Geometry, ColladaVerticesAreTakenAsWrittenWithoutUnitOrUpAxis) {
+  TempDir dir;
+  const double lo[3] = {-20, -20, 0}, hi[3] = {20, 20, 35.433};
+  std::string points;
+  for (int k = 0; k < 8; ++k)
+    for (int a = 0; a < 3; ++a) points += std::to_string((k >> a) & 1 ? hi[a] : lo[a]) + " ";
+  const std::string faces = "0 1 3 0 3 2 4 6 7 4 7 5 0 4 5 0 5 1 2 3 7 2 7 6 0 2 6 0 6 4 1 5 7 1 7 3";
+  dir.write("meshes/table.dae", R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="inch" meter="0.0254"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries><geometry id="t"><mesh>
+    <source id="t-p"><float_array id="t-a" count="24">)" + points + R"(</float_array>
+      <technique_common><accessor source="#t-a" count="8" stride="3"><param name="X" type="float"/><param name="Y" type="float"/>
+      <param name="Z" type="float"/></accessor></technique_common></source>
+    <vertices id="t-v"><input semantic="POSITION" source="#t-p"/></vertices>
+    <triangles count="12"><input semantic="VERTEX" source="#t-v" offset="0"/><p>)" + faces + R"(</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="s"><node id="n"><instance_geometry url="#t"/></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>)");
+  dir.write("table.urdf", body_urdf("table", "<mesh filename=\"meshes/table.dae\" scale=\"0.0254 0.0254 0.0254\"/>"));
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  // The robot cube (half-size 0.05) at z = 0 over x, y in [-2, 2]; the table's top 1 cm below it.
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("robot.urdf", -2, 2, {{"table.urdf", "table", 1, 0, -0.96}}))));
+  const int table = scene.obstacle_index("table");
+  EXPECT_TRUE(check_at(scene, 1.0).free);
+  scene.set_obstacle_pose(table, Eigen::Isometry3d(Eigen::Translation3d(1, 0, -0.94)));  // the top 1 cm into it
+  EXPECT_FALSE(check_at(scene, 1.0).free);
+  EXPECT_FALSE(check_at(scene, 1.0 - 0.5).free) << "x from 0.492 to 1.508";
+  EXPECT_TRUE(check_at(scene, 1.0 - 0.57).free);
+  EXPECT_FALSE(check_at(scene, 1.0 + 0.55).free);
+  EXPECT_TRUE(check_at(scene, 1.0 + 0.57).free);
+}
