@@ -45,7 +45,8 @@ int main(int argc, char** argv) {
     kautham::MotionPlanner planner(scene);
     const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     planner.set_parameter("_Max Planning Time", time);
-    const kautham::Query& q = scene.spec().queries.at(0);
+    if (!scene.robot_query()) throw kautham::Error(argv[1], "<Queries>", "the problem has no query to solve");
+    const kautham::Query& q = *scene.robot_query();
     std::vector<double> plan_times, total_times;
     int solved = 0;
     for (int r = 0; r < runs; ++r) {

@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     for (const std::string& warning : session.scene().spec().warnings) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
     if (!planner.empty()) session.set_planner(planner);
     if (time > 0) session.set_parameter("_Max Planning Time", std::to_string(time));
-    if (session.scene().spec().queries.empty()) throw kautham::Error(problem, "<Queries>", "the problem has no query to solve");
+    if (!session.scene().robot_query()) throw kautham::Error(problem, "<Queries>", "the problem has no query to solve");
     kautham::PlanOutcome result;
     try {
       result = session.solve();

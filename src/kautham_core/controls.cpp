@@ -28,7 +28,20 @@ ControlSet ControlSet::read(const std::string& path, const std::vector<std::stri
                             const Eigen::VectorXd& default_offsets) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", std::string("cannot read controls: ") + doc.ErrorStr());
+    throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", std::string("cannot read controls: ") + doc.ErrorName());
+  return from_document(doc, path, parameter_names, default_offsets);
+}
+
+ControlSet ControlSet::parse(const std::string& xml, const std::vector<std::string>& parameter_names, const Eigen::VectorXd& default_offsets) {
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw Error("(control set text)", doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "",
+                std::string("cannot read controls: ") + doc.ErrorName());
+  return from_document(doc, "(control set text)", parameter_names, default_offsets);
+}
+
+ControlSet ControlSet::from_document(const tinyxml2::XMLDocument& doc, const std::string& path, const std::vector<std::string>& parameter_names,
+                                     const Eigen::VectorXd& default_offsets) {
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "ControlSet") throw Error(path, "", "expected the root element <ControlSet>");
   std::map<std::string, int> index;

@@ -2,6 +2,7 @@
 // p = offset + M (c - 0.5), clamped, and its least-squares inverse.
 #pragma once
 #include <Eigen/Dense>
+#include <tinyxml2.h>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ class ControlSet {
   // default_offsets: the offset of each parameter when the file gives none (Kautham: 0.5 for all).
   static ControlSet read(const std::string& path, const std::vector<std::string>& parameter_names,
                          const Eigen::VectorXd& default_offsets);
+  // The same from XML text (Kautham's *Stream services).
+  static ControlSet parse(const std::string& xml, const std::vector<std::string>& parameter_names, const Eigen::VectorXd& default_offsets);
   // One control per given parameter index.
   static ControlSet one_per_parameter(const std::vector<std::string>& parameter_names, const std::vector<int>& controlled,
                                       const Eigen::VectorXd& default_offsets);
@@ -38,6 +41,8 @@ class ControlSet {
   Eigen::MatrixXd pseudo_inverse_;
   std::vector<bool> named_;
   void finish();
+  static ControlSet from_document(const tinyxml2::XMLDocument& doc, const std::string& path, const std::vector<std::string>& parameter_names,
+                                  const Eigen::VectorXd& default_offsets);
 };
 
 }  // namespace kautham

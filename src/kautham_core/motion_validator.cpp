@@ -49,34 +49,40 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
 
 // States `resolution` apart are checked with the robots grown by resolution / 2, which makes
 // every motion between them free too. Where a grown check fails (near contact, as when a gripper
-// closes in on an object) the neighbourhood is checked exactly, ten times finer. OMPL's valid_ and
-// invalid_ counters are not kept: they would be a data race under a parallel planner.
-bool SweptMotionValidator::walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
-  const int steps = intervals_between(scene_, values(s1), values(s2), resolution_);
-  ob::State* probe = si_->allocState();
-  auto at = [&](double fraction) {
-    si_->getStateSpace()->interpolate(s1, s2, std::clamp(fraction, 0.0, 1.0), probe);
-    return values(probe);
-  };
+// closes in on an object) the neighbourhood is checked exactly, ten times finer.
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start) {
+  const int n = scene.num_controls();
+  const int steps = intervals_between(scene, from, to, resolution);
+  thread_local std::vector<double> probe;
   thread_local std::vector<int> order;
-  sample_order(steps, last_valid != nullptr, order);
-  double failed_at = -1;
-  for (size_t i = 0; i < order.size() && failed_at < 0; ++i) {
-    const int k = order[i];
+  probe.resize(n);
+  auto at = [&](double fraction) {
+    fraction = std::clamp(fraction, 0.0, 1.0);
+    for (int i = 0; i < n; ++i) probe[i] = from[i] + (to[i] - from[i]) * fraction;
+    return probe.data();
+  };
+  sample_order(steps, from_start, order);
+  for (const int k : order) {
     if (k == steps) {
-      if (!scene_.check(at(1.0)).free) failed_at = 1.0;
-    } else if (!scene_.check(at(static_cast<double>(k) / steps), resolution_ / 2).free) {
-      for (int j = -5; j <= 5 && failed_at < 0; ++j) {
+      if (!scene.check(at(1.0)).free) return 1.0;
+    } else if (!scene.check(at(static_cast<double>(k) / steps), resolution / 2).free) {
+      for (int j = -5; j <= 5; ++j) {
         const double fraction = (k + j / 10.0) / steps;
-        if (!scene_.check(at(fraction)).free) failed_at = fraction;
+        if (!scene.check(at(fraction)).free) return std::clamp(fraction, 0.0, 1.0);
       }
     }
   }
+  return -1;
+}
+
+// OMPL's valid_ and invalid_ counters are not kept: they would be a data race under a parallel planner.
+bool SweptMotionValidator::walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
+  const double failed_at = first_collision_on_segment(scene_, values(s1), values(s2), resolution_, last_valid != nullptr);
   if (failed_at >= 0 && last_valid) {
+    const int steps = intervals_between(scene_, values(s1), values(s2), resolution_);
     last_valid->second = std::max(0.0, failed_at - 0.1 / steps);
     if (last_valid->first) si_->getStateSpace()->interpolate(s1, s2, last_valid->second, last_valid->first);
   }
-  si_->freeState(probe);
   return failed_at < 0;
 }
 

@@ -11,6 +11,11 @@ namespace kautham {
 // Intervals a motion is cut into so that no robot point moves more than `resolution` in one.
 int intervals_between(const Scene& scene, const double* from, const double* to, double resolution);
 
+// Where on the straight segment between two control vectors the first collision is (a fraction in
+// [0, 1]), or -1 when the segment is free; from_start: the first one from `from`, else any one
+// (the end state first, then bisection: a bad segment is rejected sooner).
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start);
+
 class SweptMotionValidator : public ompl::base::MotionValidator {
  public:
   SweptMotionValidator(const ompl::base::SpaceInformationPtr& si, const Scene& scene, double resolution)

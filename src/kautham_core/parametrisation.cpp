@@ -57,6 +57,10 @@ ControlSet Parametrisation::read_controls(const std::string& path) const {
 
 // One control per moving DOF: every base axis with a range, and every joint that is not fixed.
 // The base orientation is not controlled and keeps Home's (offsets X1 X2 X3 of 0).
+ControlSet Parametrisation::parse_controls(const std::string& xml) const {
+  return ControlSet::parse(xml, parameter_names_, default_offsets_);
+}
+
 ControlSet Parametrisation::default_controls() const {
   Eigen::VectorXd offsets = default_offsets_;
   for (const RobotDofs& r : robots_) offsets.segment<3>(r.first_parameter + 3).setZero();
@@ -69,6 +73,8 @@ ControlSet Parametrisation::default_controls() const {
   }
   return ControlSet::one_per_parameter(parameter_names_, controlled, offsets);
 }
+
+ControlSet Parametrisation::no_controls() const { return ControlSet::one_per_parameter(parameter_names_, {}, default_offsets_); }
 
 void Parametrisation::states(const double* controls, std::vector<RobotState>& out) const {
   states_from_parameters(controls_.parameters(controls), out);

@@ -55,7 +55,9 @@ class Parametrisation {
   int num_controls() const { return controls_.size(); }
   void set_controls(ControlSet controls) { controls_ = std::move(controls); }
   ControlSet read_controls(const std::string& path) const;  // throws kautham::Error; changes nothing
+  ControlSet parse_controls(const std::string& xml) const;
   ControlSet default_controls() const;                      // one per moving DOF
+  ControlSet no_controls() const;                           // nothing moves
 
   void states(const double* controls, std::vector<RobotState>& states) const;
   void states_from_parameters(const Eigen::VectorXd& parameters, std::vector<RobotState>& states) const;

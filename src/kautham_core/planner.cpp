@@ -1,5 +1,6 @@
 #include "planner.h"
 
+#include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
@@ -122,6 +123,13 @@ void MotionPlanner::set_parameter(const std::string& name, const std::string& va
 }
 
 void MotionPlanner::reset() { impl_->setup.reset(); }
+
+std::pair<unsigned, unsigned> MotionPlanner::graph_size() const {
+  if (!impl_->setup || !impl_->setup->getPlanner()) return {0, 0};
+  ob::PlannerData data(impl_->setup->getSpaceInformation());
+  impl_->setup->getPlanner()->getPlannerData(data);
+  return {data.numVertices(), data.numEdges()};
+}
 
 PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vector<double>& goal) {
   PlanOutcome out;

@@ -44,6 +44,8 @@ class MotionPlanner {
   PlanOutcome solve(const std::vector<double>& init, const std::vector<double>& goal);
   // The control space changed (a new control file): drop what an incremental planner kept.
   void reset();
+  // Vertices and edges of the planner's graph after the last solve (0 before one).
+  std::pair<unsigned, unsigned> graph_size() const;
 
  private:
   struct Impl;

@@ -86,6 +86,21 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
   return body;
 }
 
+PlannerSpec read_planner_element(const tinyxml2::XMLElement* planner, const std::string& path) {
+  PlannerSpec spec;
+  const tinyxml2::XMLElement* params = planner->FirstChildElement("Parameters");
+  if (!params) throw Error(path, where(planner), "missing <Parameters>");
+  const tinyxml2::XMLElement* name = params->FirstChildElement("Name");
+  if (!name || text_of(name).empty()) throw Error(path, where(params), "missing <Name> of the planner");
+  spec.name = text_of(name);
+  for (const tinyxml2::XMLElement* p = params->FirstChildElement("Parameter"); p; p = p->NextSiblingElement("Parameter")) {
+    const char* n = p->Attribute("name");
+    if (!n) throw Error(path, where(p), "missing attribute 'name'");
+    spec.parameters[n] = text_of(p);
+  }
+  return spec;
+}
+
 void read_query(const tinyxml2::XMLElement* q, const std::string& file, ProblemSpec& spec) {
   Query query;
   for (const tinyxml2::XMLElement* c = q->FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -93,32 +108,34 @@ void read_query(const tinyxml2::XMLElement* q, const std::string& file, ProblemS
     if (tag == "Init") query.init = parse_numbers(text_of(c), file, where(c));
     else if (tag == "Goal") query.goal = parse_numbers(text_of(c), file, where(c));
     else if (tag == "InitObs") query.init_obstacles = parse_numbers(text_of(c), file, where(c));
-    else if (tag == "RobotControl") {
+    else if (tag == "RobotControl" || tag == "ObstacleControl") {
       const char* name = c->Attribute("name");
       if (!name) throw Error(file, where(c), "missing attribute 'name'");
-      spec.named_robot_controls.push_back(
-          {name, {number_attribute(c, "init", file, true), number_attribute(c, "goal", file, true)}});
-    } else if (tag != "ObstacleControl") {
+      NamedControl control{name, 0.5, 0.5, c->GetLineNum()};
+      if (tag == "RobotControl") {
+        control.init = number_attribute(c, "init", file, true);
+        control.goal = number_attribute(c, "goal", file, true);
+        query.named_robot_controls.push_back(control);
+      } else {
+        control.init = control.goal = number_attribute(c, "default", file, false, 0.5);
+        query.named_obstacle_controls.push_back(control);
+      }
+    } else {
       throw Error(file, where(c), "unknown element in <Query>: expected Init, Goal, InitObs, RobotControl or ObstacleControl");
     }
   }
+  if (!query.named_robot_controls.empty() && (!query.init.empty() || !query.goal.empty()))
+    throw Error(file, where(q), "a query gives its robot controls either as <Init>/<Goal> or as <RobotControl>, not both");
   spec.queries.push_back(std::move(query));
 }
 
-}  // namespace
-
-ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& caller_dirs) {
+ProblemSpec read_document(const tinyxml2::XMLDocument& doc, const std::string& path, const fs::path& dir, const std::vector<std::string>& caller_dirs) {
   ProblemSpec spec;
   spec.file = path;
-  tinyxml2::XMLDocument doc;
-  if (!fs::exists(path)) throw Error(path, "", "cannot open problem file");
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
   const tinyxml2::XMLElement* root = doc.RootElement();
   if (!root || std::string(root->Name()) != "Problem")
     throw Error(path, "", "expected the root element <Problem>");
   spec.name = root->Attribute("name") ? root->Attribute("name") : "";
-  const fs::path dir = fs::absolute(path).parent_path();
   spec.search_dirs = caller_dirs;
   spec.search_dirs.push_back(dir.string());
   spec.search_dirs.push_back((dir / ".." / ".." / "models").lexically_normal().string());
@@ -139,16 +156,10 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
       a.obstacle = e->Attribute("obstacle");
       spec.initial_attachments.push_back(a);
     } else if (tag == "Planner") {
-      const tinyxml2::XMLElement* params = e->FirstChildElement("Parameters");
-      if (params) {
-        const tinyxml2::XMLElement* name = params->FirstChildElement("Name");
-        if (!name || text_of(name).empty()) throw Error(path, where(params), "missing <Name> of the planner");
-        spec.planner = text_of(name);
-        for (const tinyxml2::XMLElement* p = params->FirstChildElement("Parameter"); p; p = p->NextSiblingElement("Parameter")) {
-          const char* n = p->Attribute("name");
-          if (!n) throw Error(path, where(p), "missing attribute 'name'");
-          spec.planner_parameters[n] = text_of(p);
-        }
+      if (e->FirstChildElement("Parameters")) {
+        const PlannerSpec planner = read_planner_element(e, path);
+        spec.planner = planner.name;
+        spec.planner_parameters = planner.parameters;
       }
       if (const tinyxml2::XMLElement* queries = e->FirstChildElement("Queries"))
         for (const tinyxml2::XMLElement* q = queries->FirstChildElement("Query"); q; q = q->NextSiblingElement("Query"))
@@ -159,6 +170,36 @@ ProblemSpec read_problem(const std::string& path, const std::vector<std::string>
   }
   if (spec.robots.empty()) throw Error(path, "", "the problem has no <Robot>");
   return spec;
+}
+
+}  // namespace
+
+ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& caller_dirs) {
+  tinyxml2::XMLDocument doc;
+  if (!fs::exists(path)) throw Error(path, "", "cannot open problem file");
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+  return read_document(doc, path, fs::absolute(path).parent_path(), caller_dirs);
+}
+
+ProblemSpec read_problem_text(const std::string& xml, const std::vector<std::string>& caller_dirs) {
+  const std::string name = "(problem text)";
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(xml.c_str(), xml.size()) != tinyxml2::XML_SUCCESS)
+    throw Error(name, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+  return read_document(doc, name, fs::current_path(), caller_dirs);
+}
+
+PlannerSpec read_planner(const std::string& file_or_xml, const std::vector<std::string>& dirs) {
+  tinyxml2::XMLDocument doc;
+  const bool text = file_or_xml.find('<') != std::string::npos;
+  const std::string path = text ? "(planner text)" : resolve_file(file_or_xml, dirs, "planner");
+  if ((text ? doc.Parse(file_or_xml.c_str(), file_or_xml.size()) : doc.LoadFile(path.c_str())) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+  const tinyxml2::XMLElement* root = doc.RootElement();
+  const tinyxml2::XMLElement* planner = root && std::string(root->Name()) == "Problem" ? root->FirstChildElement("Planner") : root;
+  if (!planner || std::string(planner->Name()) != "Planner") throw Error(path, "", "expected a <Planner> element");
+  return read_planner_element(planner, path);
 }
 
 }  // namespace kautham

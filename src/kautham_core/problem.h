@@ -27,13 +27,28 @@ struct BodySpec {           // a <Robot> or an <Obstacle>
   int line = 0;             // of the element, for messages
 };
 
+// A control given by name (<RobotControl name init goal>, <ObstacleControl name default>).
+struct NamedControl {
+  std::string name;  // "robot/control" or "control"
+  double init = 0.5, goal = 0.5;
+  int line = 0;
+};
+
 struct Query {
-  std::vector<double> init, goal;  // controls
-  std::vector<double> init_obstacles;
+  std::vector<double> init, goal;   // robot controls
+  std::vector<double> init_obstacles;  // obstacle controls (<InitObs>)
+  // The RobotControl/ObstacleControl form: turned into the vectors above once the control sets are
+  // known (unnamed controls at 0.5).
+  std::vector<NamedControl> named_robot_controls, named_obstacle_controls;
 };
 
 struct AttachSpec {
   std::string robot, link, obstacle;
+};
+
+struct PlannerSpec {      // a <Planner><Parameters>: the name and every <Parameter>
+  std::string name;
+  std::map<std::string, std::string> parameters;
 };
 
 struct ProblemSpec {
@@ -45,15 +60,18 @@ struct ProblemSpec {
   std::map<std::string, std::string> planner_parameters;
   std::vector<Query> queries;
   std::vector<std::string> search_dirs;           // where relative names were looked up
-  // RobotControl/ObstacleControl query form: per control name; turned into vectors once the
-  // control file is known.
-  std::vector<std::pair<std::string, std::pair<double, double>>> named_robot_controls;
   std::vector<std::string> warnings;              // what was read in a way the user should know of
 };
 
 // Reads a problem file. Relative file names are searched in the caller's dirs, then the problem's
 // directory, then <problem dir>/../../models/. Throws kautham::Error naming file, line and element.
 ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& dirs = {});
+// The same from XML text (OpenProblemStream): relative names are searched in the caller's dirs,
+// then the current directory and its ../../models/.
+ProblemSpec read_problem_text(const std::string& xml, const std::vector<std::string>& dirs = {});
+
+// A <Planner> element (alone, or within a <Problem>) from XML text, or from the file it names.
+PlannerSpec read_planner(const std::string& file_or_xml, const std::vector<std::string>& dirs);
 
 // Finds a file along the search path; throws naming what referred to it.
 std::string resolve_file(const std::string& name, const std::vector<std::string>& dirs, const std::string& referrer);

@@ -62,7 +62,7 @@ std::vector<std::string> link_order(const std::string& path) {
   tinyxml2::XMLDocument doc;
   std::vector<std::string> names;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
-    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorStr());
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
   const tinyxml2::XMLElement* robot = doc.RootElement();
   for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr; l; l = l->NextSiblingElement("link"))
     if (l->Attribute("name")) names.push_back(l->Attribute("name"));

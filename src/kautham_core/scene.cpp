@@ -39,39 +39,77 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
                                renamed + "' (give it a <KauthamName> to choose)");
       name = renamed;
     }
+    obstacle_dofs_.add_robot(name, home_pose(b.home), b.limits, model);
     world_.add_obstacle(name, std::move(model), home_pose(b.home), b.collision_enabled);
   }
   parametrisation_.set_controls(spec_.robot_controls.empty() ? parametrisation_.default_controls()
                                                              : parametrisation_.read_controls(spec_.robot_controls));
-  resolve_named_query();
-  for (const Query& q : spec_.queries)
-    if (q.init.size() != static_cast<size_t>(num_controls()) || q.goal.size() != static_cast<size_t>(num_controls()))
-      throw Error(spec_.file, "<Query>", "Init and Goal need " + std::to_string(num_controls()) + " controls (one per control of " +
-                                             control_file_name(controls()) + "), given " + std::to_string(q.init.size()) + " and " +
-                                             std::to_string(q.goal.size()));
-  set_configuration(states_at(spec_.queries.empty() ? std::vector<double>(num_controls(), 0.5) : spec_.queries[0].init));
+  obstacle_dofs_.set_controls(spec_.obstacle_controls.empty() ? obstacle_dofs_.no_controls() : obstacle_dofs_.read_controls(spec_.obstacle_controls));
+  resolve_queries();
+  // Obstacles where the first query's obstacle controls put them (those their control set moves).
+  const Query* first = spec_.queries.empty() ? nullptr : &spec_.queries[0];
+  if (obstacle_controls().size() > 0)
+    place_obstacles(first && !first->init_obstacles.empty() ? first->init_obstacles : std::vector<double>(obstacle_controls().size(), 0.5));
+  const Query* query = robot_query();
+  set_configuration(states_at(query ? query->init : std::vector<double>(num_controls(), 0.5)));
   attach_initial_obstacles();
   bound_.update(world_);
 }
 
-// A query in the RobotControl form, by control name; unnamed controls stay at 0.5.
-void Scene::resolve_named_query() {
-  if (spec_.named_robot_controls.empty()) return;
-  Query q;
-  q.init.assign(num_controls(), 0.5);
-  q.goal.assign(num_controls(), 0.5);
-  const std::vector<std::string>& names = controls().names();
-  for (const auto& [name, values] : spec_.named_robot_controls) {
-    auto matches = [&name = name](const std::string& control) {  // "robot/control" or "control"
-      return control == name || (name.size() > control.size() + 1 && name.compare(name.size() - control.size(), control.size(), control) == 0 &&
-                                 name[name.size() - control.size() - 1] == '/');
+namespace {
+// Control values given by name, the others at 0.5.
+std::vector<double> by_name(const std::vector<NamedControl>& named, const ControlSet& controls, bool goal, const std::string& file) {
+  std::vector<double> values(controls.size(), 0.5);
+  const std::vector<std::string>& names = controls.names();
+  for (const NamedControl& n : named) {
+    auto matches = [&n](const std::string& control) {  // "robot/control" or "control"
+      return control == n.name || (n.name.size() > control.size() + 1 && n.name.compare(n.name.size() - control.size(), control.size(), control) == 0 &&
+                                   n.name[n.name.size() - control.size() - 1] == '/');
     };
     auto it = std::find_if(names.begin(), names.end(), matches);
-    if (it == names.end()) throw Error(spec_.file, "<RobotControl name=\"" + name + "\">", "no such control in " + control_file_name(controls()));
-    q.init[it - names.begin()] = values.first;
-    q.goal[it - names.begin()] = values.second;
+    if (it == names.end())
+      throw Error(file, "line " + std::to_string(n.line), "no control '" + n.name + "' in " + control_file_name(controls));
+    values[it - names.begin()] = goal ? n.goal : n.init;
   }
-  spec_.queries.push_back(q);
+  return values;
+}
+}  // namespace
+
+// Queries in the RobotControl/ObstacleControl form become vectors; every vector is checked.
+void Scene::resolve_queries() {
+  for (Query& q : spec_.queries) {
+    if (!q.named_robot_controls.empty()) {
+      q.init = by_name(q.named_robot_controls, controls(), false, spec_.file);
+      q.goal = by_name(q.named_robot_controls, controls(), true, spec_.file);
+    }
+    if (!q.named_obstacle_controls.empty()) q.init_obstacles = by_name(q.named_obstacle_controls, obstacle_controls(), false, spec_.file);
+    if ((!q.init.empty() || !q.goal.empty()) &&
+        (q.init.size() != static_cast<size_t>(num_controls()) || q.goal.size() != static_cast<size_t>(num_controls())))
+      throw Error(spec_.file, "<Query>", "Init and Goal need " + std::to_string(num_controls()) + " controls (one per control of " +
+                                             control_file_name(controls()) + "), given " + std::to_string(q.init.size()) + " and " +
+                                             std::to_string(q.goal.size()));
+    if (!q.init_obstacles.empty() && q.init_obstacles.size() != static_cast<size_t>(obstacle_controls().size()))
+      throw Error(spec_.file, "<Query>", "InitObs needs " + std::to_string(obstacle_controls().size()) + " values (one per control of " +
+                                             control_file_name(obstacle_controls()) + "), given " + std::to_string(q.init_obstacles.size()));
+  }
+}
+
+const Query* Scene::robot_query() const {
+  for (const Query& q : spec_.queries)
+    if (!q.init.empty()) return &q;
+  return nullptr;
+}
+
+void Scene::place_obstacles(const std::vector<double>& values) {
+  if (values.size() != static_cast<size_t>(obstacle_controls().size()))
+    throw Error("the obstacle controls are " + std::to_string(obstacle_controls().size()) + " (" + control_file_name(obstacle_controls()) +
+                "), given " + std::to_string(values.size()));
+  std::vector<RobotState> states;
+  obstacle_dofs_.states(values.data(), states);
+  for (int i = 0; i < obstacle_dofs_.num_robots(); ++i) {
+    const int obstacle = obstacle_index(obstacle_dofs_.robot(i).name);
+    if (obstacle_dofs_.base_moves(i) && obstacle >= 0 && !world_.is_attached(obstacle)) world_.set_obstacle_pose(obstacle, states[i].root);
+  }
 }
 
 // Initial attachments hold at the first query's initial configuration.

@@ -34,6 +34,9 @@ class Scene {
   Eigen::Isometry3d obstacle_pose(int o) const { return world_.obstacle_pose(o); }
   size_t meshes_loaded() const { return world_.meshes_loaded(); }
 
+  // The first query that gives robot controls; nullptr when none does.
+  const Query* robot_query() const;
+
   const ControlSet& controls() const { return parametrisation_.controls(); }
   int num_controls() const { return parametrisation_.num_controls(); }
   void states_from_controls(const double* controls, std::vector<RobotState>& states) const { parametrisation_.states(controls, states); }
@@ -53,6 +56,12 @@ class Scene {
 
   // Changes.
   void set_controls(ControlSet controls) { parametrisation_.set_controls(std::move(controls)); }
+  // Obstacle controls (<Controls obstacle=>): obstacles' DOFs as robots' are, from their Limits and Home.
+  const Parametrisation& obstacle_parametrisation() const { return obstacle_dofs_; }
+  const ControlSet& obstacle_controls() const { return obstacle_dofs_.controls(); }
+  void set_obstacle_controls(ControlSet controls) { obstacle_dofs_.set_controls(std::move(controls)); }
+  // Moves the obstacles whose base the obstacle control set names (not carried ones) to the values.
+  void place_obstacles(const std::vector<double>& obstacle_controls);
   // Loads an obstacle URDF (searched like the problem's files) at a pose; returns its index.
   int add_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose);
   void remove_obstacle(int obstacle);
@@ -65,11 +74,12 @@ class Scene {
   void detach(int obstacle);
 
  private:
-  void resolve_named_query();
+  void resolve_queries();
   void attach_initial_obstacles();
 
   ProblemSpec spec_;
   Parametrisation parametrisation_;
+  Parametrisation obstacle_dofs_;  // one entry per obstacle of the problem file
   CollisionWorld world_;
   MotionBound bound_;
   RowCodec rows_;

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "error.h"
+#include "motion_validator.h"
 #include "problem.h"
 #include "xml_input.h"
 
@@ -13,18 +14,19 @@ namespace kautham {
 
 void Session::set_seed(unsigned long seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); }
 
-void Session::open(const std::string& problem, const std::vector<std::string>& dirs) {
+void Session::open(const std::string& problem, const std::vector<std::string>& dirs) { open(read_problem(problem, dirs)); }
+
+void Session::open(ProblemSpec problem) {
   close();
-  auto scene = std::make_unique<Scene>(read_problem(problem, dirs));
+  auto scene = std::make_unique<Scene>(std::move(problem));
   auto planner = std::make_unique<MotionPlanner>(*scene);
   scene_ = std::move(scene);
   planner_ = std::move(planner);
   std::vector<double> start(scene_->num_controls(), 0.5);
-  if (!scene_->spec().queries.empty()) {
-    const Query& q = scene_->spec().queries[0];
-    init_ = q.init;
-    goal_ = q.goal;
-    start = q.init;
+  if (const Query* q = scene_->robot_query()) {
+    init_ = q->init;
+    goal_ = q->goal;
+    start = q->init;
   }
   move_robots(start);
 }
@@ -78,15 +80,29 @@ void Session::set_parameter(const std::string& name, const std::string& value) {
   solved_ = false;
 }
 
-void Session::check_controls(const std::vector<double>& c, const std::string& what) const {
-  const Scene& s = scene();
-  if (static_cast<int>(c.size()) != s.num_controls())
+void Session::set_planner(const PlannerSpec& spec) {
+  scene();
+  planner_->set_planner(spec.name);
+  for (const auto& [name, value] : spec.parameters) planner_->set_parameter(name, value);
+  solved_ = false;
+}
+
+void Session::clear_planner_data() {
+  scene();
+  planner_->reset();
+  solved_ = false;
+}
+
+void Session::check_controls(const std::vector<double>& c, const std::string& what) const { check_values(c, scene().controls(), what); }
+
+void Session::check_values(const std::vector<double>& c, const ControlSet& controls, const std::string& what) const {
+  if (static_cast<int>(c.size()) != controls.size())
     throw Error(what + " has " + std::to_string(c.size()) + " values; the control set " +
-                (s.controls().file().empty() ? std::string("(default controls)") : s.controls().file()) + " has " +
-                std::to_string(s.num_controls()) + " controls");
+                (controls.file().empty() ? std::string("(default controls)") : controls.file()) + " has " + std::to_string(controls.size()) +
+                " controls");
   for (size_t i = 0; i < c.size(); ++i)
     if (!(c[i] >= 0 && c[i] <= 1))
-      throw Error(what + ": control " + std::to_string(i) + " (" + s.controls().names()[i] + ") is " + std::to_string(c[i]) +
+      throw Error(what + ": control " + std::to_string(i) + " (" + controls.names()[i] + ") is " + std::to_string(c[i]) +
                   ", expected a value in [0, 1]");
 }
 
@@ -138,16 +154,46 @@ std::vector<std::vector<double>> Session::path_rows() {
   return rows;
 }
 
-void Session::use_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal) {
+void Session::use_controls(const ControlSet& controls, const std::vector<double>* init, const std::vector<double>* goal) {
   Scene& s = mutable_scene();
-  ControlSet controls = s.parametrisation().read_controls(resolve_file(file, s.spec().search_dirs, "controls"));
-  s.set_controls(std::move(controls));
+  s.set_controls(controls);
   planner_->reset();
   init_.clear();
   goal_.clear();
   solved_ = false;
   move_robots(s.parametrisation().controls_for(current_states_));
   if (init && goal) set_query(*init, *goal);
+}
+
+ControlSet Session::robot_controls_file(const std::string& file) const {
+  return scene().parametrisation().read_controls(resolve_file(file, scene().spec().search_dirs, "controls"));
+}
+
+ControlSet Session::robot_controls_text(const std::string& xml) const { return scene().parametrisation().parse_controls(xml); }
+
+ControlSet Session::obstacle_controls_file(const std::string& file) const {
+  return scene().obstacle_parametrisation().read_controls(resolve_file(file, scene().spec().search_dirs, "obstacle controls"));
+}
+
+ControlSet Session::obstacle_controls_text(const std::string& xml) const { return scene().obstacle_parametrisation().parse_controls(xml); }
+
+void Session::use_default_controls(const std::vector<double>& init, const std::vector<double>& goal) {
+  use_controls(scene().parametrisation().default_controls(), &init, &goal);
+}
+
+void Session::use_obstacle_controls(const ControlSet& controls, const std::vector<double>* values) {
+  Scene& s = mutable_scene();
+  const std::vector<double> placed = values ? *values : std::vector<double>(controls.size(), 0.5);
+  check_values(placed, controls, "obstacle controls");
+  s.set_obstacle_controls(controls);
+  s.place_obstacles(placed);
+  scene_changed();
+}
+
+void Session::set_obstacle_controls(const std::vector<double>& values) {
+  check_values(values, scene().obstacle_controls(), "obstacle controls");
+  mutable_scene().place_obstacles(values);
+  scene_changed();
 }
 
 int Session::obstacle(const std::string& name) const {
@@ -187,8 +233,8 @@ void Session::set_obstacle_pose(const std::string& name, const Eigen::Isometry3d
 
 Eigen::Isometry3d Session::obstacle_pose(const std::string& name) const { return scene().obstacle_pose(obstacle(name)); }
 
-int Session::add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose) {
-  const int index = mutable_scene().add_obstacle(urdf, "", scale, pose);
+int Session::add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose, const std::string& name) {
+  const int index = mutable_scene().add_obstacle(urdf, name, scale, pose);
   scene_changed();
   return index;
 }
@@ -239,6 +285,12 @@ std::vector<RobotState> Session::set_robots_config(const std::vector<double>& va
 }
 
 CollisionReport Session::check(const std::vector<double>& values) const { return scene().check_states(states_of(values, "config")); }
+
+bool Session::connects(const std::vector<double>& from, const std::vector<double>& to) const {
+  check_controls(from, "sample1");
+  check_controls(to, "sample2");
+  return first_collision_on_segment(scene(), from.data(), to.data(), planner().resolution(), false) < 0;
+}
 
 Eigen::Isometry3d Session::link_pose(int r, int l, const std::vector<double>& values) const {
   const int checked_robot = robot(r), checked_link = link(checked_robot, l);

@@ -20,6 +20,7 @@ class Session {
   static void set_seed(unsigned long seed);
 
   void open(const std::string& problem, const std::vector<std::string>& dirs);
+  void open(ProblemSpec problem);
   void close();
   bool is_open() const { return scene_ != nullptr; }
   const Scene& scene() const;             // throws when no problem is open
@@ -28,6 +29,9 @@ class Session {
   // Planner: by Kautham name; parameters as MotionPlanner::set_parameter.
   void set_planner(const std::string& name);
   void set_parameter(const std::string& name, const std::string& value);
+  void set_planner(const PlannerSpec& planner);  // name, then every parameter
+  std::pair<unsigned, unsigned> planner_graph_size() const { return planner().graph_size(); }
+  void clear_planner_data();
 
   // Query (controls): lengths, values in [0, 1] and collisions are checked; a colliding end is refused.
   void set_query(const std::vector<double>& init, const std::vector<double>& goal);
@@ -38,13 +42,22 @@ class Session {
   std::vector<std::vector<double>> path_rows();
   double last_planning_time() const { return last_planning_time_; }
 
+  // Control sets, read from a file (searched like the problem's) or from XML text, not yet in use.
+  ControlSet robot_controls_file(const std::string& file) const;
+  ControlSet robot_controls_text(const std::string& xml) const;
+  ControlSet obstacle_controls_file(const std::string& file) const;
+  ControlSet obstacle_controls_text(const std::string& xml) const;
   // Switches the robots' control set; the robots stay where they are; the query is reset (given, or cleared).
-  void use_controls(const std::string& file, const std::vector<double>* init, const std::vector<double>* goal);
+  void use_controls(const ControlSet& controls, const std::vector<double>* init, const std::vector<double>* goal);
+  void use_default_controls(const std::vector<double>& init, const std::vector<double>& goal);
+  // Switches the obstacles' control set and places them at the values (default: 0.5 each).
+  void use_obstacle_controls(const ControlSet& controls, const std::vector<double>* values);
+  void set_obstacle_controls(const std::vector<double>& values);
 
   // The scene.
   void set_obstacle_pose(const std::string& obstacle, const Eigen::Isometry3d& pose);
   Eigen::Isometry3d obstacle_pose(const std::string& obstacle) const;
-  int add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose);
+  int add_obstacle(const std::string& urdf, double scale, const Eigen::Isometry3d& pose, const std::string& name = "");
   void remove_obstacle(const std::string& obstacle);
   void attach(int robot, int link, const std::string& obstacle);  // where the robots are now
   void detach(const std::string& obstacle);
@@ -54,6 +67,8 @@ class Session {
   std::vector<RobotState> set_robots_config(const std::vector<double>& controls_or_row);
   const std::vector<RobotState>& robot_states() const { return current_states_; }
   CollisionReport check(const std::vector<double>& controls_or_row) const;
+  // Whether the straight motion between two control vectors is free, checked as the planner checks.
+  bool connects(const std::vector<double>& from, const std::vector<double>& to) const;
   // World pose of a link at a configuration (controls or a row; empty: the current one).
   Eigen::Isometry3d link_pose(int robot, int link, const std::vector<double>& controls_or_row) const;
   // IK of a link (-1: the problem's IK link, see ik_link); the robots do not move.
@@ -68,6 +83,7 @@ class Session {
   int link(int robot, const std::string& name_or_index) const;
   int link(int robot, long long index) const;
   void check_controls(const std::vector<double>& controls, const std::string& what) const;
+  void check_values(const std::vector<double>& values, const ControlSet& controls, const std::string& what) const;
 
  private:
   Scene& mutable_scene();

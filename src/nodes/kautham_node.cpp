@@ -13,6 +13,21 @@
 
 #include "error.h"
 #include "flextamp/AddObstacle.h"
+#include "flextamp/AddRobot.h"
+#include "flextamp/ClearSampleSet.h"
+#include "flextamp/Connect.h"
+#include "flextamp/GetNumEdges.h"
+#include "flextamp/GetNumVertices.h"
+#include "flextamp/LoadObstacles.h"
+#include "flextamp/LoadRobots.h"
+#include "flextamp/OpenProblemStream.h"
+#include "flextamp/RemoveRobot.h"
+#include "flextamp/SetDefaultRobControls.h"
+#include "flextamp/SetFixedObsControls.h"
+#include "flextamp/SetInitObs.h"
+#include "flextamp/SetObstaclesConfig.h"
+#include "flextamp/SetPlanner.h"
+#include "flextamp/VisualizeScene.h"
 #include "flextamp/AttachObstacle2RobotLink.h"
 #include "flextamp/CheckCollision.h"
 #include "flextamp/CloseProblem.h"
@@ -104,6 +119,19 @@ class KauthamNode {
         }));
   }
 
+  // Refused with the reason, as every failure is.
+  template <class Srv>
+  void refuse(const std::string& name, const std::string& why = "a problem's robots are fixed when it opens: give them in the problem file") {
+    serve<Srv>(name, [why](typename Srv::Request&, typename Srv::Response&) { throw kautham::Error("not supported: " + why); });
+  }
+
+  void opened() {
+    for (const std::string& warning : session_.scene().spec().warnings) ROS_WARN("kautham_node: %s", warning.c_str());
+    apply_default_time_limit();
+    ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", session_.scene().spec().file.c_str(),
+             session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
+  }
+
   void apply_default_time_limit() {
     double limit = 0;
     nh_.param("planner_time_limit", limit, 0.0);
@@ -114,11 +142,13 @@ class KauthamNode {
   void advertise() {
     using namespace flextamp;
     serve<OpenProblem>("OpenProblem", [this](OpenProblem::Request& req, OpenProblem::Response& res) {
-      session_.open(req.problem, req.dir);
-      for (const std::string& warning : session_.scene().spec().warnings) ROS_WARN("kautham_node: %s", warning.c_str());
-      apply_default_time_limit();
-      ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", req.problem.c_str(),
-               session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
+      session_.open(kautham::read_problem(req.problem, req.dir));
+      opened();
+      res.response = true;
+    });
+    serve<OpenProblemStream>("OpenProblemStream", [this](OpenProblemStream::Request& req, OpenProblemStream::Response& res) {
+      session_.open(kautham::read_problem_text(req.problem, {}));
+      opened();
       res.response = true;
     });
     serve<CloseProblem>("CloseProblem", [this](CloseProblem::Request&, CloseProblem::Response&) { session_.close(); });
@@ -164,16 +194,43 @@ class KauthamNode {
     });
     serve<SetRobControls>("SetRobControls", [this](SetRobControls::Request& req, SetRobControls::Response& res) {
       const std::vector<double> init = doubles(req.init, "init"), goal = doubles(req.goal, "goal");
-      session_.use_controls(req.controls, &init, &goal);
+      session_.use_controls(session_.robot_controls_file(req.controls), &init, &goal);
       res.response = true;
     });
     serve<SetRobControlsNoQuery>("SetRobControlsNoQuery", [this](SetRobControlsNoQuery::Request& req, SetRobControlsNoQuery::Response& res) {
-      session_.use_controls(req.controls, nullptr, nullptr);
+      session_.use_controls(session_.robot_controls_file(req.controls), nullptr, nullptr);
       res.response = true;
     });
-    serve<SetObsControls>("SetObsControls", [this](SetObsControls::Request&, SetObsControls::Response&) {
-      session_.scene();
-      throw kautham::Error("obstacle control sets are not supported: place obstacles with SetObstaclePos");
+    serve<SetRobControls>("SetRobControlsStream", [this](SetRobControls::Request& req, SetRobControls::Response& res) {
+      const std::vector<double> init = doubles(req.init, "init"), goal = doubles(req.goal, "goal");
+      session_.use_controls(session_.robot_controls_text(req.controls), &init, &goal);
+      res.response = true;
+    });
+    serve<SetDefaultRobControls>("SetDefaultRobControls", [this](SetDefaultRobControls::Request& req, SetDefaultRobControls::Response& res) {
+      session_.use_default_controls(doubles(req.init, "init"), doubles(req.goal, "goal"));
+      res.response = true;
+    });
+    serve<SetObsControls>("SetObsControls", [this](SetObsControls::Request& req, SetObsControls::Response& res) {
+      const std::vector<double> values = doubles(req.initObs, "initObs");
+      session_.use_obstacle_controls(session_.obstacle_controls_file(req.controls), values.empty() ? nullptr : &values);
+      res.response = true;
+    });
+    serve<SetObsControls>("SetObsControlsStream", [this](SetObsControls::Request& req, SetObsControls::Response& res) {
+      const std::vector<double> values = doubles(req.initObs, "initObs");
+      session_.use_obstacle_controls(session_.obstacle_controls_text(req.controls), values.empty() ? nullptr : &values);
+      res.response = true;
+    });
+    serve<SetInitObs>("SetInitObs", [this](SetInitObs::Request& req, SetInitObs::Response& res) {
+      session_.set_obstacle_controls(doubles(req.initObs, "initObs"));
+      res.response = true;
+    });
+    serve<SetObstaclesConfig>("SetObstaclesConfig", [this](SetObstaclesConfig::Request& req, SetObstaclesConfig::Response& res) {
+      session_.set_obstacle_controls(doubles(req.config, "config"));
+      res.response = true;
+    });
+    serve<SetFixedObsControls>("SetFixedObsControls", [this](SetFixedObsControls::Request&, SetFixedObsControls::Response& res) {
+      session_.use_obstacle_controls(session_.scene().obstacle_parametrisation().no_controls(), nullptr);
+      res.response = true;
     });
     serve<CheckCollision>("CheckCollision", [this](CheckCollision::Request& req, CheckCollision::Response& res) {
       const kautham::CollisionReport c = session_.check(doubles(req.config, "config"));
@@ -202,6 +259,10 @@ class KauthamNode {
       res.getPos = robot_pose(session_.robot(req.index));
       res.response = true;
     });
+    serve<RobPos>("GetRobotHomePos", [this](RobPos::Request& req, RobPos::Response& res) {
+      res.getPos = floats(kautham::quaternion_of(session_.scene().robot_home(session_.robot(req.index))));
+      res.response = true;
+    });
     serve<AttachObstacle2RobotLink>("AttachObstacle2RobotLink", [this](AttachObstacle2RobotLink::Request& req, AttachObstacle2RobotLink::Response& res) {
       const int robot = session_.robot(req.robot);
       session_.attach(robot, session_.link(robot, static_cast<long long>(req.link)), req.obs);
@@ -213,6 +274,18 @@ class KauthamNode {
     });
     serve<AddObstacle>("AddObstacle", [this](AddObstacle::Request& req, AddObstacle::Response& res) {
       res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
+    });
+    serve<LoadObstacles>("LoadObstacles", [this](LoadObstacles::Request& req, LoadObstacles::Response& res) {
+      if (req.obstaclesnames.size() != req.obstaclesfiles.size() || req.obstacletransforms.size() != req.obstaclesfiles.size())
+        throw kautham::Error("obstaclesfiles, obstaclesnames and obstacletransforms need one entry per obstacle");
+      for (size_t i = 0; i < req.obstaclesfiles.size(); ++i) {
+        const geometry_msgs::Transform& t = req.obstacletransforms[i].transform;
+        session_.add_obstacle(req.obstaclesfiles[i], 1,
+                              kautham::pose_from_quaternion({t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w},
+                                                            "obstacletransforms"),
+                              req.obstaclesnames[i]);
+      }
+      res.response = true;
     });
     serve<RemoveObstacle>("RemoveObstacle", [this](RemoveObstacle::Request& req, RemoveObstacle::Response& res) {
       session_.remove_obstacle(req.obsname);
@@ -244,6 +317,28 @@ class KauthamNode {
                                       [this](GetLastPlanComputationTime::Request&, GetLastPlanComputationTime::Response& res) {
                                         res.time = session_.last_planning_time();
                                       });
+    serve<Connect>("Connect", [this](Connect::Request& req, Connect::Response& res) {
+      res.response = session_.connects(doubles(req.sample1, "sample1"), doubles(req.sample2, "sample2"));
+    });
+    serve<GetNumVertices>("GetNumVertices", [this](GetNumVertices::Request&, GetNumVertices::Response& res) {
+      res.num = static_cast<int32_t>(session_.planner_graph_size().first);
+    });
+    serve<GetNumEdges>("GetNumEdges", [this](GetNumEdges::Request&, GetNumEdges::Response& res) {
+      res.num = static_cast<int32_t>(session_.planner_graph_size().second);
+    });
+    serve<ClearSampleSet>("ClearSampleSet", [this](ClearSampleSet::Request&, ClearSampleSet::Response& res) {
+      session_.clear_planner_data();
+      res.response = true;
+    });
+    for (const char* name : {"SetPlanner", "SetPlannerStream"})
+      serve<SetPlanner>(name, [this](SetPlanner::Request& req, SetPlanner::Response& res) {
+        session_.set_planner(kautham::read_planner(req.planner, session_.scene().spec().search_dirs));
+        res.response = true;
+      });
+    refuse<AddRobot>("AddRobot");
+    refuse<RemoveRobot>("RemoveRobot");
+    refuse<LoadRobots>("LoadRobots");
+    refuse<VisualizeScene>("VisualizeScene", "RViz is not served yet: see the task file pictures (render_task.py)");
     serve<GetObstaclesNames>("GetObstaclesNames", [this](GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {
       for (int i = 0; i < session_.scene().num_obstacles(); ++i) res.obsnames.push_back(session_.scene().obstacle_name(i));
     });

@@ -37,7 +37,7 @@ TEST(Planning, DemoArmSuccessRateOver20Runs) {
   MotionPlanner planner(scene);
   planner.set_parameter("_Max Planning Time", "5");
   ASSERT_EQ(scene.num_controls(), 9);
-  const Query& q = scene.spec().queries.at(0);
+  const Query& q = *scene.robot_query();
   int solved = 0;
   double total_time = 0;
   for (int run = 0; run < 20; ++run) {
@@ -71,7 +71,7 @@ TEST(Planning, UnreachableGoalTimesOutWithAMessage) {
 
 TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
   Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
-  const Query& q = scene.spec().queries.at(0);
+  const Query& q = *scene.robot_query();
   const int tool = scene.robot(0).link_index("arm_tool_link");
   ASSERT_EQ(tool, 14);  // Kautham's TIAGo link index
   IKRequest request;

@@ -113,7 +113,7 @@ TEST(ProblemErrors, EveryBadInputIsNamed) {
     return error_of([&] { Scene scene(read_problem(p)); });
   };
   EXPECT_NE(error_of([&] { read_problem(dir.path("none.xml")); }).find("none.xml: cannot open problem file"), std::string::npos);
-  EXPECT_NE(problem_error("<Problem><Robot robot=\"tiago.urdf\">\n</Problem>").find("bad.xml: line 1: malformed XML: Error=XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos);
+  EXPECT_NE(problem_error("<Problem><Robot robot=\"tiago.urdf\">\n</Problem>").find("bad.xml: line 1: malformed XML: XML_ERROR_MISMATCHED_ELEMENT"), std::string::npos);
   EXPECT_NE(problem_error("<Problem><Robots/></Problem>").find("line 1, <Robots>: unknown element"), std::string::npos);
   EXPECT_NE(problem_error("<Problem><Robot robot=\"robot.iv\"/></Problem>").find("must be URDF files"), std::string::npos);
   EXPECT_NE(problem_error("<Problem><Robot robot=\"missing.urdf\"/></Problem>").find("file 'missing.urdf' not found (searched"), std::string::npos);
