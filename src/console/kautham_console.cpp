@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "kautham_console: %s: %s\n", problem.c_str(), e.what());
       return 1;
     }
+    std::printf("scene extent: %.4g (resolution %.4g)\n", session.scene().extent(), session.planner().resolution());
     std::printf("planner: %s\nplanning time: %.4f s\nstates: %zu\npath length (control space): %.4f\ncollision checks: %ld\n",
                 session.planner().planner().c_str(), result.planning_time, result.controls.size(), result.path_length,
                 session.scene().checks_done());

@@ -171,6 +171,17 @@ void CollisionWorld::detach(int obstacle) {
   rebuild_broadphase();
 }
 
+Eigen::AlignedBox3d CollisionWorld::obstacles_box() const {
+  Eigen::AlignedBox3d box;
+  for (const Obstacle& o : obstacles_)
+    if (o.carrier < 0)
+      for (const auto& object : o.objects) {
+        box.extend(object->getAABB().min_);
+        box.extend(object->getAABB().max_);
+      }
+  return box;
+}
+
 std::vector<double> CollisionWorld::link_radii(int robot) const {
   const Robot& r = robots_[robot];
   std::vector<double> radius(r.model.links.size(), 0.0);

@@ -62,6 +62,8 @@ class CollisionWorld {
   // Per link of the robot: radius of a ball about the link frame holding its geometry and what it carries.
   std::vector<double> link_radii(int robot) const;
   size_t meshes_loaded() const { return geometry_.meshes_loaded(); }
+  // The box holding every obstacle that is not carried (empty when there is none).
+  Eigen::AlignedBox3d obstacles_box() const;
 
   // Every collision of the robots at `states`, what they carry included. padding > 0 grows the
   // robots' and carried primitives by that much on every side (meshes are not grown).

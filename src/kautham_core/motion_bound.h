@@ -15,6 +15,8 @@ class MotionBound {
   // The sum over joints of |dq| times the joint's reach, plus the base's translation and its
   // rotation times the robot's reach.
   double max_displacement(const Parametrisation& parametrisation, const double* from, const double* to) const;
+  // Bound of the distance from the robot's root to any of its points (or what it carries).
+  double reach(int robot) const { return reach_[robot][0]; }
 
  private:
   // Per robot, per link: bound of the distance from the link's joint to any point of its subtree.

@@ -1,6 +1,6 @@
-// OMPL's motion check for the scene: a segment is cut so that no robot point moves more than the
-// resolution between two checked states (Scene::max_displacement), and the states between are
-// checked with the robots grown by half the resolution, so that no obstacle is jumped over.
+// OMPL's motion check for the scene: a segment is cut into intervals in which no robot point moves
+// more than the resolution (Scene::max_displacement), and each interval's middle is checked with
+// the robots grown by half of that, which covers the whole interval: no obstacle is jumped over.
 #pragma once
 #include <ompl/base/MotionValidator.h>
 
@@ -11,9 +11,9 @@ namespace kautham {
 // Intervals a motion is cut into so that no robot point moves more than `resolution` in one.
 int intervals_between(const Scene& scene, const double* from, const double* to, double resolution);
 
-// Where on the straight segment between two control vectors the first collision is (a fraction in
-// [0, 1]), or -1 when the segment is free; from_start: the first one from `from`, else any one
-// (the end state first, then bisection: a bad segment is rejected sooner).
+// -1 when the straight motion between two control vectors is free (`from` is taken as free).
+// Otherwise a fraction f in [0, 1]: from_start, the motion is free from 0 to f (OMPL's last valid
+// state); else any place where it is not (the end state first, then bisection: sooner).
 double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start);
 
 class SweptMotionValidator : public ompl::base::MotionValidator {

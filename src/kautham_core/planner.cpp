@@ -77,7 +77,8 @@ struct MotionPlanner::Impl {
   int dimension = 0;
 };
 
-MotionPlanner::MotionPlanner(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+MotionPlanner::MotionPlanner(const Scene& scene)
+    : scene_(scene), resolution_(scene.extent() > 0 ? scene.extent() * kResolutionOfExtent : 0.01), impl_(std::make_unique<Impl>()) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   set_planner(scene.spec().planner);
   for (const auto& [name, value] : scene.spec().planner_parameters) set_parameter(name, value);
@@ -184,11 +185,15 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     return out;
   }
   og::PathGeometric& path = ss.getSolutionPath();
-  if (simplify_ >= 1) {  // one pass of each: simplifyMax repeats until nothing changes, at many times the cost
+  // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
+  // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost).
+  if (simplify_ >= 1) {
     og::PathSimplifier simplifier(ss.getSpaceInformation());
-    simplifier.reduceVertices(path);
-    simplifier.shortcutPath(path);
-    if (simplify_ == 2) simplifier.smoothBSpline(path);
+    if (simplify_ == 2) {
+      simplifier.reduceVertices(path);
+      simplifier.shortcutPath(path);
+    }
+    simplifier.smoothBSpline(path);
   }
   out.solved = true;
   out.path_length = path.length();

@@ -21,9 +21,11 @@ struct PlanOutcome {
 
 class MotionPlanner {
  public:
-  // Metres any robot point may move between two checked states: a body moving at most 1 cm per
-  // check cannot pass unseen through an obstacle 1 cm thick.
-  static constexpr double kDefaultResolution = 0.01;
+  // How far any robot point may move between two checked states, as a fraction of the scene's
+  // extent (Scene::extent, in the scene's units): 1 cm in the TIAGo kitchen (16.5 m), 0.5 units in
+  // a free-flyer scene 300 units across. Each interval is checked grown by half of it, so no
+  // obstacle is jumped over whatever its thickness.
+  static constexpr double kResolutionOfExtent = 1.0 / 1650;
 
   explicit MotionPlanner(const Scene& scene);
   ~MotionPlanner();
@@ -53,9 +55,9 @@ class MotionPlanner {
   std::string planner_name_ = "omplRRTConnect";
   std::map<std::string, std::string> parameters_;
   double max_time_ = 10;
-  int simplify_ = 1;
+  int simplify_ = 2;  // Kautham's default: shorten and smooth
   bool incremental_ = false;
-  double resolution_ = kDefaultResolution;
+  double resolution_;
   std::unique_ptr<Impl> impl_;
 };
 

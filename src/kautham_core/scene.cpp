@@ -135,6 +135,22 @@ std::vector<RobotState> Scene::states_at(const std::vector<double>& controls) co
   return states;
 }
 
+double Scene::extent() const {
+  Eigen::AlignedBox3d box = world_.obstacles_box();
+  for (int r = 0; r < num_robots(); ++r) {
+    const RobotDofs& dofs = parametrisation_.robot(r);
+    const Eigen::Vector3d grow = Eigen::Vector3d::Constant(bound_.reach(r));
+    for (int corner = 0; corner < 8; ++corner) {
+      Eigen::Vector3d p;
+      for (int a = 0; a < 3; ++a) p[a] = (corner >> a) & 1 ? dofs.base_max[a] : dofs.base_min[a];
+      const Eigen::Vector3d world = dofs.home * p;
+      box.extend(world - grow);
+      box.extend(world + grow);
+    }
+  }
+  return box.isEmpty() ? 0.0 : box.diagonal().norm();
+}
+
 CollisionReport Scene::check(const double* controls, double padding) const {
   thread_local std::vector<RobotState> states;
   parametrisation_.states(controls, states);

@@ -48,6 +48,9 @@ class Scene {
   CollisionReport check_states(const std::vector<RobotState>& states, double padding = 0) const { return world_.check(states, padding); }
   long checks_done() const { return world_.checks_done(); }
   double max_displacement(const double* from, const double* to) const { return bound_.max_displacement(parametrisation_, from, to); }
+  // Diagonal of the box holding the obstacles and every place the robots can reach (their base's
+  // Limits grown by their reach): the scene's size, in its own units.
+  double extent() const;
 
   std::vector<double> row(const std::vector<RobotState>& states) const { return rows_.row(states); }
   const std::vector<std::string>& row_names() const { return rows_.names(); }

@@ -51,6 +51,25 @@ TEST(Planning, DemoArmSuccessRateOver20Runs) {
   EXPECT_LT(total_time / std::max(solved, 1), 2.0) << "mean planning time (s)";
 }
 
+// A narrow passage in non-metric units (a scene 300 across): the motion resolution follows the
+// scene's size, so it is solved in well under a second (with an absolute 1 cm it took tens of s).
+TEST(Planning, FreeFlyerThroughAHoleInSceneUnits) {
+  Scene scene(read_problem(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/freeflyer/lshape_through_hole.xml"));
+  MotionPlanner planner(scene);
+  EXPECT_NEAR(planner.resolution(), scene.extent() / 1650, 1e-12);
+  EXPECT_GT(planner.resolution(), 0.3);
+  const Query& q = *scene.robot_query();
+  int solved = 0;
+  for (int run = 0; run < 20; ++run) {
+    const PlanOutcome path = planner.solve(q.init, q.goal);
+    if (!path.solved) continue;
+    ++solved;
+    EXPECT_LT(path.planning_time, 1.0);
+    expect_collision_free(scene, path, planner.resolution());
+  }
+  EXPECT_GE(solved, 19);
+}
+
 TEST(Planning, UnreachableGoalTimesOutWithAMessage) {
   TempDir dir;
   dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));

@@ -117,3 +117,37 @@ TEST(Session, ParallelPlannerPathsAreCollisionFree) {
   }
   EXPECT_GE(solved, 9);
 }
+
+// Kautham's newer query form: RobotControl by name, ObstacleControl defaults placing obstacles
+// through the obstacle control set (the obstacle's own Limits and Home), no Init/Goal at all.
+TEST(Session, ObstacleControlsAndTheRobotControlQueryForm) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("box.urdf", body_urdf("bigbox", "<box size=\"0.2 0.2 0.2\"/>"));
+  dir.write("boxes.cntr", R"(<ControlSet><Control name="bx"><DOF name="bigbox/X" value="1"/></Control></ControlSet>)");
+  const std::string problem = dir.write("p.xml", R"(<?xml version="1.0"?><Problem name="q">
+  <Robot robot="robot.urdf"><Limits name="X" min="0" max="4"/><Limits name="Y" min="0" max="4"/></Robot>
+  <Obstacle obstacle="box.urdf"><Home X="1" Y="3" Z="0" WX="0" WY="0" WZ="1" TH="0"/><Limits name="X" min="0" max="2"/></Obstacle>
+  <Controls obstacle="boxes.cntr"/>
+  <Planner><Parameters><Name>omplRRTConnect</Name></Parameters><Queries><Query>
+    <RobotControl name="robot/X" init="0.1" goal="0.9"/>
+    <ObstacleControl name="bx" default="0.25"/>
+    <!-- <Init>0.1 0.5</Init><Goal>0.9 0.5</Goal> -->
+  </Query></Queries></Planner></Problem>)");
+  Session session;
+  session.open(problem, {});
+  // The box: X = 0 + 0.25 * 2 = 0.5; Y and Z stay at Home (no Limits); the robot's Y control at 0.5.
+  EXPECT_TRUE(session.obstacle_pose("bigbox").translation().isApprox(Eigen::Vector3d(0.5, 3, 0))) << session.obstacle_pose("bigbox").translation().transpose();
+  EXPECT_EQ(session.scene().robot_query()->init, (std::vector<double>{0.1, 0.5}));
+  EXPECT_EQ(session.scene().robot_query()->goal, (std::vector<double>{0.9, 0.5}));
+  session.set_obstacle_controls({0.75});
+  EXPECT_NEAR(session.obstacle_pose("bigbox").translation().x(), 1.5, 1e-12);
+  // Robot at x 1.6, y 3 (controls 0.4, 0.75): in the box now, free once the box goes back.
+  EXPECT_FALSE(session.check({0.4, 0.75}).free);
+  session.set_obstacle_controls({0.0});
+  EXPECT_TRUE(session.check({0.4, 0.75}).free);
+  EXPECT_TRUE(session.connects({0.1, 0.75}, {0.9, 0.75}));
+  session.set_obstacle_controls({0.75});
+  EXPECT_FALSE(session.connects({0.1, 0.75}, {0.9, 0.75})) << "the box stands on the way";
+  EXPECT_NO_THROW(session.path_rows());
+}
