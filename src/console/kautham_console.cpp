@@ -46,9 +46,9 @@ int main(int argc, char** argv) {
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
     kautham::Session session;
     session.open(problem, dirs);
-    for (const std::string& warning : session.scene().spec().warnings) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
     if (!planner.empty()) session.set_planner(planner);
     if (time > 0) session.set_parameter("_Max Planning Time", std::to_string(time));
+    for (const std::string& warning : session.take_warnings()) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
     if (!session.scene().robot_query()) throw kautham::Error(problem, "<Queries>", "the problem has no query to solve");
     kautham::PlanOutcome result;
     try {

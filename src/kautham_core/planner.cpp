@@ -4,28 +4,18 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
 #include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/est/EST.h>
-#include <ompl/geometric/planners/est/ProjEST.h>
-#include <ompl/geometric/planners/kpiece/BKPIECE1.h>
-#include <ompl/geometric/planners/kpiece/KPIECE1.h>
-#include <ompl/geometric/planners/prm/LazyPRM.h>
-#include <ompl/geometric/planners/prm/PRM.h>
-#include <ompl/geometric/planners/rrt/BiTRRT.h>
-#include <ompl/geometric/planners/rrt/LazyRRT.h>
-#include <ompl/geometric/planners/rrt/RRT.h>
-#include <ompl/geometric/planners/rrt/RRTConnect.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
-#include <ompl/geometric/planners/rrt/TRRT.h>
-#include <ompl/geometric/planners/rrt/pRRT.h>
-#include <ompl/geometric/planners/sbl/SBL.h>
+#include <ompl/base/samplers/GaussianValidStateSampler.h>
 #include <ompl/util/Console.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 #include <vector>
 
 #include "error.h"
 #include "motion_validator.h"
+#include "planner_registry.h"
 
 namespace kautham {
 namespace ob = ompl::base;
@@ -33,27 +23,10 @@ namespace og = ompl::geometric;
 
 namespace {
 
-using Factory = ob::PlannerPtr (*)(const ob::SpaceInformationPtr&);
-template <class P>
-ob::PlannerPtr make(const ob::SpaceInformationPtr& si) {
-  return std::make_shared<P>(si);
-}
-
-// Kautham's planner names. A planner is added here by one line.
-const std::map<std::string, Factory>& registry() {
-  static const std::map<std::string, Factory> planners = {
-      {"omplRRTConnect", make<og::RRTConnect>}, {"omplRRT", make<og::RRT>},          {"omplRRTStar", make<og::RRTstar>},
-      {"omplPRM", make<og::PRM>},               {"omplLazyPRM", make<og::LazyPRM>},  {"omplKPIECE", make<og::KPIECE1>},
-      {"omplBKPIECE", make<og::BKPIECE1>},      {"omplSBL", make<og::SBL>},          {"omplEST", make<og::EST>},
-      {"omplProjEST", make<og::ProjEST>},       {"omplLazyRRT", make<og::LazyRRT>},  {"omplTRRT", make<og::TRRT>},
-      {"omplBiTRRT", make<og::BiTRRT>},         {"omplpRRT", make<og::pRRT>},
-  };
-  return planners;
-}
-
-// Parameters that only steer Kautham's GUI.
-bool is_gui_only(const std::string& name) {
-  return name == "_Speed Factor" || name == "_Path Drawn (0/1)" || name == "_Cspace Drawn" || name == "_Cspace Drawn (0/1)";
+std::string value_text(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 double as_number(const std::string& name, const std::string& value) {
@@ -63,11 +36,16 @@ double as_number(const std::string& name, const std::string& value) {
   return v;
 }
 
-// "Goal Bias" -> "goal_bias": Kautham's parameter names to OMPL's.
-std::string ompl_name(const std::string& kautham) {
-  std::string n;
-  for (char c : kautham) n += c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return n;
+// An OMPL range suggestion "low:step:high", when the parameter has one.
+bool suggested_range(const ob::ParamSet& params, const std::string& key, double& low, double& high) {
+  double step = 0;
+  return std::sscanf(params.getParams().at(key)->getRangeSuggestion().c_str(), "%lf:%lf:%lf", &low, &step, &high) == 3;
+}
+
+std::string parameter_names(const ob::ParamSet& params) {
+  std::string names = "_Max Planning Time, _Simplify Solution, _Incremental (0/1)";
+  for (const auto& [name, param] : params.getParams()) names += ", " + name;
+  return names;
 }
 
 }  // namespace
@@ -75,53 +53,65 @@ std::string ompl_name(const std::string& kautham) {
 struct MotionPlanner::Impl {
   std::unique_ptr<og::SimpleSetup> setup;
   int dimension = 0;
+  ob::PlannerPtr probe;  // an instance of the chosen planner, for the names and ranges of its parameters
 };
 
 MotionPlanner::MotionPlanner(const Scene& scene)
     : scene_(scene), resolution_(scene.extent() > 0 ? scene.extent() * kResolutionOfExtent : 0.01), impl_(std::make_unique<Impl>()) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   set_planner(scene.spec().planner);
-  for (const auto& [name, value] : scene.spec().planner_parameters) set_parameter(name, value);
+  for (const auto& [name, value] : scene.spec().planner_parameters) set_parameter(name, value, false);
 }
 
 MotionPlanner::~MotionPlanner() = default;
 
-std::vector<std::string> MotionPlanner::known_planners() {
-  std::vector<std::string> names;
-  for (const auto& [name, factory] : registry()) names.push_back(name);
-  return names;
-}
+std::vector<std::string> MotionPlanner::known_planners() { return supported_planners(); }
 
 void MotionPlanner::set_planner(const std::string& name) {
-  if (!registry().count(name)) {
-    std::string known;
-    for (const std::string& n : known_planners()) known += (known.empty() ? "" : ", ") + n;
-    throw Error("unknown planner '" + name + "' (known: " + known + ")");
-  }
+  auto space = std::make_shared<ob::RealVectorStateSpace>(std::max(1, scene_.num_controls()));
+  space->setBounds(0.0, 1.0);
+  impl_->probe = make_planner(name, std::make_shared<ob::SpaceInformation>(space));
   planner_name_ = name;
+  if (const std::string difference = planner_difference(name); !difference.empty()) warnings_.push_back(name + " " + difference);
   reset();
 }
 
-void MotionPlanner::set_parameter(const std::string& name, const std::string& value) {
-  if (is_gui_only(name)) return;
+void MotionPlanner::set_parameter(const std::string& name, const std::string& value, bool strict) {
+  auto refuse = [&](const std::string& why) {
+    if (strict) throw Error(why);
+    warnings_.push_back(why + ": ignored");
+  };
+  if (is_gui_only_parameter(name)) return;
+  const double v = as_number(name, value);
   if (name == "_Max Planning Time") {
-    const double t = as_number(name, value);
-    if (!(t > 0)) throw Error("planner parameter '_Max Planning Time' must be positive, got " + value);
-    max_time_ = t;
+    if (!(v > 0)) throw Error("planner parameter '_Max Planning Time' must be positive, got " + value);
+    max_time_ = v;
   } else if (name == "_Simplify Solution") {
-    const double s = as_number(name, value);
-    if (s != 0 && s != 1 && s != 2) throw Error("planner parameter '_Simplify Solution' must be 0, 1 or 2, got " + value);
-    simplify_ = static_cast<int>(s);
+    if (v != 0 && v != 1 && v != 2) throw Error("planner parameter '_Simplify Solution' must be 0, 1 or 2, got " + value);
+    simplify_ = static_cast<int>(v);
   } else if (name == "_Incremental (0/1)") {
-    const double s = as_number(name, value);
-    if (s != 0 && s != 1) throw Error("planner parameter '_Incremental (0/1)' must be 0 or 1, got " + value);
-    incremental_ = s == 1;
+    if (v != 0 && v != 1) throw Error("planner parameter '_Incremental (0/1)' must be 0 or 1, got " + value);
+    incremental_ = v == 1;
+  } else if (name == "Sampler") {  // Kautham's PRM: 0 random, 1 Halton, 2 SDK, 3 gaussian
+    if (v != 0 && v != 1 && v != 2 && v != 3) throw Error("planner parameter 'Sampler' must be 0 (random), 1 (Halton), 2 (SDK) or 3 (gaussian), got " + value);
+    gaussian_sampler_ = v == 3;
+    if (v == 1 || v == 2) warnings_.push_back("Sampler " + value + " (" + (v == 1 ? "Halton" : "SDK") + ") has no OMPL counterpart: states are sampled uniformly");
+  } else if (is_kautham_only_parameter(name)) {
+    warnings_.push_back("planner parameter '" + name + "' has no OMPL counterpart: ignored");
   } else {
-    as_number(name, value);
-    parameters_[name] = value;  // applied to the OMPL planner that has it; others ignore it
+    const std::string key = ompl_parameter(name);
+    const ob::ParamSet& params = impl_->probe->params();
+    if (!params.hasParam(key))
+      return refuse("planner parameter '" + name + "' is not one of " + planner_name_ + "'s (" + parameter_names(params) + ")");
+    double low = 0, high = 0;
+    if (suggested_range(params, key, low, high) && !(v >= low && v <= high))
+      throw Error("planner parameter '" + name + "' of " + planner_name_ + " must be in [" + value_text(low) + ", " + value_text(high) + "], got " + value);
+    parameters_[name] = value;  // applied to the OMPL planner that has it
   }
   reset();
 }
+
+std::vector<std::string> MotionPlanner::take_warnings() { return std::exchange(warnings_, {}); }
 
 void MotionPlanner::reset() { impl_->setup.reset(); }
 
@@ -163,10 +153,12 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
       return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free;
     });
     si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
-    ob::PlannerPtr planner = registry().at(planner_name_)(si);
-    if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");
+    if (gaussian_sampler_)
+      si->setValidStateSamplerAllocator([](const ob::SpaceInformation* s) { return std::make_shared<ob::GaussianValidStateSampler>(s); });
+    ob::PlannerPtr planner = make_planner(planner_name_, si);
+    if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");  // Kautham's default
     for (const auto& [name, value] : parameters_)
-      if (planner->params().hasParam(ompl_name(name))) planner->params().setParam(ompl_name(name), value);
+      if (planner->params().hasParam(ompl_parameter(name))) planner->params().setParam(ompl_parameter(name), value);
     impl_->setup->setPlanner(planner);
   } else {
     impl_->setup->getPlanner()->clearQuery();

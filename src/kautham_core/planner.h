@@ -30,13 +30,16 @@ class MotionPlanner {
   explicit MotionPlanner(const Scene& scene);
   ~MotionPlanner();
 
-  // Kautham names (omplRRTConnect, ...): throws kautham::Error listing the known ones.
+  // Kautham names (omplRRTConnect, ...): throws kautham::Error listing the supported ones.
   void set_planner(const std::string& name);
   const std::string& planner() const { return planner_name_; }
-  // _Max Planning Time, Range, _Simplify Solution (0/1/2), _Incremental (0/1), and the other numeric
-  // parameters of the chosen planner; GUI-only ones (_Speed Factor, _Path Drawn, ...) are ignored.
-  // Throws kautham::Error for a value that is not a number or out of range.
-  void set_parameter(const std::string& name, const std::string& value);
+  // _Max Planning Time, _Simplify Solution (0/1/2), _Incremental (0/1), Kautham's PRM Sampler, and
+  // the numeric parameters of the chosen OMPL planner (Range, Goal Bias, ...); GUI-only ones
+  // (_Speed Factor, _Path Drawn, ...) are ignored. Throws kautham::Error for a value that is not a
+  // number or out of range, and, when strict, for a name the planner does not have (else a warning).
+  void set_parameter(const std::string& name, const std::string& value, bool strict = true);
+  // What was accepted but differs from Kautham (a planner run as another, a parameter ignored).
+  std::vector<std::string> take_warnings();
   void set_resolution(double metres) { resolution_ = metres; }
   double resolution() const { return resolution_; }
   static std::vector<std::string> known_planners();
@@ -57,6 +60,8 @@ class MotionPlanner {
   double max_time_ = 10;
   int simplify_ = 2;  // Kautham's default: shorten and smooth
   bool incremental_ = false;
+  bool gaussian_sampler_ = false;
+  std::vector<std::string> warnings_;
   double resolution_;
   std::unique_ptr<Impl> impl_;
 };

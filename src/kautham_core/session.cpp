@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "error.h"
 #include "motion_validator.h"
@@ -22,6 +23,7 @@ void Session::open(ProblemSpec problem) {
   auto planner = std::make_unique<MotionPlanner>(*scene);
   scene_ = std::move(scene);
   planner_ = std::move(planner);
+  warnings_ = scene_->spec().warnings;
   std::vector<double> start(scene_->num_controls(), 0.5);
   if (const Query* q = scene_->robot_query()) {
     init_ = q->init;
@@ -39,6 +41,13 @@ void Session::close() {
   current_.clear();
   current_states_.clear();
   solved_ = false;
+}
+
+std::vector<std::string> Session::take_warnings() {
+  std::vector<std::string> out = std::exchange(warnings_, {});
+  if (planner_)
+    for (std::string& w : planner_->take_warnings()) out.push_back(std::move(w));
+  return out;
 }
 
 const Scene& Session::scene() const {

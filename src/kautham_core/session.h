@@ -24,6 +24,8 @@ class Session {
   void close();
   bool is_open() const { return scene_ != nullptr; }
   const Scene& scene() const;             // throws when no problem is open
+  // What the last requests accepted but read differently from Kautham, or ignored: for the log.
+  std::vector<std::string> take_warnings();
   const MotionPlanner& planner() const;
 
   // Planner: by Kautham name; parameters as MotionPlanner::set_parameter.
@@ -92,6 +94,7 @@ class Session {
   std::vector<RobotState> states_of(const std::vector<double>& controls_or_row, const std::string& what) const;
   std::vector<double> free_end(const std::vector<double>& controls, const std::string& what) const;
 
+  std::vector<std::string> warnings_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<MotionPlanner> planner_;
   std::vector<double> init_, goal_, current_;

@@ -115,6 +115,7 @@ class KauthamNode {
             last_error_ = name + ": " + e.what();
             ROS_ERROR("kautham_node: %s", last_error_.c_str());
           }
+          for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());
           return true;
         }));
   }
@@ -126,7 +127,6 @@ class KauthamNode {
   }
 
   void opened() {
-    for (const std::string& warning : session_.scene().spec().warnings) ROS_WARN("kautham_node: %s", warning.c_str());
     apply_default_time_limit();
     ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", session_.scene().spec().file.c_str(),
              session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());

@@ -150,7 +150,29 @@ TEST(ProblemErrors, PlannerNamesAndParameters) {
   Scene scene(read_problem(dir.write("p.xml", planar_problem("tiago.urdf", -1, 1, {}))));
   MotionPlanner planner(scene);
   const std::string unknown = error_of([&] { planner.set_planner("omplFoo"); });
-  EXPECT_NE(unknown.find("unknown planner 'omplFoo' (known: omplBKPIECE, omplBiTRRT, omplEST"), std::string::npos);
+  EXPECT_NE(unknown.find("unknown planner 'omplFoo' (known: omplBKPIECE, omplBiTRRT, omplDefault, omplEST"), std::string::npos) << unknown;
+  EXPECT_NE(error_of([&] { planner.set_planner("omplFOSRRT"); }).find("one of Kautham's research variants"), std::string::npos);
+  EXPECT_NE(error_of([&] { planner.set_planner("omplTRRTConnect"); }).find("supported: omplBKPIECE"), std::string::npos);
+  planner.take_warnings();
+  planner.set_planner("omplRRTStarPMD");
+  EXPECT_EQ(planner.take_warnings(), std::vector<std::string>{"omplRRTStarPMD runs as omplRRTStar: its sampling along principal motion "
+                                                              "directions (coupled controls) is not available"});
+  planner.set_planner("omplRRTConnect");
+  EXPECT_NE(error_of([&] { planner.set_parameter("Range", "-1"); }).find("'Range' of omplRRTConnect must be in [0, 10000], got -1"), std::string::npos);
+  EXPECT_NE(error_of([&] { planner.set_parameter("Step Size", "3"); }).find("'Step Size' is not one of omplRRTConnect's (_Max Planning Time"),
+            std::string::npos);
+  EXPECT_EQ(error_of([&] { planner.set_parameter("Step Size", "3", false); }), "");  // from a problem file: a warning
+  EXPECT_EQ(planner.take_warnings().size(), 1u);
+  planner.set_planner("omplRRT");
+  EXPECT_NE(error_of([&] { planner.set_parameter("Goal Bias", "7"); }).find("'Goal Bias' of omplRRT must be in [0, 1]"), std::string::npos);
+  planner.set_planner("omplPRM");
+  EXPECT_EQ(error_of([&] { planner.set_parameter("MaxNearestNeighbors", "12"); }), "");
+  EXPECT_EQ(error_of([&] { planner.set_parameter("Sampler", "3"); }), "");
+  EXPECT_EQ(error_of([&] { planner.set_parameter("Sampler", "1"); }), "");
+  EXPECT_EQ(error_of([&] { planner.set_parameter("BounceSteps", "5"); }), "");
+  EXPECT_EQ(planner.take_warnings().size(), 2u);  // Halton, BounceSteps
+  EXPECT_NE(error_of([&] { planner.set_parameter("Sampler", "4"); }).find("must be 0 (random)"), std::string::npos);
+  EXPECT_TRUE(planner.solve({0.5, 0.5, 0.5, 0.5}, {0.6, 0.5, 0.5, 0.5}).solved) << "PRM with the gaussian sampler plans";
   EXPECT_NE(error_of([&] { planner.set_parameter("_Max Planning Time", "soon"); }).find("expected a number, got 'soon'"), std::string::npos);
   EXPECT_NE(error_of([&] { planner.set_parameter("_Simplify Solution", "3"); }).find("must be 0, 1 or 2"), std::string::npos);
   EXPECT_EQ(error_of([&] { planner.set_parameter("_Speed Factor", "whatever"); }), "");  // GUI-only: ignored
