@@ -1,28 +1,29 @@
 """The TAMP configuration file: parsed, validated against the shipped schema, files resolved.
 
-Both the paper's tag names and the variants of published configurations are read:
-Graspconf / Graspcontrols, Move's two Conf elements / InitControls + GoalControls, Move's two
-`region` attributes / region_from + region_to.
+The paper's tag names and every variant of the published configurations are read: graspit and
+rviz entries, comments anywhere, a `directory` given the original client's way, kthname or
+kthindex, <Obj> as a name or an index, Graspconf / Graspcontrols, two Conf / InitControls +
+GoalControls, and Poseregions longer than nine numbers.
 """
-import dataclasses
 import os
+import stat
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional
+from typing import Dict, List, Optional, Tuple
 
 from lxml import etree
 
+from flextamp.errors import ConfigError
+
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
-
-
-class ConfigError(Exception):
-    """A configuration problem, naming the file and line."""
+PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
 
 
 @dataclass
 class ObjectState:
     name: str            # PDDL name
-    kautham_name: str    # obstacle name in the Kautham problem
+    kautham: str         # Kautham obstacle: its name, or its index in the problem (kthindex) as written
     pose: List[float]    # x y z ax ay az angle
+    line: int
 
 
 @dataclass
@@ -30,25 +31,33 @@ class RobotState:
     name: str
     control_file: str
     controls: List[float]
+    line: int
 
 
 @dataclass
 class Action:
-    """One action element: its tag (PDDL action name), arguments, and geometry."""
-    kind: str                          # lower-cased tag: pick, place, move, ...
-    arguments: List[str]               # attribute values in document (= PDDL parameter) order, upper case
+    """One action element: its tag (PDDL action name), attributes (PDDL arguments), and geometry."""
+    tag: str                                   # as written: Pick, Place, Move, Serve, ...
+    attributes: Dict[str, str]                 # name -> value (upper case), in document order
     line: int
-    obj: Optional[str] = None          # Kautham obstacle name
+    obj: Optional[str] = None                  # Kautham obstacle name, or its index as written
     robot: int = 0
     link: Optional[int] = None
     control_file: str = ""
     region_controls: Optional[List[float]] = None
-    grasps: List[List[float]] = field(default_factory=list)          # Graspconf / placement configurations
-    grasp_names: List[str] = field(default_factory=list)
-    pose: Optional[List[float]] = None                               # x y z qx qy qz qw
-    grasp_transforms: List[List[float]] = field(default_factory=list)
-    pose_region: Optional[List[float]] = None                        # xmin xmax ymin ymax z qx qy qz qw
-    confs: List[List[float]] = field(default_factory=list)           # Move: from, to
+    grasps: List[Tuple[str, List[float]]] = field(default_factory=list)            # (name, controls)
+    pose: Optional[List[float]] = None                                              # x y z qx qy qz qw
+    grasp_transforms: List[Tuple[str, List[float]]] = field(default_factory=list)  # (name, x y z qx qy qz qw)
+    pose_region: Optional[List[float]] = None                                       # xmin xmax ymin ymax z qx qy qz qw
+    confs: List[List[float]] = field(default_factory=list)                          # Move: from, to
+
+    @property
+    def kind(self):
+        return self.tag.lower()
+
+    def where(self, file):
+        attributes = " ".join(f'{k}="{v}"' for k, v in self.attributes.items())
+        return f"{file}:{self.line}: <{self.tag}{' ' if attributes else ''}{attributes}>"
 
 
 @dataclass
@@ -58,104 +67,198 @@ class Config:
     problem: str
     kautham: str
     directory: str
+    graspit: str                 # "" when none is named
     objects: List[ObjectState]
     robots: List[RobotState]
     actions: List[Action]
+    warnings: List[str] = field(default_factory=list)
 
     def object_named(self, pddl_name: str) -> Optional[ObjectState]:
-        for o in self.objects:
-            if o.name.upper() == pddl_name.upper():
-                return o
+        return next((o for o in self.objects if o.name.upper() == pddl_name.upper()), None)
+
+
+def not_regular(path) -> Optional[str]:
+    """What path is when it exists but is not a regular file ("a directory", "a FIFO", ...)."""
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
         return None
+    kinds = [(stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
+             (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket")]
+    return next((name for test, name in kinds if test(mode)), None if stat.S_ISREG(mode) else "not a regular file")
+
+
+def elements(parent):
+    """The child elements, without the comments and processing instructions lxml also yields."""
+    return [e for e in parent if isinstance(e.tag, str)]
 
 
 def _numbers(element, file, expected=None):
-    text = (element.text or "").split()
+    text = (element.text or "").strip()
     try:
-        values = [float(x) for x in text]
+        values = [float(x) for x in text.split()]
     except ValueError:
-        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{element.text.strip()}': expected numbers")
+        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{text[:80]}': expected numbers")
     if expected is not None and len(values) != expected:
         raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> needs {expected} numbers, has {len(values)}")
     return values
 
 
-def _action(element, file) -> Action:
-    a = Action(kind=element.tag.lower(), arguments=[v.upper() for v in element.attrib.values()], line=element.sourceline)
-    for child in element:
+def _pose_region(element, file, warnings):
+    values = _numbers(element, file)
+    if len(values) < 9:
+        raise ConfigError(f"{file}:{element.sourceline}: <Poseregion> needs 9 numbers "
+                          f"(xmin xmax ymin ymax z qx qy qz qw), has {len(values)}")
+    if len(values) > 9:  # the original client reads the first nine; a published file gives 14
+        warnings.append(f"{file}:{element.sourceline}: <Poseregion> has {len(values)} numbers: "
+                        "the first nine are used (xmin xmax ymin ymax z qx qy qz qw)")
+    return values[:9]
+
+
+def _action(element, file, warnings) -> Action:
+    a = Action(element.tag, {k: v.upper() for k, v in element.attrib.items()}, element.sourceline)
+    move_slots = {}
+    for child in elements(element):
         tag = child.tag
         if tag == "Obj":
             a.obj = (child.text or "").strip()
         elif tag == "Rob":
-            a.robot = int(_numbers(child, file, 1)[0])
+            a.robot = int(child.text)  # the schema has checked it is an index
         elif tag == "Link":
-            a.link = int(_numbers(child, file, 1)[0])
+            a.link = int(child.text)
         elif tag == "Cont":
             a.control_file = (child.text or "").strip()
         elif tag == "Regioncontrols":
             a.region_controls = _numbers(child, file)
         elif tag in ("Graspconf", "Graspcontrols"):
-            a.grasps.append(_numbers(child, file))
-            a.grasp_names.append(child.get("grasp", f"grasp{len(a.grasps)}"))
+            a.grasps.append((child.get("grasp", f"grasp {len(a.grasps) + 1}"), _numbers(child, file)))
         elif tag == "Pose":
             a.pose = _numbers(child, file, 7)
         elif tag == "Grasptransf":
-            a.grasp_transforms.append(_numbers(child, file, 7))
+            a.grasp_transforms.append((child.get("grasp", f"transform {len(a.grasp_transforms) + 1}"), _numbers(child, file, 7)))
         elif tag == "Poseregion":
-            a.pose_region = _numbers(child, file, 9)
-        elif tag in ("Conf", "InitControls", "GoalControls"):
+            a.pose_region = _pose_region(child, file, warnings)
+        elif tag == "Conf":
             a.confs.append(_numbers(child, file))
+        elif tag in ("InitControls", "GoalControls"):
+            move_slots[tag] = _numbers(child, file)
+    if move_slots:
+        if a.confs or len(move_slots) != 2:
+            raise ConfigError(f"{a.where(file)}: give two <Conf> or one <InitControls> and one <GoalControls>")
+        a.confs = [move_slots["InitControls"], move_slots["GoalControls"]]
     return a
 
 
+RNG = "{http://relaxng.org/ns/structure/1.0}"
+
+
+def _element_names(node):
+    """Names an RNG <element> gives, or "*" for any name."""
+    if node.get("name"):
+        return [node.get("name")]
+    choice = node.find(f"{RNG}choice")
+    return [n.text for n in choice.iter(f"{RNG}name")] if choice is not None else ["*"]
+
+
+def schema_children(schema_doc):
+    """Element name -> the names of the elements it may hold, read from the schema."""
+    defines = {d.get("name"): d for d in schema_doc.iter(f"{RNG}define")}
+
+    def children(node):
+        for c in node:
+            if c.tag == f"{RNG}element":
+                yield from _element_names(c)
+            elif c.tag == f"{RNG}ref":
+                yield from children(defines[c.get("name")])
+            elif isinstance(c.tag, str):
+                yield from children(c)
+    return {name: list(dict.fromkeys(children(e))) for e in schema_doc.iter(f"{RNG}element") for name in _element_names(e)}
+
+
+def _schema_error(path, schema, schema_doc):
+    """The first (most specific) error, with what was expected there."""
+    errors = list(schema.error_log)
+    err = errors[0]
+    if err.type_name == "RELAXNG_ERR_TYPEVAL":  # the element comes in a later entry
+        element = next((e.message.split()[1] for e in errors if e.type_name == "RELAXNG_ERR_CONTENTVALID"), "?")
+        return ConfigError(f"{path}:{err.line}: <{element}>: {err.message} (expected an index: 0, 1, ...)")
+    parent = err.message.split()[1] if err.message.startswith("Element ") else None
+    children = schema_children(schema_doc)
+    allowed = (children.get(parent) or children.get("*")) if parent else None  # "*": an action element
+    expected = f"expected in <{parent}>: {', '.join(allowed)}" if allowed else f"see {SCHEMA}"
+    return ConfigError(f"{path}:{err.line}: {err.message} ({expected})")
+
+
+def _directory_candidates(config_dir, name):
+    """Where a <directory> may be, in order. The original client joins the name, as a string, to
+    its package's root, so '/demos/x/' means 'demos/x/ inside some tree': tried relative to the
+    configuration's folder and to each folder above it, as written, then inside ROS packages."""
+    relative = name.lstrip("/")
+    above, folder = [], config_dir
+    while True:
+        above.append(os.path.normpath(os.path.join(folder, relative)))
+        parent = os.path.dirname(folder)
+        if parent == folder:
+            break
+        folder = parent
+    candidates = above + ([name] if os.path.isabs(name) else [])
+    for root in filter(None, os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep)):
+        candidates.append(os.path.join(root, relative))
+        if os.path.isdir(root):
+            candidates += [os.path.join(root, p, relative) for p in sorted(os.listdir(root))
+                           if os.path.isfile(os.path.join(root, p, "package.xml"))]
+    return list(dict.fromkeys(candidates))
+
+
+def _resolve_files(path, files):
+    """(base folder, {tag: file}) for the three problem files: the first candidate base folder
+    holding all three; else an error naming what is missing and every place tried."""
+    config_dir = os.path.dirname(os.path.abspath(path))
+    directory = files.find("directory")
+    bases = _directory_candidates(config_dir, directory.get("name")) if directory is not None else [config_dir]
+    named = {tag: files.find(tag) for tag in PROBLEM_FILES}
+    for base in bases:
+        found = {tag: os.path.join(base, e.get("name")) for tag, e in named.items()}
+        if all(os.path.isfile(f) for f in found.values()):
+            return base, found
+    if len(bases) == 1:  # no directory: name the file that is missing
+        for tag, e in named.items():
+            f = os.path.join(bases[0], e.get("name"))
+            if not os.path.isfile(f):
+                what = not_regular(f)
+                raise ConfigError(f"{path}:{e.sourceline}: <{tag}> names '{e.get('name')}', "
+                                  + (f"which is {what}" if what else f"not found in {bases[0]}"))
+    names = ", ".join(e.get("name") for e in named.values())
+    raise ConfigError(f"{path}:{directory.sourceline}: <directory name=\"{directory.get('name')}\"> : no folder holds "
+                      f"{names}; tried:\n" + "\n".join(f"  {b}" for b in bases))
+
+
 def read_config(path: str) -> Config:
-    if not os.path.isfile(path):
+    what = not_regular(path)
+    if what:
+        raise ConfigError(f"{path}: is {what}, not a configuration file")
+    if not os.path.exists(path):
         raise ConfigError(f"{path}: no such configuration file")
     try:
         doc = etree.parse(path)
     except etree.XMLSyntaxError as e:
         raise ConfigError(f"{path}:{e.lineno}: malformed XML: {e.msg}")
-    schema = etree.RelaxNG(etree.parse(SCHEMA))
+    schema_doc = etree.parse(SCHEMA)
+    schema = etree.RelaxNG(schema_doc)
     if not schema.validate(doc):
-        err = schema.error_log.last_error
-        raise ConfigError(f"{path}:{err.line}: {err.message}")
+        raise _schema_error(path, schema, schema_doc)
     root = doc.getroot()
     files = root.find("Problemfiles")
-    base = os.path.dirname(os.path.abspath(path))
-    directory = files.find("directory")
-    if directory is not None:
-        base = os.path.join(base, directory.get("name"))
-
-    def resolve(tag):
-        element = files.find(tag)
-        name = os.path.join(base, element.get("name"))
-        if not os.path.isfile(name):
-            raise ConfigError(f"{path}:{element.sourceline}: <{tag}> names '{element.get('name')}', not found in {base}")
-        return name
-
-    objects, robots = [], []
+    base, found = _resolve_files(path, files)
+    graspit = files.find("graspit")
+    warnings, objects, robots = [], [], []
     initial = root.find("States/Initial")
-    if initial is not None:
-        for e in initial:
-            if e.tag == "Object":
-                objects.append(ObjectState(e.get("name"), e.get("kthname", e.get("name")), _numbers(e, path, 7)))
-            else:
-                robots.append(RobotState(e.get("name"), e.get("controlfile"), _numbers(e, path)))
-    actions = [_action(e, path) for e in root.find("Actions")]
-    return Config(path, resolve("pddldomain"), resolve("pddlproblem"), resolve("kautham"), base, objects, robots, actions)
-
-
-def bind(config: Config, step: str) -> Action:
-    """The action element of a plan step such as 'PICK TIAGO REDCAN COUNTERA'; a Move defined only
-    the other way round serves reversed (its confs swapped)."""
-    words = step.upper().split()
-    name, args = words[0].lower(), words[1:]
-    for a in config.actions:
-        if a.kind == name and a.arguments == args:
-            return a
-    if name == "move" and len(args) == 3:
-        for a in config.actions:
-            if a.kind == "move" and a.arguments == [args[0], args[2], args[1]] and len(a.confs) == 2:
-                return dataclasses.replace(a, confs=[a.confs[1], a.confs[0]], arguments=args)
-    raise ConfigError(f"{config.file}: no action element <{words[0].capitalize()}> with arguments {' '.join(args)} "
-                      f"for the plan step '{step}'")
+    for e in elements(initial) if initial is not None else []:
+        if e.tag == "Object":
+            kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
+            objects.append(ObjectState(e.get("name"), kautham, _numbers(e, path, 7), e.sourceline))
+        else:
+            robots.append(RobotState(e.get("name"), e.get("controlfile"), _numbers(e, path), e.sourceline))
+    actions = [_action(e, path, warnings) for e in elements(root.find("Actions"))]
+    return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
+                  graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings)

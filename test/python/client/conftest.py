@@ -1,0 +1,5 @@
+"""The client's tests run on the sources (src/), not on an installed copy."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "src"))
