@@ -1,34 +1,57 @@
 """The motion planning server seen from the client: persistent proxies to /kautham_node/*, each
-failure raised with the reason the server gives (GetLastError)."""
+failure raised with the reason the server gives (GetLastError), a lost server as ServerLost.
+
+FindLinkIK and GetLinkPose are ours, beside Kautham's services: against a server without them
+(Kautham's own) IK falls back to FindIK (the server's link) and grasps are not checked for reach,
+each with one warning.
+"""
 import rospy
 
 from flextamp import srv
+from flextamp.errors import MotionError, ServerLost
 
 SERVICES = {
     "OpenProblem": srv.OpenProblem, "SetRobControlsNoQuery": srv.SetRobControlsNoQuery, "SetQuery": srv.SetQuery,
     "GetPath": srv.GetPath, "CheckCollision": srv.CheckCollision, "SetRobotsConfig": srv.SetRobotsConfig,
     "SetObstaclePos": srv.ObsPos, "GetObstaclePos": srv.ObsPos, "AttachObstacle2RobotLink": srv.AttachObstacle2RobotLink,
     "DetachObstacle": srv.DetachObstacle, "FindIK": srv.FindIK, "GetLastError": srv.GetLastError,
-    "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
+    "GetLastPlanComputationTime": srv.GetLastPlanComputationTime, "GetObstaclesNames": srv.GetObstaclesNames,
+    "GetRobotPos": srv.RobPos,
 }
-
-
-class MotionError(Exception):
-    """A motion request that failed, with the server's reason."""
+OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose}
 
 
 class MotionServer:
-    def __init__(self, namespace="/kautham_node", timeout=30.0):
+    def __init__(self, namespace="/kautham_node", timeout=30.0, warn=print):
+        self._namespace, self._warn, self._warned = namespace, warn, set()
         self._proxies = {}
         for name, kind in SERVICES.items():
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
             self._proxies[name] = rospy.ServiceProxy(f"{namespace}/{name}", kind, persistent=True)
+        for name, kind in OPTIONAL.items():
+            try:
+                rospy.wait_for_service(f"{namespace}/{name}", timeout=0.5)
+                self._proxies[name] = rospy.ServiceProxy(f"{namespace}/{name}", kind, persistent=True)
+            except rospy.ROSException:
+                pass
+
+    def has(self, name):
+        return name in self._proxies
+
+    def _warn_once(self, text):
+        if text not in self._warned:
+            self._warned.add(text)
+            self._warn(f"warning: {text}")
 
     def _call(self, name, **request):
-        response = self._proxies[name](**request)
-        ok = getattr(response, "response", True)
-        if ok is False or (name == "GetPath" and not response.response):
-            raise MotionError(self._proxies["GetLastError"]().message or f"{name} failed")
+        try:
+            response = self._proxies[name](**request)
+            ok = getattr(response, "response", True)
+            if ok is False or (name == "GetPath" and not response.response):
+                reason = getattr(response, "message", "") or self._proxies["GetLastError"]().message
+                raise MotionError(reason or f"{name} failed")
+        except rospy.ServiceException as e:  # the node answers every request: this is a lost connection
+            raise ServerLost(f"the motion server stopped answering ({self._namespace}/{name}: {e})")
         return response
 
     def open(self, problem, dirs=()):
@@ -49,13 +72,28 @@ class MotionServer:
         """Rows of full configurations from start to goal (controls); raises why there is none."""
         self._call("SetQuery", init=start, goal=goal)
         rows = [list(v.v) for v in self._call("GetPath").response]
-        return rows, self._proxies["GetLastPlanComputationTime"]().time
+        return rows, self._call("GetLastPlanComputationTime").time
 
     def set_object_pose(self, name, pose):
         self._call("SetObstaclePos", obsname=name, setPos=pose)
 
     def object_pose(self, name):
+        """x y z ax ay az angle."""
         return list(self._call("GetObstaclePos", obsname=name, setPos=[]).getPos)
+
+    def obstacle_names(self):
+        return list(self._call("GetObstaclesNames").obsnames)
+
+    def robot_pose(self, robot):
+        """World pose x y z qx qy qz qw of the robot's base (root link)."""
+        return list(self._call("GetRobotPos", index=robot, setPos=[]).getPos)
+
+    def link_pose(self, robot, link, controls, required=True):
+        """World pose x y z qx qy qz qw of a link at a configuration; None without GetLinkPose."""
+        if not self.has("GetLinkPose"):
+            self._warn_once(f"the motion server has no {self._namespace}/GetLinkPose: links and grasps are not checked")
+            return None
+        return list(self._call("GetLinkPose", robot=robot, link=str(link), config=controls).pose)
 
     def attach(self, robot, link, name):
         self._call("AttachObstacle2RobotLink", robot=robot, link=link, obs=name)
@@ -63,5 +101,9 @@ class MotionServer:
     def detach(self, name):
         self._call("DetachObstacle", obsname=name)
 
-    def ik(self, robot, pose, seed):
+    def ik(self, robot, link, pose, seed):
+        """Controls placing the link at the world pose, collision-free; raises why not."""
+        if self.has("FindLinkIK"):
+            return list(self._call("FindLinkIK", pos=pose, robIndx=robot, link=str(link), conf=seed, time_limit=0).conf)
+        self._warn_once(f"the motion server has no {self._namespace}/FindLinkIK: FindIK places the link of its choice")
         return list(self._call("FindIK", pos=pose, robIndx=robot, armType=False, maintSameWrist=False, conf=seed).conf)

@@ -35,3 +35,9 @@ def compose(a, b):
 
 def from_axis_angle_pose(p):
     return list(p[:3]) + list(quaternion_from_axis_angle(*p[3:7]))
+
+
+def angle_between(qa, qb):
+    """Rotation angle (rad) between two unit quaternions x y z w."""
+    dot = abs(float(np.dot(np.array(qa) / np.linalg.norm(qa), np.array(qb) / np.linalg.norm(qb))))
+    return 2 * math.acos(min(1.0, dot))

@@ -6,6 +6,9 @@ from typing import List, Optional
 
 from lxml import etree
 
+from flextamp.config import not_regular
+from flextamp.errors import ConfigError
+
 
 @dataclass
 class Segment:
@@ -20,9 +23,21 @@ def _numbers(values):
     return " " + " ".join(f"{v:.6g}" for v in values) + " "
 
 
+def check_destination(path):
+    """A task file can be written at path: its folder exists, and no directory, device or FIFO is
+    in the way (a rename would replace it). Checked before any planning."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise ConfigError(f"--out {path}: the folder {folder} does not exist")
+    what = not_regular(path)
+    if what:
+        raise ConfigError(f"--out {path}: is {what}; name a file (the task file is written whole, replacing it)")
+
+
 def write_task(path, kautham_problem, objects, segments):
     """objects: (kautham name, pose x y z ax ay az angle) pairs. Written to a temporary file in the
     same folder, then renamed: a reader never sees half a file."""
+    check_destination(path)
     root = etree.Element("Task", name=os.path.basename(kautham_problem))
     initial = etree.SubElement(root, "Initialstate")
     for name, pose in objects:

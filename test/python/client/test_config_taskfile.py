@@ -3,7 +3,10 @@ import os
 
 import pytest
 
-from flextamp.config import ConfigError, bind, read_config
+from flextamp.actions import HANDLERS
+from flextamp.binding import bind
+from flextamp.config import read_config
+from flextamp.errors import ConfigError
 from flextamp.poses import compose, from_axis_angle_pose
 from flextamp.taskfile import Segment, read_task, write_task
 
@@ -44,22 +47,22 @@ def config_file(tmp_path):
 def test_reads_states_actions_and_variants(config_file):
     c = read_config(str(config_file))
     assert c.kautham.endswith("k.xml")
-    assert c.objects[0].kautham_name == "can" and c.objects[0].pose[0] == 0.8
+    assert c.objects[0].kautham == "can" and c.objects[0].pose[0] == 0.8
     assert c.robots[0].controls == [0.5, 0.5, 0.0]
     pick, move = c.actions
-    assert pick.kind == "pick" and pick.arguments == ["TIAGO", "REDCAN", "COUNTERA"]
-    assert pick.grasp_names == ["lateral", "top"] and pick.grasps == [[0.3, 0.4], [0.5, 0.6]]
+    assert pick.kind == "pick" and list(pick.attributes.values()) == ["TIAGO", "REDCAN", "COUNTERA"]
+    assert pick.grasps == [("lateral", [0.3, 0.4]), ("top", [0.5, 0.6])]
     assert pick.link == 14 and pick.obj == "can"
     assert move.confs == [[0.1, 0.1, 0.0], [0.9, 0.9, 0.25]]
 
 
 def test_binding_is_case_insensitive_and_reverses_moves(config_file):
     c = read_config(str(config_file))
-    assert bind(c, "pick tiago redcan countera").kind == "pick"
-    back = bind(c, "MOVE TIAGO COUNTERB COUNTERA")
+    assert bind(c, "pick tiago redcan countera", HANDLERS, {})[0].kind == "pick"
+    back, _ = bind(c, "MOVE TIAGO COUNTERB COUNTERA", HANDLERS, {})
     assert back.confs == [[0.9, 0.9, 0.25], [0.1, 0.1, 0.0]]
     with pytest.raises(ConfigError, match="no action element <Place> with arguments TIAGO REDCAN COUNTERB"):
-        bind(c, "PLACE TIAGO REDCAN COUNTERB")
+        bind(c, "PLACE TIAGO REDCAN COUNTERB", HANDLERS, {})
 
 
 @pytest.mark.parametrize("edit, message", [

@@ -1,0 +1,103 @@
+"""Action types: a registry from action tag (the PDDL action's name) to the handler that plans it.
+
+A handler is one class: `roles` (the attribute names bound by name to the PDDL parameters; empty:
+the attributes in document order), `validate()` (run for every step of the plan before any motion
+is planned; raise ConfigError with `self.where`) and `plan()` (append the step's paths to
+`self.run.segments`, return a StepReport; raise StepFailure with what was tried). One call
+registers it:
+
+    from flextamp.actions import ActionHandler, StepReport, register
+
+    class Wave(ActionHandler):
+        def plan(self):
+            ...
+            return StepReport("waved", planning_time, states)
+
+    register("wave", Wave)
+
+Pick, Place and Move are handlers like any other (pick.py, place.py, move.py).
+"""
+import importlib
+import importlib.util
+import os
+from dataclasses import dataclass
+from typing import Dict, List, Optional
+
+from flextamp.config import Action
+from flextamp.errors import ConfigError, MotionError
+
+HANDLERS: Dict[str, type] = {}
+
+
+def register(tag: str, handler: type) -> type:
+    """Makes `handler` plan the action elements (and plan steps) named `tag`, case-insensitively."""
+    HANDLERS[tag.lower()] = handler
+    return handler
+
+
+def load(module: str):
+    """Imports a module of handlers (a module name, or a .py file) so that it registers them."""
+    if module.endswith(".py"):
+        if not os.path.isfile(module):
+            raise ConfigError(f"{module}: no such action module")
+        spec = importlib.util.spec_from_file_location(os.path.splitext(os.path.basename(module))[0], module)
+        spec.loader.exec_module(importlib.util.module_from_spec(spec))
+    else:
+        importlib.import_module(module)
+
+
+@dataclass
+class StepReport:
+    choice: str           # what was chosen ("grasp 'top'", ...), printed with the step
+    planning_time: float  # seconds of motion planning
+    path_states: int
+
+
+@dataclass
+class Step:
+    index: int            # 0-based position in the plan
+    text: str             # "PICK TIAGO REDCAN COUNTERA"
+    arguments: List[str]
+
+
+class ActionHandler:
+    roles: tuple = ()
+
+    def __init__(self, run, step: Step, action: Action):
+        self.run, self.step, self.action = run, step, action
+        self.where = action.where(run.config.file)
+
+    @classmethod
+    def serves(cls, action: Action, arguments: List[str], step_arguments: List[str]) -> Optional[Action]:
+        """The element (or a variant of it) standing for a step with these arguments, else None."""
+        return action if arguments == step_arguments else None
+
+    def validate(self):
+        """What the motion server can check before planning: the control file, the robot, and
+        that every control vector fits the control set."""
+        a, motion = self.action, self.run.motion
+        try:
+            motion.robot_pose(a.robot)
+        except MotionError as e:
+            raise ConfigError(f"{self.where} <Rob>{a.robot}</Rob>: {e}")
+        try:
+            motion.use_controls(a.control_file)
+        except MotionError as e:
+            raise ConfigError(f"{self.where} <Cont>: {e}")
+        vectors = [("Regioncontrols", a.region_controls)] + a.grasps + [("Conf", c) for c in a.confs]
+        for name, controls in vectors:
+            if controls is not None:
+                try:
+                    motion.collision(controls)
+                except MotionError as e:
+                    raise ConfigError(f"{self.where} {name}: {e}")
+
+    def plan(self) -> StepReport:
+        raise NotImplementedError(f"{type(self).__name__}.plan")
+
+
+def _register_builtin():
+    from flextamp.actions import move, pick, place  # noqa: F401 - each registers its handler
+
+
+_register_builtin()

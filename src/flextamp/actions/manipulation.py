@@ -1,0 +1,85 @@
+"""What Pick and Place share: region -> target -> region with an attach or a detach between, tried
+over candidate configurations in order; inverse kinematics of gripper poses."""
+from dataclasses import dataclass
+from typing import Iterable, Optional, Tuple
+
+from flextamp.actions import ActionHandler
+from flextamp.errors import ConfigError, MotionError, StepFailure
+from flextamp.poses import compose
+from flextamp.taskfile import Segment
+
+
+@dataclass
+class Held:
+    """What a robot carries after a Pick."""
+    obj: str                     # Kautham obstacle
+    link: int
+    transform: Optional[list]    # gripper pose in the object frame, when the grasp came from one
+    grasp: str                   # the grasp's name
+
+
+class Manipulation(ActionHandler):
+    roles = ("robot", "object", "region")
+
+    def validate(self):
+        super().validate()
+        if self.action.region_controls is None:
+            raise ConfigError(f"{self.where}: needs <Regioncontrols> (the robot's configuration at the region)")
+
+    def base_frame(self):
+        """World pose (x y z qx qy qz qw) of the robot's base at the region configuration: the frame
+        of the configuration's <Pose> and <Poseregion>, as in the original client."""
+        self.run.motion.place_robots(self.action.region_controls)
+        return self.run.motion.robot_pose(self.action.robot)
+
+    def ik_candidates(self, link, targets) -> Iterable[Tuple[str, Optional[list], Optional[str]]]:
+        """(name, controls or None, why not) for each (name, world pose of the link) target."""
+        for name, target in targets:
+            try:
+                yield name, self.run.motion.ik(self.action.robot, link, target, self.action.region_controls), None
+            except MotionError as e:
+                yield name, None, f"IK found no solution ({e})"
+
+    def first_feasible(self, candidates, what, first_kind, carried, change, undo):
+        """(index, name, planning time) of the first candidate configuration that is free and is
+        reached and left by paths, whose segments are appended; else StepFailure with each and why.
+        A failure undoes the change (attach or detach), so the next candidate starts alike."""
+        tried = []
+        for k, (name, target, why) in enumerate(candidates):
+            if target is None:
+                tried.append((name, why))
+                continue
+            collision = self.run.motion.collision(target)
+            if collision:
+                tried.append((name, f"{what} configuration in collision: {collision}"))
+                continue
+            try:
+                segments, t = self._two_paths(target, first_kind, carried, change, undo)
+            except MotionError as e:
+                tried.append((name, str(e)))
+                continue
+            self.run.segments.extend(segments)
+            return k, name, t, sum(len(s.rows) for s in segments)
+        raise StepFailure(self.step.index, self.step.text, tried)
+
+    def _two_paths(self, target, first_kind, carried, change, undo):
+        motion, region, robot = self.run.motion, self.action.region_controls, self.action.robot
+        rows_to, t1 = motion.path(region, target)
+        motion.place_robots(target)
+        change()
+        try:
+            rows_back, t2 = motion.path(target, region)
+        except MotionError:
+            undo()
+            motion.place_robots(region)
+            raise
+        motion.place_robots(region)
+        obj, link = carried
+        second_kind = "Transit" if first_kind == "Transfer" else "Transfer"
+        return [Segment(kind, rows, obj if kind == "Transfer" else None, robot, link)
+                for kind, rows in ((first_kind, rows_to), (second_kind, rows_back))], t1 + t2
+
+
+def gripper_targets(object_pose, transforms):
+    """(name, object pose ∘ transform) for each named grasp transform."""
+    return [(name, compose(object_pose, t)) for name, t in transforms]

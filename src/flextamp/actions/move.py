@@ -1,0 +1,41 @@
+"""Move: switch to the move's control file and plan between its two configurations; a Move
+defined only the other way round serves reversed."""
+import dataclasses
+
+from flextamp.actions import ActionHandler, StepReport, register
+from flextamp.errors import ConfigError, MotionError, StepFailure
+from flextamp.taskfile import Segment
+
+
+class Move(ActionHandler):
+    roles = ("robot", "region_from", "region_to")
+
+    @classmethod
+    def serves(cls, action, arguments, step_arguments):
+        if arguments == step_arguments:
+            return action
+        if len(arguments) == len(step_arguments) == 3 and arguments == [step_arguments[0], step_arguments[2], step_arguments[1]] \
+                and len(action.confs) == 2:
+            return dataclasses.replace(action, confs=action.confs[::-1])
+        return None
+
+    def validate(self):
+        if len(self.action.confs) != 2:
+            raise ConfigError(f"{self.where}: needs two configurations (two <Conf>, or <InitControls> and <GoalControls>)")
+        super().validate()
+
+    def plan(self):
+        a, motion = self.action, self.run.motion
+        motion.use_controls(a.control_file)
+        motion.place_robots(a.confs[0])
+        try:
+            rows, t = motion.path(a.confs[0], a.confs[1])
+        except MotionError as e:
+            raise StepFailure(self.step.index, self.step.text, [("path", str(e))])
+        motion.place_robots(a.confs[1])
+        held = self.run.holding.get(a.robot)
+        self.run.segments.append(Segment("Transfer", rows, held.obj, a.robot, held.link) if held else Segment("Transit", rows))
+        return StepReport(f"carrying {held.obj}" if held else "empty-handed", t, len(rows))
+
+
+register("move", Move)

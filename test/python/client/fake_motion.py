@@ -1,0 +1,72 @@
+"""A small stand-in for the motion server, for the client's pure logic: it records the requests
+and answers from tables the test sets."""
+from flextamp.errors import MotionError
+
+
+class FakeMotion:
+    def __init__(self, obstacles=("counterA", "redcan", "greencan"), controls=None, links=None):
+        self.obstacles = list(obstacles)
+        self.poses = {name: [0.8, 0.0, 0.9, 0, 0, 1, 0] for name in self.obstacles}
+        self.controls = controls or {"base.cntr": 3, "arm.cntr": 2}   # control file -> number of controls
+        self.links = links if links is not None else {15: "arm_tool_link"}  # valid link indices
+        self.link_at = {}            # controls tuple -> link pose (default: at the first object)
+        self.robots = 1
+        self.current = None
+        self.calls = []              # (request, arguments)
+
+    def _count(self, controls):
+        if self.current is None or len(controls) != self.controls[self.current]:
+            raise MotionError(f"CheckCollision: config has {len(controls)} values; the control set has "
+                              f"{self.controls.get(self.current)}")
+
+    def open(self, problem, dirs=()):
+        self.calls.append(("open", problem))
+
+    def use_controls(self, control_file):
+        if control_file not in self.controls:
+            raise MotionError(f"SetRobControlsNoQuery: cannot open control file '{control_file}'")
+        self.current = control_file
+
+    def place_robots(self, controls):
+        self._count(controls)
+
+    def collision(self, controls):
+        self._count(controls)
+        return None
+
+    def path(self, start, goal):
+        self.calls.append(("path", tuple(start), tuple(goal)))
+        return [list(start), list(goal)], 0.01
+
+    def set_object_pose(self, name, pose):
+        if name not in self.obstacles:
+            raise MotionError(f"SetObstaclePos: no obstacle '{name}'")
+        self.poses[name] = list(pose)
+
+    def object_pose(self, name):
+        return self.poses[name]
+
+    def obstacle_names(self):
+        return list(self.obstacles)
+
+    def robot_pose(self, robot):
+        if robot >= self.robots:
+            raise MotionError(f"GetRobotPos: no robot {robot} (the problem has {self.robots})")
+        return [1.0, 0.0, 0.0, 0, 0, 0, 1]
+
+    def link_pose(self, robot, link, controls, required=True):
+        self.robot_pose(robot)
+        if link not in self.links:
+            raise MotionError(f"GetLinkPose: no link '{link}'")
+        first = self.poses[self.obstacles[1]]
+        return self.link_at.get(tuple(controls), list(first[:3]) + [0, 0, 0, 1])
+
+    def attach(self, robot, link, name):
+        self.calls.append(("attach", robot, link, name))
+
+    def detach(self, name):
+        self.calls.append(("detach", name))
+
+    def ik(self, robot, link, pose, seed):
+        self.calls.append(("ik", link, tuple(round(v, 6) for v in pose)))
+        return [0.5] * self.controls[self.current]

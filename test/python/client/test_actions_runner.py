@@ -1,0 +1,164 @@
+"""The runner and the action handlers on a fake motion server: validation before any motion,
+plug-in handlers, Pick's grasp sources and reach check, and the server's refusals reported as
+configuration errors at their line."""
+import pytest
+
+from fake_motion import FakeMotion
+from flextamp import actions
+from flextamp.actions import ActionHandler, StepReport
+from flextamp.config import read_config
+from flextamp.errors import ConfigError, StepFailure
+from flextamp.runner import TampRunner
+from flextamp.taskfile import Segment
+
+DOMAIN = """(define (domain kitchen) (:requirements :strips :typing) (:types obstacle robot location)
+  (:predicates (at ?r - robot ?l - location) (holding ?r - robot ?o - obstacle) (in ?o - obstacle ?l - location))
+  (:action move :parameters (?rob - robot ?from ?to - location) :precondition (at ?rob ?from) :effect (at ?rob ?to))
+  (:action pick :parameters (?rob - robot ?obs - obstacle ?from - location) :precondition (in ?obs ?from) :effect (holding ?rob ?obs))
+  (:action wave :parameters (?rob - robot ?l - location) :precondition (at ?rob ?l) :effect (at ?rob ?l)))
+"""
+
+PICK = """<Pick robot="TIAGO" object="REDCAN" region="COUNTERA">
+      <Obj>{obj}</Obj> <Rob>{rob}</Rob> <Link>{link}</Link> <Cont>arm.cntr</Cont>
+      <Regioncontrols>0.1 0.2</Regioncontrols>
+      {grasp}
+    </Pick>"""
+
+
+def write(tmp_path, pick="", extra="", robot_controls="0.5 0.5 0", kthname="redcan"):
+    for name, text in (("d.pddl", DOMAIN), ("p.pddl", "(define (problem p))"), ("k.xml", "<Problem/>")):
+        (tmp_path / name).write_text(text)
+    (tmp_path / "c.xml").write_text(f"""<?xml version="1.0"?>
+<Config>
+  <Problemfiles><pddldomain name="d.pddl"/><pddlproblem name="p.pddl"/><kautham name="k.xml"/></Problemfiles>
+  <States><Initial>
+    <Object name="REDCAN" kthname="{kthname}">0.8 0 0.9 0 0 1 0</Object>
+    <Robot name="TIAGO" controlfile="base.cntr">{robot_controls}</Robot>
+  </Initial></States>
+  <Actions>
+    {pick}
+    {extra}
+  </Actions>
+</Config>
+""")
+    return read_config(str(tmp_path / "c.xml"))
+
+
+def pick(obj="redcan", rob=0, link=15, grasp='<Graspconf grasp="lateral">0.3 0.4</Graspconf>'):
+    return PICK.format(obj=obj, rob=rob, link=link, grasp=grasp)
+
+
+def runner(config, plan, motion=None, handlers=None):
+    return TampRunner(config, motion or FakeMotion(), lambda problem, domain: plan, log=lambda *_: None, handlers=handlers)
+
+
+def test_pick_plans_transit_then_transfer_with_the_link_of_the_element(tmp_path):
+    motion = FakeMotion()
+    result = runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert [s.kind for s in result.segments] == ["Transit", "Transfer"]
+    assert ("attach", 0, 15, "redcan") in motion.calls
+
+
+def test_obstacles_by_index_kthindex_and_obj(tmp_path):
+    config = write(tmp_path, pick(obj="1"), kthname="x")
+    config.objects[0].kautham = "2"     # as read from kthindex="2"
+    motion = FakeMotion()
+    result = runner(config, ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert result.objects[0][0] == "greencan"
+    assert ("attach", 0, 15, "redcan") in motion.calls
+
+
+class Wave(ActionHandler):
+    """The test's own action type: a no-op move of the base, recorded."""
+    roles = ("robot", "region")
+    validated, planned = [], []
+
+    def validate(self):
+        Wave.validated.append(self.step.text)
+
+    def plan(self):
+        Wave.planned.append(self.step.text)
+        self.run.segments.append(Segment("Transit", [[0.5, 0.5, 0], [0.5, 0.5, 0]]))
+        return StepReport("waved", 0.0, 2)
+
+
+def test_a_handler_of_the_tests_own_is_validated_before_any_plan_and_planned(tmp_path):
+    handlers = dict(actions.HANDLERS)
+    handlers["wave"] = Wave
+    Wave.validated, Wave.planned = [], []
+    config = write(tmp_path, pick(), extra='<Wave region="COUNTERA" robot="TIAGO"><Rob>0</Rob><Cont>base.cntr</Cont></Wave>')
+    motion = FakeMotion()
+    result = runner(config, ["WAVE TIAGO COUNTERA", "PICK TIAGO REDCAN COUNTERA"], motion, handlers).run()
+    assert Wave.validated == ["WAVE TIAGO COUNTERA"] and Wave.planned == ["WAVE TIAGO COUNTERA"]
+    assert len(result.segments) == 3 and result.reports[0].choice == "waved"
+
+
+def test_register_adds_an_action_type(tmp_path):
+    saved = dict(actions.HANDLERS)
+    try:
+        actions.register("Wave", Wave)
+        assert actions.HANDLERS["wave"] is Wave
+    finally:
+        actions.HANDLERS.clear()
+        actions.HANDLERS.update(saved)
+
+
+def test_unknown_action_tag_is_found_before_any_motion(tmp_path):
+    config = write(tmp_path, pick(), extra='<Serve robot="TIAGO" region="COUNTERA"><Rob>0</Rob><Cont>base.cntr</Cont></Serve>')
+    motion = FakeMotion()
+    with pytest.raises(ConfigError, match="no action type 'serve' is registered"):
+        runner(config, ["PICK TIAGO REDCAN COUNTERA", "SERVE TIAGO COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_a_later_steps_bad_element_is_found_before_any_motion(tmp_path):
+    extra = '<Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB"><Rob>0</Rob><Cont>base.cntr</Cont><Conf>0 0 0</Conf></Move>'
+    motion = FakeMotion()
+    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Move .*needs two configurations"):
+        runner(write(tmp_path, pick(), extra=extra), ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_pick_pose_without_transform_says_what_to_add(tmp_path):
+    config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 0 1</Pose>"))
+    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*<Pose> is the object's pose; add a <Grasptransf"):
+        runner(config, ["PICK TIAGO REDCAN COUNTERA"]).run()
+
+
+def test_pick_pose_is_the_object_pose_in_the_base_frame_composed_with_each_transform(tmp_path):
+    grasp = '<Pose>0.5 0 0.9 0 0 0 1</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+    motion = FakeMotion()
+    runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    # base at x = 1 (FakeMotion.robot_pose): object at 1.5 0 0.9, gripper 0.25 above it, link 15
+    assert ("ik", 15, (1.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0)) in motion.calls
+
+
+def test_a_grasp_configuration_that_does_not_reach_the_object_is_refused_with_the_reason(tmp_path):
+    motion = FakeMotion()
+    motion.link_at[(0.3, 0.4)] = [2.0, 0.0, 0.9, 0, 0, 0, 1]   # 1.2 m from the can
+    with pytest.raises(StepFailure, match=r"lateral: does not reach the object: the link is 1.200 m from the object 'redcan'"):
+        runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "attach"]
+
+
+def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_path):
+    grasp = '<Graspconf grasp="top">0.3 0.4</Graspconf> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+    motion = FakeMotion()
+    motion.link_at[(0.3, 0.4)] = [0.8, 0.0, 0.9, 0, 0, 0, 1]    # at the can's origin, not 0.25 above
+    with pytest.raises(StepFailure, match=r"the link is 0.250 m and .* rad from object pose ∘ Grasptransf 'top'"):
+        runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+
+
+@pytest.mark.parametrize("edit, message", [
+    (dict(kthname="bluecan"), r"c.xml:5: <Object name=\"REDCAN\">: no obstacle 'bluecan' in .*k.xml"),
+    (dict(robot_controls="0.5 0.5"), r"c.xml:6: <Robot name=\"TIAGO\" controlfile=\"base.cntr\">: CheckCollision: config has 2"),
+    (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: no link '99'"),
+    (dict(pick=pick(rob=5)), r"c.xml:\d+: <Pick .*> <Rob>5</Rob>: GetRobotPos: no robot 5"),
+    (dict(pick=pick().replace("arm.cntr", "nothing.cntr")), r"c.xml:\d+: <Pick .*> <Cont>: SetRobControlsNoQuery: cannot open"),
+])
+def test_what_the_server_refuses_is_a_configuration_error_at_its_line(tmp_path, edit, message):
+    config = write(tmp_path, **{"pick": pick(), **edit})
+    motion = FakeMotion()
+    with pytest.raises(ConfigError, match=message):
+        runner(config, ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
