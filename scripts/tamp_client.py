@@ -2,6 +2,7 @@
 """TAMP client: plans a task from a TAMP configuration file and writes its task file.
 
 usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]...
+                                     [--motion /kautham_node] [--planner /ff_node]
 
 Exit status: 0 task file written; 1 a plan step found no feasible motion (each candidate and why
 is printed); 2 configuration error (file and line); 3 the task planner found no plan; 4 a server
@@ -16,13 +17,13 @@ import rospy
 
 from flextamp import actions
 from flextamp.config import read_config
-from flextamp.errors import ConfigError, ServerLost, StepFailure, TaskPlanningError
+from flextamp.errors import ConfigError, MotionError, ServerLost, StepFailure, TaskPlanningError
 from flextamp.motion import MotionServer
 from flextamp.runner import TampRunner
 from flextamp.taskfile import check_destination, write_task
 from flextamp.taskplanner import TaskPlanner
 
-EXIT = {StepFailure: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4}
+EXIT = {StepFailure: 1, MotionError: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4}
 
 
 def run(args):
@@ -34,8 +35,8 @@ def run(args):
         print(f"warning: {w}")
     rospy.init_node("tamp_client", anonymous=True)
     try:
-        task_planner = TaskPlanner(timeout=args.timeout)
-        motion = MotionServer(timeout=args.timeout)
+        task_planner = TaskPlanner(args.planner, timeout=args.timeout)
+        motion = MotionServer(args.motion, timeout=args.timeout)
     except rospy.ROSException as e:
         raise ServerLost(f"{e} (are ff_node and kautham_node running?)")
     start = time.monotonic()
@@ -55,6 +56,8 @@ def main():
     parser.add_argument("--out", help="task file (default: <config>_task.xml next to the configuration)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the pose-region sampling")
     parser.add_argument("--timeout", type=float, default=30, help="seconds to wait for the servers")
+    parser.add_argument("--motion", default="/kautham_node", help="namespace of the motion server's services")
+    parser.add_argument("--planner", default="/ff_node", help="namespace of the task planner's PlanPDDL")
     parser.add_argument("--actions", action="append", default=[], metavar="MODULE",
                         help="a Python module or .py file registering action handlers (repeatable)")
     args = parser.parse_args(rospy.myargv()[1:])
@@ -62,7 +65,8 @@ def main():
     try:
         run(args)
     except tuple(EXIT) as e:
-        kind = {ConfigError: "configuration error: ", ServerLost: "server lost: "}.get(type(e), "")
+        kind = {ConfigError: "configuration error: ", ServerLost: "server lost: ",
+                MotionError: "motion server refused: "}.get(type(e), "")
         print(f"tamp_client: {kind}{e}", file=sys.stderr)
         return EXIT[type(e)]
     return 0

@@ -41,3 +41,9 @@ def angle_between(qa, qb):
     """Rotation angle (rad) between two unit quaternions x y z w."""
     dot = abs(float(np.dot(np.array(qa) / np.linalg.norm(qa), np.array(qb) / np.linalg.norm(qb))))
     return 2 * math.acos(min(1.0, dot))
+
+
+def inverse(p):
+    """The inverse of a pose x y z qx qy qz qw."""
+    conj = np.array([-p[3], -p[4], -p[5], p[6]])
+    return list(-rotate(conj, p[:3])) + list(conj)

@@ -20,10 +20,10 @@ def failure(message, domain, problem):
 
 
 class TaskPlanner:
-    def __init__(self, timeout=30.0):
+    def __init__(self, namespace="/ff_node", timeout=30.0):
         try:
-            rospy.wait_for_service("/ff_node/PlanPDDL", timeout=min(timeout, 2.0))
-            self._rich = rospy.ServiceProxy("/ff_node/PlanPDDL", srv.PlanPDDL, persistent=True)
+            rospy.wait_for_service(f"{namespace}/PlanPDDL", timeout=min(timeout, 2.0))
+            self._rich = rospy.ServiceProxy(f"{namespace}/PlanPDDL", srv.PlanPDDL, persistent=True)
         except rospy.ROSException:
             self._rich = None
             rospy.wait_for_service("/FFPlan", timeout=timeout)

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """Writes the TAMP configurations of the kitchen demo into ../configs/.
 
-Grasp and placement configurations are computed once with the motion server's FindIK (start
-`roslaunch flextamp kautham_server.launch` first), then stored in the files: instances 1-3 use
-them as given configurations; instance 4 gives only grasp transforms and a pose region, and the
-client runs the IK itself.
+Grasp and placement configurations are computed once with the motion server's IK of the tool
+link (start `rosrun flextamp kautham_node` first), then stored in the files: instances 1-3 use
+them as given configurations; instance 4 gives only grasp transforms and a pose region (in the
+robot's base frame at the region, as the original client reads it), and the client runs the IK.
 """
 import math
 import sys
@@ -13,10 +13,11 @@ from pathlib import Path
 import rospy
 
 from flextamp.motion import MotionServer
-from flextamp.poses import compose
+from flextamp.poses import compose, inverse, rotate
 
 HERE = Path(__file__).resolve().parent.parent
 PROBLEM = HERE / "tiago_kitchen_base.xml"
+TOOL_LINK = 14  # arm_tool_link: the link that holds the object, and the IK target
 OPEN = 0.9  # gripper control while grasping: fingers 4 cm apart from the centre, around a 3 cm can
 ARM_FOLDED = [0, 0.0208, 0.0854, 0.6807, 0.9973, 0.3884, 0.2707, 0.5, OPEN]  # the robot travels with the gripper open
 REGION_BASE = {"COUNTERA": [0.541667, 0.5, 0.0], "COUNTERB": [0.5, 0.641667, 0.25]}
@@ -38,7 +39,7 @@ def ik(motion, region, target):
     """A collision-free configuration placing the gripper at target, or None."""
     motion.use_controls(ARM_CONTROLS[region])
     try:
-        conf = motion.ik(0, target, ARM_FOLDED)
+        conf = motion.ik(0, TOOL_LINK, target, ARM_FOLDED)
     except Exception as e:  # noqa: BLE001 - reported; the grasp is left out
         print(f"  no grasp at {region} for {fmt(target)}: {e}")
         return None
@@ -48,7 +49,7 @@ def ik(motion, region, target):
 def manipulation_xml(tag, obj, kautham, region, configurations, extra, link=True):
     """A Pick or Place element: its geometry, the given configurations, then extra lines."""
     lines = [f'    <{tag} robot="TIAGO" object="{obj}" region="{region}">',
-             f"      <Obj>{kautham}</Obj> <Rob>0</Rob>" + (" <Link>14</Link>" if link else ""),
+             f"      <Obj>{kautham}</Obj> <Rob>0</Rob>" + (f" <Link>{TOOL_LINK}</Link>" if link else ""),
              f"      <Cont>{ARM_CONTROLS[region]}</Cont>",
              f"      <Regioncontrols>{fmt(ARM_FOLDED)}</Regioncontrols>"]
     lines += [f'      <Graspconf grasp="{name}">{fmt(conf)}</Graspconf>' for name, conf in (configurations or {}).items()]
@@ -94,6 +95,21 @@ def config_xml(comment, problem, objects, actions):
   </Actions>
 </Config>
 """
+
+
+def in_base_frame(motion, region, box):
+    """A world pose region (xmin xmax ymin ymax z qx qy qz qw) in the robot's base frame at the
+    region; the base's yaw must be a multiple of 90 degrees, so that the box stays a box."""
+    motion.use_controls(ARM_CONTROLS[region])
+    motion.place_robots(ARM_FOLDED)
+    to_base = inverse(motion.robot_pose(0))
+    xmin, xmax, ymin, ymax, z = box[:5]
+    corners = [compose(to_base, [x, y, z, 0, 0, 0, 1])[:3] for x, y in ((xmin, ymin), (xmax, ymax))]
+    orientation = compose(to_base, [0, 0, 0] + box[5:])[3:]
+    x_axis = rotate(to_base[3:], [1, 0, 0])
+    assert all(min(abs(v), abs(abs(v) - 1)) < 1e-3 for v in x_axis), "the base's yaw is not a multiple of 90 degrees"
+    (x0, y0, z0), (x1, y1, _) = corners
+    return [round(v, 9) + 0.0 for v in [min(x0, x1), max(x0, x1), min(y0, y1), max(y0, y1), z0] + orientation]  # no -5e-17
 
 
 def axis_angle(position):
@@ -146,7 +162,8 @@ def main():
         "placements sampled in a pose region, both by inverse kinematics.",
         "redcan_a_to_b.pddl", objects,
         [pick_xml("REDCAN", "redcan", "COUNTERA", transforms=True), MOVE,
-         place_xml("REDCAN", "redcan", "COUNTERB", pose_region=[-0.25, 0.1, 1.4, 1.5, 0.905] + YAW["COUNTERB"])]))
+         place_xml("REDCAN", "redcan", "COUNTERB",
+                   pose_region=in_base_frame(motion, "COUNTERB", [-0.25, 0.1, 1.4, 1.5, 0.905] + YAW["COUNTERB"]))]))
     print(f"written: {sorted(p.name for p in out.glob('*.xml'))}")
 
 

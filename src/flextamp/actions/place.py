@@ -39,7 +39,7 @@ class Place(Manipulation):
             raise ConfigError(f"{self.where}: a placement by <Pose> or <Poseregion> needs the grasp transform: "
                               "give <Grasptransf> in the Pick or the Place")
         base = self.base_frame()
-        targets = [(f"{pose_name}, transform '{name}'", target)
+        targets = [(f"{pose_name} with grasp {name}", target)
                    for pose_name, pose in self.poses()
                    for name, target in gripper_targets(compose(base, pose), transforms)]
         return self.ik_candidates(held.link, targets)
