@@ -212,24 +212,26 @@ def _directory_candidates(config_dir, name):
 
 def _resolve_files(path, files):
     """(base folder, {tag: file}) for the three problem files: the first candidate base folder
-    holding all three; else an error naming what is missing and every place tried."""
+    holding all three. Else the folder holding most of them names the first missing one, or,
+    when none holds any, every place tried is listed."""
     config_dir = os.path.dirname(os.path.abspath(path))
     directory = files.find("directory")
     bases = _directory_candidates(config_dir, directory.get("name")) if directory is not None else [config_dir]
     named = {tag: files.find(tag) for tag in PROBLEM_FILES}
+    held = []
     for base in bases:
         found = {tag: os.path.join(base, e.get("name")) for tag, e in named.items()}
         if all(os.path.isfile(f) for f in found.values()):
             return base, found
-    if len(bases) == 1:  # no directory: name the file that is missing
-        for tag, e in named.items():
-            f = os.path.join(bases[0], e.get("name"))
-            if not os.path.isfile(f):
-                what = not_regular(f)
-                raise ConfigError(f"{path}:{e.sourceline}: <{tag}> names '{e.get('name')}', "
-                                  + (f"which is {what}" if what else f"not found in {bases[0]}"))
+        held.append((sum(os.path.isfile(f) for f in found.values()), base, found))
+    count, base, found = max(held, key=lambda h: h[0])  # the first of the best
+    if count or len(bases) == 1:
+        tag, e = next((t, e) for t, e in named.items() if not os.path.isfile(found[t]))
+        what = not_regular(found[tag])
+        raise ConfigError(f"{path}:{e.sourceline}: <{tag}> names '{e.get('name')}', "
+                          + (f"which is {what}" if what else f"not found in {base}"))
     names = ", ".join(e.get("name") for e in named.values())
-    raise ConfigError(f"{path}:{directory.sourceline}: <directory name=\"{directory.get('name')}\"> : no folder holds "
+    raise ConfigError(f"{path}:{directory.sourceline}: <directory name=\"{directory.get('name')}\">: no folder holds "
                       f"{names}; tried:\n" + "\n".join(f"  {b}" for b in bases))
 
 

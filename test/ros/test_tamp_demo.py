@@ -1,11 +1,18 @@
 #!/usr/bin/python3
-"""rostest of the TAMP client on every kitchen instance, with an independent check of each task
-file through the motion server, and of the client's errors on bad configurations."""
+"""rostest of the TAMP client on every kitchen instance and on its copies in each published style,
+with an independent check of each task file through the motion server; an action type of this
+test's own (Inspect); the client's errors on bad configurations and its exit status when a server
+dies mid-run.
+
+Imported by `tamp_client.py --actions test_tamp_demo.py`, this module registers Inspect."""
 import glob
 import os
 import re
+import shutil
+import signal
 import subprocess
 import tempfile
+import time
 import unittest
 
 import rospkg
@@ -13,12 +20,16 @@ import rospy
 import rostest
 from roslib.packages import find_node
 
-from flextamp import srv
+from flextamp import actions, srv
+from flextamp.actions import ActionHandler, StepReport
 from flextamp.config import read_config
-from flextamp.taskfile import read_task
+from flextamp.errors import ConfigError
+from flextamp.taskfile import Segment, read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
 CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")))
+PUBLISHED = os.path.join(PKG, "test/data/published/demos/tamp_configs")
+INSPECT_CONFIG = os.path.join(PKG, "test/data/configs/inspect_redcan.xml")
 CLIENT = [find_node("flextamp", "tamp_client.py")[0]]  # the first found: install space before the sources
 # Where the PDDL locations are in the kitchen: x, y ranges of the counter tops, and their height.
 REGIONS = {"COUNTERA": ((0.7, 1.3), (-0.6, 0.6)), "COUNTERB": ((-0.6, 0.6), (1.3, 1.9))}
@@ -26,32 +37,70 @@ COUNTER_TOP = 0.9
 STEP = 0.02  # largest change of any value between consecutive configurations
 
 
-def run_client(config, out):
-    return subprocess.run(CLIENT + [config, "--out", out], capture_output=True, text=True, timeout=120)
+def run_client(config, out, *options):
+    return subprocess.run(CLIENT + [config, "--out", out, *options], capture_output=True, text=True, timeout=120)
+
+
+def steps_and_choices(stdout):
+    """The task plan and each step's choice, without the timings."""
+    lines = [re.sub(r"[\d.]+ s\b|\d+ states", "", line) for line in stdout.splitlines()]
+    return [line for line in lines if line.startswith(("task plan", "["))]
+
+
+class Inspect(ActionHandler):
+    """This test's own action type: from the region configuration to a looking configuration (its
+    one <Conf>) and back, both Transit; the looking configuration must be free."""
+    roles = ("robot", "object", "region")
+    events = []   # (what, step): validations and plans, in order
+
+    def validate(self):
+        super().validate()
+        if len(self.action.confs) != 1 or self.action.region_controls is None:
+            raise ConfigError(f"{self.where}: needs <Regioncontrols> and one <Conf> (where to look from)")
+        collision = self.run.motion.collision(self.action.confs[0])
+        if collision:
+            raise ConfigError(f"{self.where} <Conf>: in collision: {collision}")
+        Inspect.events.append(("validate", self.step.text))
+
+    def plan(self):
+        Inspect.events.append(("plan", self.step.text))
+        motion, region, look = self.run.motion, self.action.region_controls, self.action.confs[0]
+        motion.use_controls(self.action.control_file)
+        there, t1 = motion.path(region, look)
+        back, t2 = motion.path(look, region)
+        motion.place_robots(region)
+        self.run.segments += [Segment("Transit", there), Segment("Transit", back)]
+        return StepReport("looked", t1 + t2, len(there) + len(back))
+
+
+actions.register("inspect", Inspect)
 
 
 class ClientErrorTests:
     """Each class of bad configuration: the stated message and exit status, nothing written."""
 
-    def bad(self, edit, expected, status=2):
+    def bad(self, edit, expected, status=2, out="task.xml", planned=True):
+        """expected: a regular expression the error must match."""
         with open(CONFIGS[0]) as f:
             text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
         with tempfile.TemporaryDirectory() as tmp:
             config = os.path.join(tmp, "bad.xml")
             with open(config, "w") as f:
                 f.write(edit(text))
-            out = os.path.join(tmp, "task.xml")
+            out = os.path.join(tmp, out)
             result = run_client(config, out)
             self.assertEqual(result.returncode, status, result.stdout + result.stderr)
-            self.assertIn(expected, result.stderr)
-            self.assertFalse(os.path.exists(out))
+            self.assertRegex(result.stderr, expected)
+            self.assertFalse(os.path.isfile(out))
+            if not planned:  # found before any motion was planned
+                self.assertNotIn("[1/", result.stdout)
 
     def test_missing_file(self):
         self.bad(lambda t: t.replace("redcan_a_to_b.pddl", "nothing.pddl"), "<pddlproblem> names 'pddl/nothing.pddl', not found")
 
     def test_mistyped_tag_has_its_line(self):
         self.bad(lambda t: t.replace("<Regioncontrols>", "<Regioncontrol>", 1).replace("</Regioncontrols>", "</Regioncontrol>", 1),
-                 "bad.xml:")
+                 r"bad.xml:21: Element Pick has extra content: Regioncontrol \(expected in <Pick>: Obj, ")
 
     def test_plan_step_without_action_element(self):
         self.bad(lambda t: t.replace('region_to="COUNTERB"', 'region_to="COUNTERC"'),
@@ -59,11 +108,43 @@ class ClientErrorTests:
 
     def test_wrong_number_of_controls(self):
         self.bad(lambda t: re.sub(r"<Conf>([^<]*)</Conf>", lambda m: "<Conf>" + m.group(1) + " 0.5</Conf>", t, count=1),
-                 "Conf: CheckCollision: config has 4 values; the control set")
+                 r"bad.xml:\d+: <Move .*> Conf: CheckCollision: config has 4 values")
 
     def test_unreachable_grasp_reports_every_candidate(self):
         far = lambda t: re.sub(r'(<Graspconf grasp="(\w+)">)[^<]*', lambda m: m.group(1) + "0 0 0 0.5 0.5 0.5 0.5 0.5 0.9", t)
-        self.bad(far, "step 1 (PICK TIAGO REDCAN COUNTERA) failed; tried:", status=1)
+        self.bad(far, re.escape("step 1 (PICK TIAGO REDCAN COUNTERA) failed; tried:"), status=1)
+
+    # What the server finds wrong in a configuration: exit 2 with the file and the line.
+    def test_missing_control_file(self):
+        self.bad(lambda t: t.replace("<Cont>controls/arm_counterA.cntr", "<Cont>controls/nothing.cntr"),
+                 r"bad.xml:18: <Pick .*> <Cont>: .*nothing.cntr", planned=False)
+
+    def test_initial_robot_with_the_wrong_number_of_controls(self):
+        self.bad(lambda t: t.replace("controls/base.cntr\">0.54167 0.5 0<", "controls/base.cntr\">0.54167 0.5<"),
+                 r"bad.xml:14: <Robot name=\"TIAGO\" controlfile=\"controls/base.cntr\">: .*2", planned=False)
+
+    def test_unknown_kthname(self):
+        self.bad(lambda t: t.replace('kthname="redcan"', 'kthname="bluecan"'),
+                 r"bad.xml:12: <Object name=\"REDCAN\">: no obstacle 'bluecan' in .*tiago_kitchen_base.xml", planned=False)
+
+    def test_link_out_of_range(self):
+        self.bad(lambda t: t.replace("<Link>14</Link>", "<Link>99</Link>"), r"bad.xml:18: <Pick .*> <Link>99</Link>: ", planned=False)
+
+    def test_robot_out_of_range(self):
+        self.bad(lambda t: t.replace("<Rob>0</Rob> <Link>", "<Rob>5</Rob> <Link>"), r"bad.xml:18: <Pick .*> <Rob>5</Rob>: ", planned=False)
+
+    def test_grasp_configuration_that_does_not_reach_the_object(self):
+        """The can stands elsewhere on counter A: the given grasps would close on air."""
+        self.bad(lambda t: t.replace("0.8 -0.05 0.905 0 0 1 0", "0.8 0.45 0.905 0 0 1 0"),
+                 r"lateral: does not reach the object: the link is [\d.]+ m from the object 'redcan'", status=1)
+
+    def test_out_in_a_missing_folder_or_naming_a_directory_is_found_before_planning(self):
+        self.bad(lambda t: t, r"--out .*nowhere/task.xml: the folder .*nowhere does not exist", out="nowhere/task.xml", planned=False)
+        self.bad(lambda t: t, r"--out .*: is a directory", out=".", planned=False)
+
+    def test_broken_domain_reports_the_parse_error(self):
+        broken = os.path.join(PKG, "test/data/pddl/malformed_domain.pddl")
+        self.bad(lambda t: t.replace('"pddl/domain.pddl"', f'"{broken}"'), r"malformed_domain.pddl:\d+:\d+: ", planned=False)
 
 
 class TampDemoTest(ClientErrorTests, unittest.TestCase):
@@ -110,8 +191,9 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             previous = s.rows[-1]
         with open(config.problem) as f:
             goal = f.read().split(":goal")[1]
+        kautham_names = {o.name.upper(): name for o, (name, _) in zip(config.objects, objects)}  # the file's, resolved
         for obj, place in re.findall(r"\(in\s+(\w+)\s+(\w+)\)", goal, re.I):
-            kautham = config.object_named(obj).kautham_name
+            kautham = kautham_names[obj.upper()]
             x, y, z = self.call["GetObstaclePos"](obsname=kautham, setPos=[]).getPos[:3]
             (x0, x1), (y0, y1) = REGIONS[place.upper()]
             self.assertTrue(x0 <= x <= x1 and y0 <= y <= y1, f"{obj} ends at ({x:.3f}, {y:.3f}), not on {place}")
@@ -126,6 +208,102 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertIn("summary:", result.stdout)
             self.check_task_file(config, out)
 
+    def published_copies(self, style):
+        """Each copy plans the same steps with the same choices as its original, and its task file
+        passes the same checks."""
+        for original in CONFIGS:
+            copy = os.path.join(PUBLISHED, style, os.path.basename(original))
+            with tempfile.TemporaryDirectory() as tmp:
+                runs = [run_client(c, os.path.join(tmp, f"{k}.xml")) for k, c in enumerate((original, copy))]
+                for r in runs:
+                    self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                self.assertEqual(steps_and_choices(runs[1].stdout), steps_and_choices(runs[0].stdout), copy)
+                self.check_task_file(copy, os.path.join(tmp, "1.xml"))
+
+    def test_published_copies_ros1_style(self):
+        self.published_copies("ros1")
+
+    def test_published_copies_ros2_style(self):
+        self.published_copies("ros2")
+
+    def test_an_action_type_of_the_tests_own(self):
+        """Inspect, registered above, is validated with every step before any motion, then planned."""
+        from flextamp.motion import MotionServer
+        from flextamp.runner import TampRunner
+        from flextamp.taskfile import write_task
+        from flextamp.taskplanner import TaskPlanner
+        Inspect.events = []
+        config = read_config(INSPECT_CONFIG)
+        result = TampRunner(config, MotionServer(), TaskPlanner(), seed=1).run()
+        self.assertIn("INSPECT TIAGO REDCAN COUNTERA", result.plan)
+        self.assertEqual(Inspect.events, [("validate", "INSPECT TIAGO REDCAN COUNTERA"), ("plan", "INSPECT TIAGO REDCAN COUNTERA")])
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            write_task(out, config.kautham, result.objects, result.segments)
+            self.check_task_file(INSPECT_CONFIG, out)
+
+    def test_an_action_type_loaded_by_the_command_line(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(INSPECT_CONFIG, out, "--actions", os.path.abspath(__file__))
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertRegex(result.stdout, r"INSPECT TIAGO REDCAN COUNTERA: looked")
+            self.check_task_file(INSPECT_CONFIG, out)
+            os.unlink(out)
+            result = run_client(INSPECT_CONFIG, out)  # without the module
+            self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+            self.assertIn("no action type 'inspect' is registered", result.stderr)
+            self.assertNotIn("[1/", result.stdout)
+
+    # A server killed mid-run: exit 4, naming the server. Each victim is a server of its own.
+    def victim(self, node, name, *remaps):
+        process = subprocess.Popen([find_node("flextamp", node)[0], f"__name:={name}", *remaps],
+                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.addCleanup(lambda: process.poll() is None and process.kill())
+        return process
+
+    def client(self, config, *options):
+        tmp = self.folder()
+        env = dict(os.environ, PYTHONUNBUFFERED="1")
+        return subprocess.Popen(CLIENT + [config, "--out", os.path.join(tmp, "task.xml"), *options], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+    def test_motion_server_killed_during_a_step_exits_4(self):
+        victim = self.victim("kautham_node", "victim_kautham")
+        rospy.wait_for_service("/victim_kautham/GetLastError", timeout=30)
+        client = self.client(CONFIGS[0], "--motion", "/victim_kautham")
+        for line in client.stdout:
+            if line.startswith("task plan"):
+                victim.send_signal(signal.SIGKILL)
+                break
+        out, err = client.communicate(timeout=60)
+        self.assertEqual(client.returncode, 4, out + err)
+        self.assertIn("the motion server stopped answering (/victim_kautham/", err)
+
+    def folder(self):
+        tmp = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, tmp)
+        return tmp
+
+    def test_task_planner_killed_while_planning_exits_4(self):
+        tmp = self.folder()
+        domain, problem = slow_pddl(tmp)
+        with open(CONFIGS[0]) as f:
+            text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
+        config = os.path.join(tmp, "slow.xml")
+        with open(config, "w") as f:
+            f.write(text.replace('"pddl/domain.pddl"', f'"{domain}"').replace('"pddl/redcan_a_to_b.pddl"', f'"{problem}"'))
+        victim = self.victim("ff_node", "victim_ff", "/FFPlan:=/victim_ff/FFPlan")
+        rospy.wait_for_service("/victim_ff/PlanPDDL", timeout=30)
+        client = self.client(config, "--planner", "/victim_ff")
+        deadline = time.monotonic() + 60
+        while cpu_seconds(victim.pid) < 0.5 and time.monotonic() < deadline:  # until it is planning
+            time.sleep(0.05)
+        victim.send_signal(signal.SIGKILL)
+        out, err = client.communicate(timeout=60)
+        self.assertEqual(client.returncode, 4, out + err)
+        self.assertIn("the task planner stopped answering", err)
+
     # rosunit counts unittest sub-tests as failures: one test per instance instead.
     def test_instance_1_redcan_a_to_b(self):
         self.instance(1)
@@ -138,6 +316,31 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
 
     def test_instance_4_redcan_by_ik(self):
         self.instance(4)
+
+
+def cpu_seconds(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        utime, stime = f.read().rsplit(")", 1)[1].split()[11:13]
+    return (int(utime) + int(stime)) / os.sysconf("SC_CLK_TCK")
+
+
+def slow_pddl(folder, switches=20):
+    """A problem that the planner takes seconds to prove unsolvable (2 x 2^switches states, little
+    memory): the goal (p and q) is reachable only in the relaxation."""
+    on = " ".join(f"(on{i})" for i in range(switches))
+    switch = "\n".join(f"  (:action on{i} :precondition (off{i}) :effect (and (on{i}) (not (off{i}))))\n"
+                       f"  (:action off{i} :precondition (on{i}) :effect (and (off{i}) (not (on{i}))))" for i in range(switches))
+    domain, problem = os.path.join(folder, "slow_domain.pddl"), os.path.join(folder, "slow_problem.pddl")
+    with open(domain, "w") as f:
+        f.write(f"""(define (domain switches) (:requirements :strips)
+  (:predicates (p) (q) {on} {on.replace("(on", "(off")})
+  (:action to-p :precondition (q) :effect (and (p) (not (q))))
+  (:action to-q :precondition (and (p) {on}) :effect (and (q) (not (p))))
+{switch})
+""")
+    with open(problem, "w") as f:
+        f.write(f"(define (problem slow) (:domain switches) (:init (p) {on.replace('(on', '(off')}) (:goal (and (p) (q))))\n")
+    return domain, problem
 
 
 if __name__ == "__main__":

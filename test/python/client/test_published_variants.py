@@ -121,3 +121,12 @@ def test_a_problem_file_that_is_a_directory_says_so(variant, tmp_path):
     (tmp_path / "k.xml").mkdir()
     with pytest.raises(ConfigError, match=r"config.xml:4: <kautham> names 'k.xml', which is a directory"):
         read_config(str(variant))
+
+
+def test_a_file_missing_from_the_folder_found_is_named(tmp_path):
+    files(tmp_path / "tree" / "demos" / "kitchen")
+    (tmp_path / "tree" / "demos" / "kitchen" / "p.pddl").unlink()
+    config = tmp_path / "tree" / "config.xml"
+    config.write_text(VARIANT.format(directory='<directory name="/demos/kitchen/"/>'))
+    with pytest.raises(ConfigError, match=rf"config.xml:4: <pddlproblem> names 'p.pddl', not found in {tmp_path}/tree/demos/kitchen$"):
+        read_config(str(config))
