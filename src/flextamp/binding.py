@@ -6,7 +6,7 @@ arguments are matched to the roles through the PDDL action's parameters read fro
 the order in which the attributes are written does not matter. Any other element is bound by its
 attribute values in document order (the ROS 2 client's rule, for actions of any name).
 """
-from typing import Dict, List, Optional, Sequence, Tuple
+from typing import Dict, List, Sequence, Tuple
 
 from flextamp.config import Action, Config
 from flextamp.errors import ConfigError

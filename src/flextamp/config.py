@@ -235,6 +235,13 @@ def _resolve_files(path, files):
                       f"{names}; tried:\n" + "\n".join(f"  {b}" for b in bases))
 
 
+def control_file(base, name):
+    """A control file found in the configuration's folder (the original client's base), else the
+    name as written, for the motion server to find beside its problem."""
+    found = os.path.join(base, name)
+    return found if name and os.path.isfile(found) else name
+
+
 def read_config(path: str) -> Config:
     what = not_regular(path)
     if what:
@@ -260,7 +267,9 @@ def read_config(path: str) -> Config:
             kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
             objects.append(ObjectState(e.get("name"), kautham, _numbers(e, path, 7), e.sourceline))
         else:
-            robots.append(RobotState(e.get("name"), e.get("controlfile"), _numbers(e, path), e.sourceline))
+            robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile")), _numbers(e, path), e.sourceline))
     actions = [_action(e, path, warnings) for e in elements(root.find("Actions"))]
+    for a in actions:
+        a.control_file = control_file(base, a.control_file)
     return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
                   graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings)

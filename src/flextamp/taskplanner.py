@@ -1,22 +1,9 @@
 """The task planning server seen from the client: ff_node's PlanPDDL (which says why it failed),
 else the original /FFPlan (which only says that it failed)."""
-import re
-
 import rospy
 
 from flextamp import srv
-from flextamp.errors import ConfigError, ServerLost, TaskPlanningError
-
-# PlanPDDL reports a file it could not read as "file:line:column: ...".
-PARSE_ERROR = re.compile(r"^(?P<file>[^\n]+?):\d+:\d+: ")
-
-
-def failure(message, domain, problem):
-    """The error for a failed PlanPDDL: a configuration error when a PDDL file is broken."""
-    m = PARSE_ERROR.match(message or "")
-    if m and m.group("file") in (domain, problem):
-        return ConfigError(f"{message} (PDDL file named by the configuration)")
-    return TaskPlanningError(f"the task planner found no plan for {problem}: {message or 'no reason given'}")
+from flextamp.errors import ServerLost, TaskPlanningError, planning_failure
 
 
 class TaskPlanner:
@@ -40,5 +27,5 @@ class TaskPlanner:
         except rospy.ServiceException as e:
             raise ServerLost(f"the task planner stopped answering ({e})")
         if not response.success:
-            raise failure(response.message, domain, problem)
+            raise planning_failure(response.message, domain, problem)
         return list(response.plan)

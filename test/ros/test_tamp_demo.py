@@ -119,6 +119,10 @@ class ClientErrorTests:
         self.bad(lambda t: t.replace("<Cont>controls/arm_counterA.cntr", "<Cont>controls/nothing.cntr"),
                  r"bad.xml:18: <Pick .*> <Cont>: .*nothing.cntr", planned=False)
 
+    def test_missing_control_file_of_the_initial_state(self):
+        self.bad(lambda t: t.replace('controlfile="controls/base.cntr"', 'controlfile="controls/none.cntr"'),
+                 r"bad.xml:14: <Robot name=\"TIAGO\" controlfile=\"controls/none.cntr\">: .*none.cntr", planned=False)
+
     def test_initial_robot_with_the_wrong_number_of_controls(self):
         self.bad(lambda t: t.replace("controls/base.cntr\">0.54167 0.5 0<", "controls/base.cntr\">0.54167 0.5<"),
                  r"bad.xml:14: <Robot name=\"TIAGO\" controlfile=\"controls/base.cntr\">: .*2", planned=False)

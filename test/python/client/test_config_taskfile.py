@@ -95,3 +95,24 @@ def test_pose_composition():
     moved = compose([1, 2, 3] + yaw90[3:], [1, 0, 0, 0, 0, 0, 1])
     assert moved[:3] == pytest.approx([1, 3, 3])
     assert from_axis_angle_pose([0, 0, 0, 0, 0, 1, 3.141592653589793])[3:] == pytest.approx([0, 0, 1, 0], abs=1e-9)
+
+
+def test_task_file_destination_is_checked_before_planning(tmp_path):
+    from flextamp.taskfile import check_destination
+    check_destination(str(tmp_path / "task.xml"))
+    with pytest.raises(ConfigError, match=r"--out .*/nowhere/task.xml: the folder .*/nowhere does not exist"):
+        check_destination(str(tmp_path / "nowhere" / "task.xml"))
+    with pytest.raises(ConfigError, match=r"--out .*: is a directory"):
+        check_destination(str(tmp_path))
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(ConfigError, match=r"--out .*fifo: is a FIFO"):
+        write_task(str(tmp_path / "fifo"), "/a/k.xml", [], [])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fifo"]  # nothing written beside it
+
+
+def test_a_broken_pddl_file_is_a_configuration_error_with_the_parse_error():
+    from flextamp.errors import TaskPlanningError, planning_failure
+    e = planning_failure("/a/domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1", "/a/domain.pddl", "/a/p.pddl")
+    assert isinstance(e, ConfigError) and str(e).startswith("/a/domain.pddl:6:19: predicate 'at'")
+    e = planning_failure("goal unreachable", "/a/domain.pddl", "/a/p.pddl")
+    assert isinstance(e, TaskPlanningError) and "no plan for /a/p.pddl: goal unreachable" in str(e)

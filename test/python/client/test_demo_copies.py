@@ -35,8 +35,9 @@ def task(path):
     actions = {}
     for a in c.actions:
         key = (a.kind, tuple(element_arguments(a, HANDLERS[a.kind].roles, domain.get(a.kind, []))))
-        actions[key] = dataclasses.replace(a, attributes={}, line=0, obj=a.obj and obstacle(a.obj))
-    return files, objects, [(r.name, r.control_file, r.controls) for r in c.robots], actions
+        actions[key] = dataclasses.replace(a, attributes={}, line=0, obj=a.obj and obstacle(a.obj),
+                                           control_file=os.path.realpath(a.control_file))
+    return files, objects, [(r.name, os.path.realpath(r.control_file), r.controls) for r in c.robots], actions
 
 
 def test_every_style_of_every_demo_configuration_is_there():

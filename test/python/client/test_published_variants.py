@@ -130,3 +130,11 @@ def test_a_file_missing_from_the_folder_found_is_named(tmp_path):
     config.write_text(VARIANT.format(directory='<directory name="/demos/kitchen/"/>'))
     with pytest.raises(ConfigError, match=rf"config.xml:4: <pddlproblem> names 'p.pddl', not found in {tmp_path}/tree/demos/kitchen$"):
         read_config(str(config))
+
+
+def test_control_files_are_found_in_the_configurations_folder_first(variant, tmp_path):
+    (tmp_path / "controls").mkdir()
+    (tmp_path / "controls" / "base.cntr").write_text("<ControlSet/>")
+    c = read_config(str(variant))
+    assert c.robots[0].control_file == str(tmp_path / "controls" / "base.cntr")
+    assert c.actions[0].control_file == "controls/arm.cntr"  # not there: left to the motion server's search
