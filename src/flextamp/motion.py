@@ -88,7 +88,7 @@ class MotionServer:
         """World pose x y z qx qy qz qw of the robot's base (root link)."""
         return list(self._call("GetRobotPos", index=robot, setPos=[]).getPos)
 
-    def link_pose(self, robot, link, controls, required=True):
+    def link_pose(self, robot, link, controls):
         """World pose x y z qx qy qz qw of a link at a configuration; None without GetLinkPose."""
         if not self.has("GetLinkPose"):
             self._warn_once(f"the motion server has no {self._namespace}/GetLinkPose: links and grasps are not checked")

@@ -47,7 +47,7 @@ class Pick(Manipulation):
     def reach_problem(self, name, controls, object_pose):
         """Why the grasp configuration does not put the link at the object, or None."""
         a = self.action
-        link = self.run.motion.link_pose(a.robot, a.link, controls, required=False)
+        link = self.run.motion.link_pose(a.robot, a.link, controls)
         if link is None:
             return None  # a server without GetLinkPose: not checked (warned once)
         transform = dict(a.grasp_transforms).get(name)

@@ -54,7 +54,7 @@ class FakeMotion:
             raise MotionError(f"GetRobotPos: no robot {robot} (the problem has {self.robots})")
         return [1.0, 0.0, 0.0, 0, 0, 0, 1]
 
-    def link_pose(self, robot, link, controls, required=True):
+    def link_pose(self, robot, link, controls):
         self.robot_pose(robot)
         if link not in self.links:
             raise MotionError(f"GetLinkPose: no link '{link}'")
