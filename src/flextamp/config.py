@@ -5,6 +5,7 @@ rviz entries, comments anywhere, a `directory` given the original client's way, 
 kthindex, <Obj> as a name or an index, Graspconf / Graspcontrols, two Conf / InitControls +
 GoalControls, and Poseregions longer than nine numbers.
 """
+import math
 import os
 import stat
 from dataclasses import dataclass, field
@@ -97,8 +98,10 @@ def _numbers(element, file, expected=None):
     text = (element.text or "").strip()
     try:
         values = [float(x) for x in text.split()]
+        if not all(math.isfinite(v) for v in values):
+            raise ValueError
     except ValueError:
-        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{text[:80]}': expected numbers")
+        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{text[:80]}': expected finite numbers")
     if expected is not None and len(values) != expected:
         raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> needs {expected} numbers, has {len(values)}")
     return values

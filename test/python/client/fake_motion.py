@@ -13,6 +13,7 @@ class FakeMotion:
         self.robots = 1
         self.current = None
         self.calls = []              # (request, arguments)
+        self.refusals = {}           # request -> the reason the server gives
 
     def _count(self, controls):
         if self.current is None or len(controls) != self.controls[self.current]:
@@ -39,6 +40,8 @@ class FakeMotion:
         return [list(start), list(goal)], 0.01
 
     def set_object_pose(self, name, pose):
+        if "SetObstaclePos" in self.refusals:
+            raise MotionError(self.refusals["SetObstaclePos"])
         if name not in self.obstacles:
             raise MotionError(f"SetObstaclePos: no obstacle '{name}'")
         self.poses[name] = list(pose)

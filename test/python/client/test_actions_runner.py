@@ -162,3 +162,10 @@ def test_what_the_server_refuses_is_a_configuration_error_at_its_line(tmp_path, 
     with pytest.raises(ConfigError, match=message):
         runner(config, ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_an_object_pose_the_server_refuses_is_a_configuration_error_at_its_line(tmp_path):
+    motion = FakeMotion()
+    motion.refusals["SetObstaclePos"] = "SetObstaclePos: the pose is outside the obstacle's limits"
+    with pytest.raises(ConfigError, match=r"c.xml:5: <Object name=\"REDCAN\">: SetObstaclePos: the pose is outside"):
+        runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
