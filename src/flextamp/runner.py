@@ -70,7 +70,7 @@ class TampRunner:
                 raise ConfigError(f"{where}: {e}")
             objects.append((name, o.pose))
         for r in c.robots:
-            where = f"{c.file}:{r.line}: <Robot name=\"{r.name}\" controlfile=\"{r.control_file}\">"
+            where = f"{c.file}:{r.line}: <Robot name=\"{r.name}\">"
             try:
                 self.motion.use_controls(r.control_file)
                 self.motion.place_robots(r.controls)

@@ -121,11 +121,11 @@ class ClientErrorTests:
 
     def test_missing_control_file_of_the_initial_state(self):
         self.bad(lambda t: t.replace('controlfile="controls/base.cntr"', 'controlfile="controls/none.cntr"'),
-                 r"bad.xml:14: <Robot name=\"TIAGO\" controlfile=\"controls/none.cntr\">: .*none.cntr", planned=False)
+                 r"bad.xml:14: <Robot name=\"TIAGO\">: .*none.cntr", planned=False)
 
     def test_initial_robot_with_the_wrong_number_of_controls(self):
         self.bad(lambda t: t.replace("controls/base.cntr\">0.54167 0.5 0<", "controls/base.cntr\">0.54167 0.5<"),
-                 r"bad.xml:14: <Robot name=\"TIAGO\" controlfile=\"controls/base.cntr\">: .*2", planned=False)
+                 r"bad.xml:14: <Robot name=\"TIAGO\">: SetRobotsConfig: controls has 2 values", planned=False)
 
     def test_unknown_kthname(self):
         self.bad(lambda t: t.replace('kthname="redcan"', 'kthname="bluecan"'),

@@ -151,7 +151,7 @@ def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_p
 
 @pytest.mark.parametrize("edit, message", [
     (dict(kthname="bluecan"), r"c.xml:5: <Object name=\"REDCAN\">: no obstacle 'bluecan' in .*k.xml"),
-    (dict(robot_controls="0.5 0.5"), r"c.xml:6: <Robot name=\"TIAGO\" controlfile=\"base.cntr\">: CheckCollision: config has 2"),
+    (dict(robot_controls="0.5 0.5"), r"c.xml:6: <Robot name=\"TIAGO\">: CheckCollision: config has 2"),
     (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: no link '99'"),
     (dict(pick=pick(rob=5)), r"c.xml:\d+: <Pick .*> <Rob>5</Rob>: GetRobotPos: no robot 5"),
     (dict(pick=pick().replace("arm.cntr", "nothing.cntr")), r"c.xml:\d+: <Pick .*> <Cont>: SetRobControlsNoQuery: cannot open"),
