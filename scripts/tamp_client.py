@@ -13,6 +13,7 @@ import os
 import sys
 import time
 
+import rosgraph
 import rospy
 
 from flextamp import actions
@@ -33,6 +34,8 @@ def run(args):
     config = read_config(args.config)
     for w in config.warnings:
         print(f"warning: {w}")
+    if not rosgraph.is_master_online():  # init_node would wait for it forever
+        raise ServerLost(f"no ROS master at {rosgraph.get_master_uri()}")
     rospy.init_node("tamp_client", anonymous=True)
     try:
         task_planner = TaskPlanner(args.planner, timeout=args.timeout)

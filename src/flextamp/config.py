@@ -89,6 +89,12 @@ def not_regular(path) -> Optional[str]:
     return next((name for test, name in kinds if test(mode)), None if stat.S_ISREG(mode) else "not a regular file")
 
 
+def excerpt(text, limit=40):
+    """A short, printable quotation of what a user wrote, for error messages."""
+    shown = "".join(c if c.isprintable() else "?" for c in text[:limit])
+    return shown + ("..." if len(text) > limit else "")
+
+
 def elements(parent):
     """The child elements, without the comments and processing instructions lxml also yields."""
     return [e for e in parent if isinstance(e.tag, str)]
@@ -101,7 +107,7 @@ def _numbers(element, file, expected=None):
         if not all(math.isfinite(v) for v in values):
             raise ValueError
     except ValueError:
-        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{text[:80]}': expected finite numbers")
+        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{excerpt(text)}': expected finite numbers")
     if expected is not None and len(values) != expected:
         raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> needs {expected} numbers, has {len(values)}")
     return values

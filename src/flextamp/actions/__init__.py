@@ -37,13 +37,18 @@ def register(tag: str, handler: type) -> type:
 
 def load(module: str):
     """Imports a module of handlers (a module name, or a .py file) so that it registers them."""
-    if module.endswith(".py"):
-        if not os.path.isfile(module):
-            raise ConfigError(f"{module}: no such action module")
-        spec = importlib.util.spec_from_file_location(os.path.splitext(os.path.basename(module))[0], module)
-        spec.loader.exec_module(importlib.util.module_from_spec(spec))
-    else:
-        importlib.import_module(module)
+    try:
+        if module.endswith(".py"):
+            if not os.path.isfile(module):
+                raise ConfigError(f"--actions {module}: no such file")
+            spec = importlib.util.spec_from_file_location(os.path.splitext(os.path.basename(module))[0], module)
+            spec.loader.exec_module(importlib.util.module_from_spec(spec))
+        else:
+            importlib.import_module(module)
+    except ConfigError:
+        raise
+    except Exception as e:  # noqa: BLE001 - whatever the user's module raises, reported as theirs
+        raise ConfigError(f"--actions {module}: cannot load it: {type(e).__name__}: {e}")
 
 
 @dataclass

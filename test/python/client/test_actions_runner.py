@@ -169,3 +169,17 @@ def test_an_object_pose_the_server_refuses_is_a_configuration_error_at_its_line(
     motion.refusals["SetObstaclePos"] = "SetObstaclePos: the pose is outside the obstacle's limits"
     with pytest.raises(ConfigError, match=r"c.xml:5: <Object name=\"REDCAN\">: SetObstaclePos: the pose is outside"):
         runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+
+
+def test_an_action_module_that_cannot_be_loaded_is_named(tmp_path):
+    with pytest.raises(ConfigError, match=r"--actions .*none.py: no such file"):
+        actions.load(str(tmp_path / "none.py"))
+    (tmp_path / "broken.py").write_text("import nothing_of_the_kind\n")
+    with pytest.raises(ConfigError, match=r"--actions .*broken.py: cannot load it: ModuleNotFoundError"):
+        actions.load(str(tmp_path / "broken.py"))
+    (tmp_path / "wave.py").write_text("from flextamp.actions import ActionHandler, register\nregister('wave2', ActionHandler)\n")
+    try:
+        actions.load(str(tmp_path / "wave.py"))
+        assert actions.HANDLERS["wave2"] is ActionHandler
+    finally:
+        del actions.HANDLERS["wave2"]
