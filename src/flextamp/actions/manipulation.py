@@ -41,8 +41,8 @@ class Manipulation(ActionHandler):
                 yield name, None, f"IK found no solution ({e})"
 
     def first_feasible(self, candidates, what, first_kind, carried, change, undo):
-        """(index, name, planning time) of the first candidate configuration that is free and is
-        reached and left by paths, whose segments are appended; else StepFailure with each and why.
+        """(index, name, planning time, states) of the first candidate configuration that is free and
+        is reached and left by paths, whose segments are appended; else StepFailure with each and why.
         A failure undoes the change (attach or detach), so the next candidate starts alike."""
         tried = []
         for k, (name, target, why) in enumerate(candidates):
