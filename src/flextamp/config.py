@@ -113,6 +113,15 @@ def _numbers(element, file, expected=None):
     return values
 
 
+def _index(element, file):
+    """A robot or link index (the schema has checked it is a non-negative integer)."""
+    value = int(element.text)
+    if value >= 2 ** 31:
+        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> {excerpt(element.text.strip())}: "
+                          "expected an index below 2^31")
+    return value
+
+
 def _pose_region(element, file, warnings):
     values = _numbers(element, file)
     if len(values) < 9:
@@ -132,9 +141,9 @@ def _action(element, file, warnings) -> Action:
         if tag == "Obj":
             a.obj = (child.text or "").strip()
         elif tag == "Rob":
-            a.robot = int(child.text)  # the schema has checked it is an index
+            a.robot = _index(child, file)
         elif tag == "Link":
-            a.link = int(child.text)
+            a.link = _index(child, file)
         elif tag == "Cont":
             a.control_file = (child.text or "").strip()
         elif tag == "Regioncontrols":
