@@ -17,6 +17,7 @@ from flextamp.errors import ConfigError
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
+FLOAT32_MAX = 3.4028234663852886e38
 
 
 @dataclass
@@ -104,7 +105,7 @@ def _numbers(element, file, expected=None):
     text = (element.text or "").strip()
     try:
         values = [float(x) for x in text.split()]
-        if not all(math.isfinite(v) for v in values):
+        if not all(math.isfinite(v) and abs(v) <= FLOAT32_MAX for v in values):  # the requests carry float32
             raise ValueError
     except ValueError:
         raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{excerpt(text)}': expected finite numbers")

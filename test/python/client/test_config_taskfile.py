@@ -70,6 +70,7 @@ def test_binding_is_case_insensitive_and_reverses_moves(config_file):
     (lambda t: t.replace("0.3 0.4", "0.3 x"), "holds '0.3 x': expected finite numbers"),
     (lambda t: t.replace("0.3 0.4", "0.3 \u00ad" + "9" * 100), r"holds '0\.3 \?9{35}\.\.\.': expected"),  # short, printable
     (lambda t: t.replace("<Link>14</Link>", "<Link>4294967310</Link>"), r"config.xml:12: <Link> 4294967310: expected an index below 2\^31"),
+    (lambda t: t.replace("0.3 0.4", "0.3 1e300"), "config.xml:14: <Graspconf> holds '0.3 1e300': expected finite numbers"),
     (lambda t: t.replace("0.3 0.4", "0.3 nan"), "config.xml:14: <Graspconf> holds '0.3 nan': expected finite numbers"),
     (lambda t: t.replace("<Obj>can</Obj>", "<Obj>can</Obj"), "malformed XML"),
     (lambda t: t.replace('name="k.xml"', 'name="none.xml"'), "<kautham> names 'none.xml', not found"),
