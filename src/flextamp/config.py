@@ -108,7 +108,7 @@ def _numbers(element, file, expected=None):
         if not all(math.isfinite(v) and abs(v) <= FLOAT32_MAX for v in values):  # the requests carry float32
             raise ValueError
     except ValueError:
-        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{excerpt(text)}': expected finite numbers")
+        raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> holds '{excerpt(text)}': expected finite numbers (at most 3.4e38 in size)")
     if expected is not None and len(values) != expected:
         raise ConfigError(f"{file}:{element.sourceline}: <{element.tag}> needs {expected} numbers, has {len(values)}")
     return values
