@@ -260,6 +260,11 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertNotIn("[1/", result.stdout)
 
     # A server killed mid-run: exit 4, naming the server. Each victim is a server of its own.
+    def folder(self):
+        tmp = tempfile.mkdtemp()
+        self.addCleanup(shutil.rmtree, tmp)
+        return tmp
+
     def victim(self, node, name, *remaps):
         process = subprocess.Popen([find_node("flextamp", node)[0], f"__name:={name}", *remaps],
                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -283,11 +288,6 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         out, err = client.communicate(timeout=60)
         self.assertEqual(client.returncode, 4, out + err)
         self.assertIn("the motion server stopped answering (/victim_kautham/", err)
-
-    def folder(self):
-        tmp = tempfile.mkdtemp()
-        self.addCleanup(shutil.rmtree, tmp)
-        return tmp
 
     def test_task_planner_killed_while_planning_exits_4(self):
         tmp = self.folder()
