@@ -139,7 +139,7 @@ class ClientErrorTests:
 
     def test_grasp_configuration_that_does_not_reach_the_object(self):
         """The can stands elsewhere on counter A: the given grasps would close on air."""
-        self.bad(lambda t: t.replace("0.8 -0.05 0.905 0 0 1 0", "0.8 0.45 0.905 0 0 1 0"),
+        self.bad(lambda t: t.replace("0.8 -0.05 0.905 0 0 1 0", "0.8 0.5 0.905 0 0 1 0"),
                  r"lateral: does not reach the object: the link is [\d.]+ m from the object 'redcan'", status=1)
 
     def test_out_in_a_missing_folder_or_naming_a_directory_is_found_before_planning(self):

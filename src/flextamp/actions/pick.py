@@ -15,7 +15,7 @@ from flextamp.poses import angle_between, compose, from_axis_angle_pose
 # grasp's transform; with no transform, within REACH of the object's origin.
 POSITION_TOLERANCE = 0.02   # m
 ANGLE_TOLERANCE = 0.1       # rad
-REACH = 0.3                 # m: the TIAGo's tool link is 0.19-0.26 m from a can's origin when grasping
+REACH = 0.4                 # m: the TIAGo's tool link is 0.19-0.26 m from a can's origin when grasping; larger objects need room
 
 
 class Pick(Manipulation):
