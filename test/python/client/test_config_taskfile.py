@@ -3,7 +3,10 @@ import os
 
 import pytest
 
-from flextamp.config import ConfigError, bind, read_config
+from flextamp.actions import HANDLERS
+from flextamp.binding import bind
+from flextamp.config import read_config
+from flextamp.errors import ConfigError
 from flextamp.poses import compose, from_axis_angle_pose
 from flextamp.taskfile import Segment, read_task, write_task
 
@@ -44,27 +47,31 @@ def config_file(tmp_path):
 def test_reads_states_actions_and_variants(config_file):
     c = read_config(str(config_file))
     assert c.kautham.endswith("k.xml")
-    assert c.objects[0].kautham_name == "can" and c.objects[0].pose[0] == 0.8
+    assert c.objects[0].kautham == "can" and c.objects[0].pose[0] == 0.8
     assert c.robots[0].controls == [0.5, 0.5, 0.0]
     pick, move = c.actions
-    assert pick.kind == "pick" and pick.arguments == ["TIAGO", "REDCAN", "COUNTERA"]
-    assert pick.grasp_names == ["lateral", "top"] and pick.grasps == [[0.3, 0.4], [0.5, 0.6]]
+    assert pick.kind == "pick" and list(pick.attributes.values()) == ["TIAGO", "REDCAN", "COUNTERA"]
+    assert pick.grasps == [("lateral", [0.3, 0.4]), ("top", [0.5, 0.6])]
     assert pick.link == 14 and pick.obj == "can"
     assert move.confs == [[0.1, 0.1, 0.0], [0.9, 0.9, 0.25]]
 
 
 def test_binding_is_case_insensitive_and_reverses_moves(config_file):
     c = read_config(str(config_file))
-    assert bind(c, "pick tiago redcan countera").kind == "pick"
-    back = bind(c, "MOVE TIAGO COUNTERB COUNTERA")
+    assert bind(c, "pick tiago redcan countera", HANDLERS, {})[0].kind == "pick"
+    back, _ = bind(c, "MOVE TIAGO COUNTERB COUNTERA", HANDLERS, {})
     assert back.confs == [[0.9, 0.9, 0.25], [0.1, 0.1, 0.0]]
     with pytest.raises(ConfigError, match="no action element <Place> with arguments TIAGO REDCAN COUNTERB"):
-        bind(c, "PLACE TIAGO REDCAN COUNTERB")
+        bind(c, "PLACE TIAGO REDCAN COUNTERB", HANDLERS, {})
 
 
 @pytest.mark.parametrize("edit, message", [
     (lambda t: t.replace("<Regioncontrols>", "<RegionControls>").replace("</Regioncontrols>", "</RegionControls>"), "config.xml:"),
-    (lambda t: t.replace("0.3 0.4", "0.3 x"), "holds '0.3 x': expected numbers"),
+    (lambda t: t.replace("0.3 0.4", "0.3 x"), "holds '0.3 x': expected finite numbers"),
+    (lambda t: t.replace("0.3 0.4", "0.3 \u00ad" + "9" * 100), r"holds '0\.3 \?9{35}\.\.\.': expected"),  # short, printable
+    (lambda t: t.replace("<Link>14</Link>", "<Link>4294967310</Link>"), r"config.xml:12: <Link> 4294967310: expected an index below 2\^31"),
+    (lambda t: t.replace("0.3 0.4", "0.3 1e300"), "config.xml:14: <Graspconf> holds '0.3 1e300': expected finite numbers"),
+    (lambda t: t.replace("0.3 0.4", "0.3 nan"), "config.xml:14: <Graspconf> holds '0.3 nan': expected finite numbers"),
     (lambda t: t.replace("<Obj>can</Obj>", "<Obj>can</Obj"), "malformed XML"),
     (lambda t: t.replace('name="k.xml"', 'name="none.xml"'), "<kautham> names 'none.xml', not found"),
     (lambda t: t.replace("0.8 0 0.9 0 0 1 0", "0.8 0 0.9"), "<Object> needs 7 numbers, has 3"),
@@ -92,3 +99,24 @@ def test_pose_composition():
     moved = compose([1, 2, 3] + yaw90[3:], [1, 0, 0, 0, 0, 0, 1])
     assert moved[:3] == pytest.approx([1, 3, 3])
     assert from_axis_angle_pose([0, 0, 0, 0, 0, 1, 3.141592653589793])[3:] == pytest.approx([0, 0, 1, 0], abs=1e-9)
+
+
+def test_task_file_destination_is_checked_before_planning(tmp_path):
+    from flextamp.taskfile import check_destination
+    check_destination(str(tmp_path / "task.xml"))
+    with pytest.raises(ConfigError, match=r"--out .*/nowhere/task.xml: the folder .*/nowhere does not exist"):
+        check_destination(str(tmp_path / "nowhere" / "task.xml"))
+    with pytest.raises(ConfigError, match=r"--out .*: is a directory"):
+        check_destination(str(tmp_path))
+    os.mkfifo(tmp_path / "fifo")
+    with pytest.raises(ConfigError, match=r"--out .*fifo: is a FIFO"):
+        write_task(str(tmp_path / "fifo"), "/a/k.xml", [], [])
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fifo"]  # nothing written beside it
+
+
+def test_a_broken_pddl_file_is_a_configuration_error_with_the_parse_error():
+    from flextamp.errors import TaskPlanningError, planning_failure
+    e = planning_failure("/a/domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1", "/a/domain.pddl", "/a/p.pddl")
+    assert isinstance(e, ConfigError) and str(e).startswith("/a/domain.pddl:6:19: predicate 'at'")
+    e = planning_failure("goal unreachable", "/a/domain.pddl", "/a/p.pddl")
+    assert isinstance(e, TaskPlanningError) and "no plan for /a/p.pddl: goal unreachable" in str(e)
