@@ -65,9 +65,15 @@ struct has_response : std::false_type {};
 template <class T>
 struct has_response<T, std::void_t<decltype(std::declval<T&>().response)>> : std::true_type {};
 
-// The failure value of a response: false, -1, or empty.
+template <class T, class = void>
+struct has_message : std::false_type {};
+template <class T>
+struct has_message<T, std::void_t<decltype(std::declval<T&>().message)>> : std::true_type {};
+
+// The failure value of a response: false, -1, or empty; and the reason, where it has a message.
 template <class Response>
-void mark_failure(Response& res) {
+void mark_failure(Response& res, const std::string& reason) {
+  if constexpr (has_message<Response>::value) res.message = reason;
   if constexpr (has_response<Response>::value) {
     using R = std::decay_t<decltype(res.response)>;
     if constexpr (std::is_same_v<R, uint8_t>) res.response = false;
@@ -111,8 +117,8 @@ class KauthamNode {
           try {
             body(req, res);
           } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
-            mark_failure(res);
             last_error_ = name + ": " + e.what();
+            mark_failure(res, last_error_);
             ROS_ERROR("kautham_node: %s", last_error_.c_str());
           }
           for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());

@@ -207,13 +207,60 @@ class KauthamNodeTest(unittest.TestCase):
         self.assert_fails(self.call["SetRobControlsNoQuery"](controls="controls/missing.cntr").response, "not found")
         self.assert_fails(self.call["CheckCollision"](config=[0.5] * 5).response, "config has 5 values")
         self.assertEqual(self.call["AddObstacle"](obsname="models/nothing.urdf", scale=1, home=[0] * 7).response, -1)
-        self.assert_fails(self.call["SetObsControls"](controls="x.cntr", initObs=[]).response, "not supported")
+        self.assert_fails(self.call["SetObsControls"](controls="x.cntr", initObs=[]).response, "file 'x.cntr' not found")
+        failed = self.call["FindLinkIK"](pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, link="arm_tool_link", conf=[], time_limit=0.05)
+        self.assertFalse(failed.response)
+        self.assertEqual(failed.message, self.last_error())  # the reason in the answer itself
         # ... and after all that, good requests work.
         self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
         self.assertGreaterEqual(len(self.call["GetPath"]().response), 2)
         index = self.call["AddObstacle"](obsname="models/glass.urdf", scale=1, home=[0.5, -1.0, 0, 0, 0, 1, 0]).response
         self.assertGreaterEqual(index, 0, self.last_error())
         self.assertTrue(self.call["RemoveObstacle"](obsname="glass").response, self.last_error())
+
+    def test_every_kautham_service_is_served_or_refused_with_a_reason(self):
+        served = {"OpenProblemStream": srv.OpenProblemStream, "SetRobControlsStream": srv.SetRobControlsStream,
+                  "SetDefaultRobControls": srv.SetDefaultRobControls, "SetObsControlsStream": srv.SetObsControlsStream,
+                  "SetInitObs": srv.SetInitObs, "SetObstaclesConfig": srv.SetObstaclesConfig,
+                  "SetFixedObsControls": srv.SetFixedObsControls, "GetRobotHomePos": srv.RobPos, "Connect": srv.Connect,
+                  "GetNumVertices": srv.GetNumVertices, "GetNumEdges": srv.GetNumEdges, "ClearSampleSet": srv.ClearSampleSet,
+                  "SetPlanner": srv.SetPlanner, "SetPlannerStream": srv.SetPlannerStream, "LoadObstacles": srv.LoadObstacles,
+                  "AddRobot": srv.AddRobot, "RemoveRobot": srv.RemoveRobot, "LoadRobots": srv.LoadRobots,
+                  "VisualizeScene": srv.VisualizeScene}
+        proxy = {}
+        for name, kind in served.items():
+            rospy.wait_for_service(NS + name, timeout=5)
+            proxy[name] = rospy.ServiceProxy(NS + name, kind)
+        with open(ARM) as f:
+            text = f.read()
+        self.assertTrue(proxy["OpenProblemStream"](problem=text.replace('"models/', '"' + DEMO + '/models/')
+                                                   .replace('"controls/', '"' + DEMO + '/controls/')).response, self.last_error())
+        init, goal = self.query()
+        self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
+        self.assertTrue(self.call["Solve"]().response, self.last_error())
+        self.assertGreater(proxy["GetNumVertices"]().num, 1)
+        self.assertTrue(proxy["ClearSampleSet"]().response)
+        self.assertTrue(proxy["Connect"](sample1=init, sample2=init).response, self.last_error())
+        home = proxy["GetRobotHomePos"](index=0, setPos=[]).getPos
+        self.assertEqual(list(home), [0, 0, 0, 0, 0, 0, 1])
+        self.assertTrue(proxy["SetPlannerStream"](planner="<Planner><Parameters><Name>omplRRT</Name>"
+                                                  "<Parameter name=\"Goal Bias\">0.1</Parameter></Parameters></Planner>").response,
+                        self.last_error())
+        self.assertTrue(self.call["Solve"]().response, self.last_error())
+        with open(os.path.join(DEMO, "controls/base.cntr")) as f:
+            base = f.read()
+        self.assertTrue(proxy["SetRobControlsStream"](controls=base, init=BASE_A, goal=BASE_B).response, self.last_error())
+        # One default control per moving DOF: X and Y (Z is fixed) and the 12 joints that move; the
+        # base in a corner of the kitchen, away from the counters.
+        corner = [0.0, 0.0] + [0.5] * 12
+        self.assertTrue(proxy["SetDefaultRobControls"](init=corner, goal=corner).response, self.last_error())
+        self.assertTrue(proxy["SetFixedObsControls"]().response, self.last_error())
+        self.assertFalse(proxy["SetInitObs"](initObs=[0.5]).response)
+        self.assertIn("obstacle controls has 1 values", self.last_error())
+        for name in ("AddRobot", "RemoveRobot", "LoadRobots", "VisualizeScene"):
+            request = served[name]._request_class()
+            self.assertIn(proxy[name](request).response, (False, -1), name)
+            self.assertIn(name + ": not supported: ", self.last_error())
 
     def test_a_client_of_another_package_with_kauthams_fields(self):
         # Existing Kautham clients use type kautham/CheckCollision: same fields, same md5sum.
