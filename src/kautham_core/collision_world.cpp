@@ -26,14 +26,49 @@ bool stop_at_first_contact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, v
   return hit->other != nullptr;
 }
 
-bool collide(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
-  if (!a.getAABB().overlap(b.getAABB())) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  return fcl::collide(&a, &b, request, result) > 0;
+// A moving part of one check, grown by the padding; a mesh cannot be grown, so it is checked for
+// coming closer than `margin` (the padding) instead.
+struct Moving {
+  std::unique_ptr<fcl::CollisionObjectd> object;
+  double margin = 0;
+};
+using Objects = std::vector<Moving>;
+
+bool closer_than(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double margin) {
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  return fcl::distance(&a, &b, request, result) < margin;  // negative when they collide
 }
 
-using Objects = std::vector<std::unique_ptr<fcl::CollisionObjectd>>;
+bool collide(const Moving& a, const Moving& b) {
+  const double margin = a.margin + b.margin;
+  fcl::AABBd box = a.object->getAABB();
+  if (margin > 0) box.expand(fcl::Vector3d::Constant(margin));
+  if (!box.overlap(b.object->getAABB())) return false;
+  if (margin > 0) return closer_than(*a.object, *b.object, margin);
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(a.object.get(), b.object.get(), request, result) > 0;
+}
+
+struct ProximityHit {
+  const fcl::CollisionObjectd* query = nullptr;
+  double margin = 0;
+  const fcl::CollisionObjectd* other = nullptr;
+};
+
+bool stop_within_margin(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance) {
+  auto* hit = static_cast<ProximityHit*>(data);
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result;
+  const double d = fcl::distance(a, b, request, result);
+  if (d < hit->margin) {
+    hit->other = a == hit->query ? b : a;
+    return true;
+  }
+  distance = std::min(distance, d);
+  return false;
+}
 
 }  // namespace
 
@@ -224,7 +259,7 @@ std::unique_ptr<CollisionWorld::Scratch> CollisionWorld::take_scratch(double pad
   s->padding = padding;
   auto moving = [padding](const Part& p) {
     std::shared_ptr<fcl::CollisionGeometryd> grown = padding > 0 ? primitive_geometry(p.shape, padding) : nullptr;
-    return std::make_unique<fcl::CollisionObjectd>(grown ? grown : p.geometry);
+    return Moving{std::make_unique<fcl::CollisionObjectd>(grown ? grown : p.geometry), grown || padding == 0 ? 0.0 : padding};
   };
   s->poses.resize(robots_.size());
   for (const Robot& r : robots_) {
@@ -251,18 +286,25 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, dou
   for (size_t i = 0; i < robots_.size(); ++i) {
     const Robot& r = robots_[i];
     r.model.forward(states[i].root, states[i].joints.data(), s->poses[i]);
-    for (size_t k = 0; k < r.parts.size(); ++k) set_transform(*s->robot_objects[i][k], s->poses[i][r.parts[k].link] * r.parts[k].offset);
+    for (size_t k = 0; k < r.parts.size(); ++k) set_transform(*s->robot_objects[i][k].object, s->poses[i][r.parts[k].link] * r.parts[k].offset);
   }
   for (size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle& o = obstacles_[i];
     if (o.carrier < 0) continue;
     const Eigen::Isometry3d pose = s->poses[o.carrier][o.link] * o.offset;
-    for (size_t k = 0; k < o.parts.size(); ++k) set_transform(*s->carried_objects[i][k], pose * o.parts[k].offset);
+    for (size_t k = 0; k < o.parts.size(); ++k) set_transform(*s->carried_objects[i][k].object, pose * o.parts[k].offset);
   }
-  auto against_world = [&](fcl::CollisionObjectd* object) -> const fcl::CollisionObjectd* {
+  auto against_world = [&](const Moving& part) -> const fcl::CollisionObjectd* {
+    if (part.margin > 0) {
+      ProximityHit hit;
+      hit.query = part.object.get();
+      hit.margin = part.margin;
+      broadphase_->distance(part.object.get(), &hit, stop_within_margin);
+      return hit.other;
+    }
     BroadphaseHit hit;
-    hit.query = object;
-    broadphase_->collide(object, &hit, stop_at_first_contact);
+    hit.query = part.object.get();
+    broadphase_->collide(part.object.get(), &hit, stop_at_first_contact);
     return hit.other;
   };
   auto obstacle_of = [&](const fcl::CollisionObjectd* o) { return obstacles_[reinterpret_cast<intptr_t>(o->getUserData())].name; };
@@ -277,16 +319,16 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, dou
       const Robot& r = robots_[i];
       const Objects& objects = s->robot_objects[i];
       for (size_t k = 0; k < r.parts.size(); ++k)
-        if (const fcl::CollisionObjectd* other = against_world(objects[k].get()))
+        if (const fcl::CollisionObjectd* other = against_world(objects[k]))
           return found(static_cast<int>(i), link_name(i, r.parts[k].link), obstacle_of(other));
       for (const auto& [a, b] : r.self_pairs)
-        if (collide(*objects[a], *objects[b])) return found(static_cast<int>(i), link_name(i, r.parts[a].link), link_name(i, r.parts[b].link));
+        if (collide(objects[a], objects[b])) return found(static_cast<int>(i), link_name(i, r.parts[a].link), link_name(i, r.parts[b].link));
     }
     for (size_t o = 0; o < obstacles_.size(); ++o) {
       const Obstacle& carried = obstacles_[o];
       if (carried.carrier < 0 || !carried.enabled) continue;
-      for (const auto& object : s->carried_objects[o]) {
-        if (const fcl::CollisionObjectd* other = against_world(object.get()))
+      for (const Moving& object : s->carried_objects[o]) {
+        if (const fcl::CollisionObjectd* other = against_world(object))
           return found(carried.carrier, carried.name + " (attached)", obstacle_of(other));
         for (size_t i = 0; i < robots_.size(); ++i)
           for (size_t k = 0; k < robots_[i].parts.size(); ++k) {
@@ -294,7 +336,7 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, dou
             if (static_cast<int>(i) == carried.carrier &&
                 std::find(carried.ignored_links.begin(), carried.ignored_links.end(), link) != carried.ignored_links.end())
               continue;
-            if (collide(*object, *s->robot_objects[i][k])) return found(carried.carrier, carried.name + " (attached)", link_name(i, link));
+            if (collide(object, s->robot_objects[i][k])) return found(carried.carrier, carried.name + " (attached)", link_name(i, link));
           }
       }
     }
@@ -302,7 +344,7 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, dou
       for (size_t j = i + 1; j < robots_.size(); ++j)
         for (size_t a = 0; a < robots_[i].parts.size(); ++a)
           for (size_t b = 0; b < robots_[j].parts.size(); ++b)
-            if (collide(*s->robot_objects[i][a], *s->robot_objects[j][b]))
+            if (collide(s->robot_objects[i][a], s->robot_objects[j][b]))
               return found(static_cast<int>(i), link_name(i, robots_[i].parts[a].link), link_name(j, robots_[j].parts[b].link));
     return false;
   };

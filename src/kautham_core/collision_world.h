@@ -66,7 +66,8 @@ class CollisionWorld {
   Eigen::AlignedBox3d obstacles_box() const;
 
   // Every collision of the robots at `states`, what they carry included. padding > 0 grows the
-  // robots' and carried primitives by that much on every side (meshes are not grown).
+  // robots' and carried primitives by that much on every side; their meshes, which cannot be grown,
+  // collide when closer than that (a distance query).
   CollisionReport check(const std::vector<RobotState>& states, double padding = 0) const;
   long checks_done() const { return checks_; }
   // Visual geometry of the robots (collision geometry where a link has none) at the configuration

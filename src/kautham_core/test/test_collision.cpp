@@ -4,8 +4,11 @@
 #include "geometry.h"
 #include "robot_model.h"
 #include "problem.h"
+#include "motion_validator.h"
 #include "scene.h"
 #include "session.h"
+
+#include <cstring>
 
 using namespace kautham;
 using namespace kautham::test;
@@ -200,4 +203,28 @@ TEST(Geometry, ColladaVerticesAreTakenAsWrittenWithoutUnitOrUpAxis) {
   EXPECT_TRUE(check_at(scene, 1.0 - 0.57).free);
   EXPECT_FALSE(check_at(scene, 1.0 + 0.55).free);
   EXPECT_TRUE(check_at(scene, 1.0 + 0.57).free);
+}
+
+// A mesh cannot be grown like a primitive: between checked states it is kept farther than the
+// padding from everything (a distance query), so a thin mesh robot does not slip through a thin wall
+// between two checks.
+TEST(Collision, ThinMeshRobotDoesNotJumpAThinWall) {
+  TempDir dir;
+  std::string plate = kCubeStl;
+  // The STL cube flattened to a plate 1 mm thick across x.
+  for (const char* from : {"vertex -0.1 ", "vertex 0.1 "}) {
+    const std::string to = std::string(from) == "vertex -0.1 " ? "vertex -0.0005 " : "vertex 0.0005 ";
+    for (size_t at = plate.find(from); at != std::string::npos; at = plate.find(from, at + to.size())) plate.replace(at, std::strlen(from), to);
+  }
+  dir.write("plate.stl", plate);
+  dir.write("plate.urdf", body_urdf("plate", "<mesh filename=\"plate.stl\"/>"));
+  dir.write("wall.urdf", body_urdf("wall", "<box size=\"0.001 3 3\"/>"));
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("plate.urdf", -2, 2, {{"wall.urdf", "wall", 0.0003, 0, 0}}))));
+  const double resolution = scene.extent() / 1650;
+  ASSERT_GT(resolution, 0.003) << "coarser than plate and wall together";
+  for (double start : {-0.5, -0.5013, -0.5027}) {
+    const double from[2] = {control_for_x(start), 0.5}, to[2] = {control_for_x(-start), 0.5};
+    ASSERT_TRUE(scene.check(from).free && scene.check(to).free);
+    EXPECT_GE(first_collision_on_segment(scene, from, to, resolution, false), 0) << "from x " << start;
+  }
 }
