@@ -115,3 +115,32 @@ TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
   EXPECT_FALSE(far.found);
   EXPECT_NE(far.message.find("no solution within"), std::string::npos);
 }
+
+// Every problem of the demo and of the fixtures: solved, every path state re-checked (also by a step
+// that does not use the planner's motion bound), every base inside its world-frame Limits.
+TEST(Planning, EveryDemoAndFixtureProblemSolvesInsideItsLimits) {
+  std::vector<std::string> problems;
+  for (const std::string& folder : {std::string(FLEXTAMP_SOURCE_DIR) + "/demo/tiago_kitchen", std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham"})
+    for (const auto& entry : fs::recursive_directory_iterator(folder))
+      if (entry.path().extension() == ".xml" && entry.path().parent_path().filename() != "configs") problems.push_back(entry.path().string());
+  ASSERT_GE(problems.size(), 3u);
+  for (const std::string& problem : problems) {
+    SCOPED_TRACE(problem);
+    Scene scene(read_problem(problem));
+    if (!scene.robot_query()) continue;
+    MotionPlanner planner(scene);
+    const PlanOutcome path = planner.solve(scene.robot_query()->init, scene.robot_query()->goal);
+    ASSERT_TRUE(path.solved) << path.message;
+    expect_collision_free(scene, path, planner.resolution());
+    for (const std::vector<double>& controls : path.controls)
+      for (int r = 0; r < scene.num_robots(); ++r) {
+        const Eigen::Vector3d base = scene.states_at(controls)[r].root.translation();
+        for (int a = 0; a < 3; ++a) {
+          const Limit& limit = scene.spec().robots[r].limits[a];
+          if (!limit.given) continue;
+          EXPECT_GE(base[a], limit.min - 1e-9);
+          EXPECT_LE(base[a], limit.max + 1e-9);
+        }
+      }
+  }
+}
