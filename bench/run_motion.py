@@ -13,7 +13,8 @@ from pathlib import Path
 from docs_section import replace_section
 
 ROOT = Path(__file__).resolve().parents[1]
-PROBLEMS = ["demo/tiago_kitchen/tiago_kitchen_arm_A.xml", "demo/tiago_kitchen/tiago_kitchen_base.xml"]
+PROBLEMS = ["demo/tiago_kitchen/tiago_kitchen_arm_A.xml", "demo/tiago_kitchen/tiago_kitchen_base.xml",
+            "test/data/kautham/freeflyer/lshape_through_hole.xml"]
 HEADER = ("| problem | controls | solved | median plan ms | p90 plan ms | median solve+simplify ms "
           "| collision checks/s | random states free | load ms |\n" + "|" + " --- |" * 9)
 

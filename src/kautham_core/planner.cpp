@@ -185,7 +185,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
       simplifier.reduceVertices(path);
       simplifier.shortcutPath(path);
     }
-    simplifier.smoothBSpline(path);
+    simplifier.smoothBSpline(path, 2);  // two rounds: OMPL's five took the kitchen queries from 41 to 79 ms
   }
   out.solved = true;
   out.path_length = path.length();
