@@ -26,6 +26,7 @@ int parameter_index(const tinyxml2::XMLElement* dof, const std::map<std::string,
 
 ControlSet ControlSet::read(const std::string& path, const std::vector<std::string>& parameter_names,
                             const Eigen::VectorXd& default_offsets) {
+  require_regular_file(path);
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", std::string("cannot read controls: ") + doc.ErrorName());

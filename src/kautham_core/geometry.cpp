@@ -17,6 +17,7 @@
 #include <mutex>
 
 #include "error.h"
+#include "xml_input.h"
 
 namespace kautham {
 namespace {
@@ -90,6 +91,7 @@ const std::map<std::string, MeshLoader> kLoadersByExtension = {
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path) {
+  require_regular_file(path);
   auto it = kLoadersByExtension.find(lower_extension(path));
   TriangleMesh mesh = (it == kLoadersByExtension.end() ? load_with_assimp : it->second)(path);
   if (mesh.triangles.empty()) throw Error(path, "", "the mesh has no triangles");

@@ -1,5 +1,6 @@
 #include "ik.h"
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 
@@ -38,7 +39,8 @@ IKResult solve_ik(const Scene& scene, const IKRequest& req) {
     result.message = "seed has " + std::to_string(req.seed.size()) + " controls, the control set has " + std::to_string(n);
     return result;
   }
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(req.time_budget);
+  // Clamped: a huge budget would overflow the clock (and means "no limit" anyway).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::min(req.time_budget, 1e6));
   std::mt19937 rng(req.random_seed);
   std::uniform_real_distribution<double> uniform(0, 1);
   const int rows = req.position_only ? 3 : 6;

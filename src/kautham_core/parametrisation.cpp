@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "error.h"
+
 namespace kautham {
 
 void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d& home, const Limit limits[3], const RobotModel& model) {
@@ -129,6 +131,31 @@ Eigen::VectorXd Parametrisation::parameters(const std::vector<RobotState>& state
     }
   }
   return p;
+}
+
+void Parametrisation::check_within_limits(const std::vector<RobotState>& states) const {
+  // Rows come as float32: a margin for their rounding.
+  auto outside = [](double v, double low, double high) {
+    const double margin = 1e-4 + 1e-6 * std::abs(v);
+    return !(v >= low - margin && v <= high + margin);
+  };
+  auto text = [](double v) { return std::to_string(v); };
+  for (size_t i = 0; i < robots_.size(); ++i) {
+    const RobotDofs& r = robots_[i];
+    for (int a = 0; a < 3; ++a) {
+      const double v = states[i].root.translation()[a];
+      if (r.limits[a].given && outside(v, r.limits[a].min, r.limits[a].max))
+        throw Error("robot " + r.name + ": base " + "XYZ"[a] + " = " + text(v) + " is outside its Limits [" + text(r.limits[a].min) + ", " +
+                    text(r.limits[a].max) + "]");
+    }
+    for (size_t j = 0; j < r.joints.size(); ++j) {
+      const RobotDofs::Joint& joint = r.joints[j];
+      const double v = states[i].joints[j];
+      if (joint.type != JointType::Fixed && outside(v, joint.lower, joint.upper))
+        throw Error("robot " + r.name + ": joint value " + std::to_string(j) + " (" + parameter_names_[r.first_parameter + kBaseParameters + j] +
+                    ") = " + text(v) + " is outside its limits [" + text(joint.lower) + ", " + text(joint.upper) + "]");
+    }
+  }
 }
 
 std::vector<double> Parametrisation::controls_for(const std::vector<RobotState>& states) const {

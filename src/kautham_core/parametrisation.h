@@ -63,6 +63,9 @@ class Parametrisation {
   void states_from_parameters(const Eigen::VectorXd& parameters, std::vector<RobotState>& states) const;
   Eigen::VectorXd parameters(const std::vector<RobotState>& states) const;  // the inverse, clamped
   std::vector<double> controls_for(const std::vector<RobotState>& states) const;  // least squares, in [0,1]
+  // Throws kautham::Error naming the first base coordinate outside its world-frame Limits or joint
+  // outside its limits (states given directly, as GetPath rows, not through controls).
+  void check_within_limits(const std::vector<RobotState>& states) const;
 
  private:
   void update_base_range(RobotDofs& r) const;

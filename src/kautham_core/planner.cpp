@@ -29,10 +29,13 @@ std::string value_text(double v) {
   return text;
 }
 
-double as_number(const std::string& name, const std::string& value) {
+// A time limit longer than this (about 11 days) means no limit.
+constexpr double kLongestTime = 1e6;
+
+double as_number(const std::string& name, const std::string& value, bool infinity_allowed = false) {
   char* end = nullptr;
   const double v = std::strtod(value.c_str(), &end);
-  if (value.empty() || *end || !std::isfinite(v)) throw Error("planner parameter '" + name + "': expected a number, got '" + value + "'");
+  if (value.empty() || *end || std::isnan(v) || (std::isinf(v) && !(infinity_allowed && v > 0))) throw Error("planner parameter '" + name + "': expected a number, got '" + value + "'");
   return v;
 }
 
@@ -82,10 +85,10 @@ void MotionPlanner::set_parameter(const std::string& name, const std::string& va
     warnings_.push_back(why + ": ignored");
   };
   if (is_gui_only_parameter(name)) return;
-  const double v = as_number(name, value);
+  const double v = as_number(name, value, name == "_Max Planning Time");
   if (name == "_Max Planning Time") {
     if (!(v > 0)) throw Error("planner parameter '_Max Planning Time' must be positive, got " + value);
-    max_time_ = v;
+    max_time_ = std::min(v, kLongestTime);  // beyond that, OMPL's clock would overflow: no limit
   } else if (name == "_Simplify Solution") {
     if (v != 0 && v != 1 && v != 2) throw Error("planner parameter '_Simplify Solution' must be 0, 1 or 2, got " + value);
     simplify_ = static_cast<int>(v);

@@ -20,7 +20,10 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
     stripped = stripped.substr(7);
   }
   if (fs::path(stripped).is_absolute()) {
-    if (fs::exists(stripped)) return stripped;
+    if (fs::exists(stripped)) {
+      require_regular_file(stripped);
+      return stripped;
+    }
   } else {
     std::vector<std::string> candidates{stripped};
     const size_t slash = stripped.find('/');
@@ -28,12 +31,15 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
     for (const std::string& dir : dirs)
       for (const std::string& c : candidates) {
         const fs::path p = fs::path(dir) / c;
-        if (fs::exists(p)) return fs::weakly_canonical(p).string();
+        if (fs::exists(p)) {
+          require_regular_file(p.string());
+          return fs::weakly_canonical(p).string();
+        }
       }
   }
   std::string searched;
   for (const std::string& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
-  throw Error(referrer + ": file '" + name + "' not found" + (fs::path(stripped).is_absolute() ? "" : " (searched " + searched + ")"));
+  throw Error(referrer + ": file '" + excerpt(name, 200) + "' not found" + (fs::path(stripped).is_absolute() ? "" : " (searched " + searched + ")"));
 }
 
 namespace {
@@ -46,7 +52,7 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
   if (!urdf) throw Error(file, where(e), std::string("missing attribute '") + file_attribute + "' (the URDF file)");
   const std::string name(urdf);
   if (name.size() < 5 || name.substr(name.size() - 5) != ".urdf")
-    throw Error(file, where(e), "'" + name + "': robots and obstacles must be URDF files (.urdf)");
+    throw Error(file, where(e), "'" + excerpt(name, 200) + "': robots and obstacles must be URDF files (.urdf)");
   body.urdf = resolve_file(name, dirs, file + ": " + where(e));
   body.scale = number_attribute(e, "scale", file, false, 1);
   if (!(body.scale > 0)) throw Error(file, where(e), "scale must be positive");
@@ -56,7 +62,7 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
       const char* axis = c->Attribute("name");
       const std::string a = axis ? axis : "";
       const int i = a == "X" ? 0 : a == "Y" ? 1 : a == "Z" ? 2 : -1;
-      if (i < 0) throw Error(file, where(c), "name must be X, Y or Z, found '" + a + "'");
+      if (i < 0) throw Error(file, where(c), "name must be X, Y or Z, found '" + excerpt(a) + "'");
       body.limits[i] = {number_attribute(c, "min", file, true), number_attribute(c, "max", file, true), true};
       if (body.limits[i].min > body.limits[i].max) throw Error(file, where(c), "min is greater than max");
     } else if (tag == "Home") {
@@ -177,6 +183,7 @@ ProblemSpec read_document(const tinyxml2::XMLDocument& doc, const std::string& p
 ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& caller_dirs) {
   tinyxml2::XMLDocument doc;
   if (!fs::exists(path)) throw Error(path, "", "cannot open problem file");
+  require_regular_file(path);
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
   return read_document(doc, path, fs::absolute(path).parent_path(), caller_dirs);

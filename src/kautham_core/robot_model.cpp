@@ -2,14 +2,17 @@
 
 #include <tinyxml2.h>
 #include <urdf_parser/urdf_parser.h>
+#include <console_bridge/console.h>
 
 #include <cmath>
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <mutex>
 
 #include "error.h"
 #include "problem.h"
+#include "xml_input.h"
 
 namespace kautham {
 
@@ -57,17 +60,49 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p, double scale) {
   return t;
 }
 
-// Link names in the order the URDF file lists them (urdfdom keeps them in a map).
-std::vector<std::string> link_order(const std::string& path) {
+// What the URDF file itself says of its links, to check urdfdom's reading against: their order
+// (urdfdom keeps them in a map) and how many geometry elements each has.
+struct LinkElements {
+  std::string name;
+  int line = 0;
+  size_t collisions = 0, visuals = 0;
+};
+
+std::vector<LinkElements> links_as_written(const std::string& text, const std::string& path) {
   tinyxml2::XMLDocument doc;
-  std::vector<std::string> names;
-  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+  std::vector<LinkElements> links;
   const tinyxml2::XMLElement* robot = doc.RootElement();
-  for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr; l; l = l->NextSiblingElement("link"))
-    if (l->Attribute("name")) names.push_back(l->Attribute("name"));
-  return names;
+  for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr; l; l = l->NextSiblingElement("link")) {
+    if (!l->Attribute("name")) continue;
+    LinkElements link{l->Attribute("name"), l->GetLineNum()};
+    for (const tinyxml2::XMLElement* c = l->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) link.collisions += c->FirstChildElement("geometry") != nullptr;
+    for (const tinyxml2::XMLElement* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) link.visuals += v->FirstChildElement("geometry") != nullptr;
+    links.push_back(link);
+  }
+  return links;
 }
+
+// urdfdom says why it refuses a file or drops an element through console_bridge, which prints to
+// stderr: its messages are kept here, to be given with the error.
+class UrdfdomMessages : public console_bridge::OutputHandler {
+ public:
+  UrdfdomMessages() : lock_(mutex()) { console_bridge::useOutputHandler(this); }
+  ~UrdfdomMessages() override { console_bridge::restorePreviousOutputHandler(); }
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) text_ += (text_.empty() ? "" : "; ") + excerpt(text, 160);
+  }
+  std::string because() const { return text_.empty() ? "" : " (urdfdom: " + text_ + ")"; }
+
+ private:
+  static std::mutex& mutex() {  // console_bridge's handler is process-wide
+    static std::mutex m;
+    return m;
+  }
+  std::lock_guard<std::mutex> lock_;
+  std::string text_;
+};
 
 Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, const std::vector<std::string>& dirs,
                const std::string& where) {
@@ -108,22 +143,32 @@ Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, 
 }  // namespace
 
 RobotModel load_robot_model(const std::string& path, double scale, const std::vector<std::string>& search_dirs) {
-  const std::vector<std::string> order = link_order(path);
+  const std::string text = read_text_file(path);
+  const std::vector<LinkElements> written = links_as_written(text, path);
   urdf::ModelInterfaceSharedPtr urdf;
+  UrdfdomMessages messages;
   try {
-    urdf = urdf::parseURDFFile(path);
+    urdf = urdf::parseURDF(text);
   } catch (const std::exception& e) {
-    throw Error(path, "", std::string("invalid URDF: ") + e.what());
+    throw Error(path, "", "invalid URDF: " + excerpt(e.what(), 160) + messages.because());
   }
-  if (!urdf || !urdf->getRoot()) throw Error(path, "", "invalid URDF (urdfdom could not parse it; see its message above)");
+  if (!urdf || !urdf->getRoot()) throw Error(path, "", "invalid URDF" + messages.because());
+  // urdfdom drops a geometry it cannot read (a negative radius, a NaN length) and goes on.
+  for (const LinkElements& l : written) {
+    const urdf::LinkConstSharedPtr link = urdf->getLink(l.name);
+    if (!link) continue;
+    if (link->collision_array.size() < l.collisions || link->visual_array.size() < l.visuals)
+      throw Error(path, "line " + std::to_string(l.line) + ", <link name=\"" + excerpt(l.name) + "\">",
+                  "a <collision> or <visual> element has invalid geometry" + messages.because());
+  }
   RobotModel model;
   model.name = urdf->getName();
   std::vector<std::string> dirs{std::filesystem::absolute(path).parent_path().string()};
   dirs.insert(dirs.end(), search_dirs.begin(), search_dirs.end());
 
   std::vector<std::string> names{urdf->getRoot()->name};
-  for (const std::string& n : order)
-    if (n != names[0]) names.push_back(n);
+  for (const LinkElements& l : written)
+    if (l.name != names[0]) names.push_back(l.name);
   std::map<std::string, int> index;
   for (size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
   for (const std::string& n : names) {

@@ -274,16 +274,24 @@ void Session::set_robot_home(int r, const Eigen::Isometry3d& home) {
 // it is not a valid control vector).
 std::vector<RobotState> Session::states_of(const std::vector<double>& values, const std::string& what) const {
   const Scene& s = scene();
-  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) return s.states_from_row(values);
+  if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) return row_states(values);
   check_controls(values, what);
   return s.states_at(values);
+}
+
+std::vector<RobotState> Session::row_states(const std::vector<double>& row) const {
+  for (size_t i = 0; i < row.size(); ++i)
+    if (!std::isfinite(row[i])) throw Error("value " + std::to_string(i) + " of the row is not a finite number");
+  std::vector<RobotState> states = scene().states_from_row(row);
+  scene().parametrisation().check_within_limits(states);
+  return states;
 }
 
 std::vector<RobotState> Session::set_robots_config(const std::vector<double>& values) {
   const Scene& s = scene();
   if (values.size() == s.row_names().size() && static_cast<int>(values.size()) != s.num_controls()) {
     // A whole configuration: the robots go exactly there; current_ holds its nearest controls.
-    current_states_ = s.states_from_row(values);
+    current_states_ = row_states(values);
     current_ = s.parametrisation().controls_for(current_states_);
     scene_->set_configuration(current_states_);
   } else {

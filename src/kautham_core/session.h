@@ -91,6 +91,7 @@ class Session {
   Scene& mutable_scene();
   void scene_changed();
   void move_robots(std::vector<double> controls);
+  std::vector<RobotState> row_states(const std::vector<double>& row) const;  // checked against the limits
   std::vector<RobotState> states_of(const std::vector<double>& controls_or_row, const std::string& what) const;
   std::vector<double> free_end(const std::vector<double>& controls, const std::string& what) const;
 

@@ -14,6 +14,7 @@
 namespace kautham {
 
 TaskFile read_task_file(const std::string& path) {
+  require_regular_file(path);
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", "cannot read the task file: " + std::string(doc.ErrorName()));

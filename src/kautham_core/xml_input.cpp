@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "error.h"
@@ -11,6 +13,29 @@ namespace kautham {
 std::string where(const tinyxml2::XMLElement* e) { return "line " + std::to_string(e->GetLineNum()) + ", <" + e->Name() + ">"; }
 
 std::string text_of(const tinyxml2::XMLElement* e) { return e->GetText() ? e->GetText() : ""; }
+
+void require_regular_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::file_status status = fs::status(path, error);
+  if (status.type() == fs::file_type::regular) return;
+  const char* what = status.type() == fs::file_type::not_found ? "no such file"
+                     : status.type() == fs::file_type::directory ? "a directory, not a file"
+                     : status.type() == fs::file_type::fifo ? "a FIFO, not a regular file"
+                     : status.type() == fs::file_type::block || status.type() == fs::file_type::character ? "a device, not a regular file"
+                     : status.type() == fs::file_type::socket ? "a socket, not a regular file"
+                                                              : "not a readable regular file";
+  throw Error(path, "", what);
+}
+
+std::string read_text_file(const std::string& path) {
+  require_regular_file(path);
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in) throw Error(path, "", "cannot be read");
+  return text.str();
+}
 
 std::string excerpt(const std::string& input, size_t max_length) {
   std::string out;

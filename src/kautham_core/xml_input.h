@@ -16,6 +16,11 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& fi
 double number_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& file, bool required, double fallback = 0);
 // Text of an element, "" when it has none.
 std::string text_of(const tinyxml2::XMLElement* e);
+// Files are read only when they are regular files: a FIFO would block the reader for ever and a
+// device never end. Throws kautham::Error saying what the path is otherwise.
+void require_regular_file(const std::string& path);
+// The whole text of a regular file.
+std::string read_text_file(const std::string& path);
 // Input quoted in a message: at most a short printable excerpt, so that no file is disclosed
 // through an error and no control character reaches a log.
 std::string excerpt(const std::string& input, size_t max_length = 32);

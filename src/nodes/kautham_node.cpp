@@ -306,7 +306,7 @@ class KauthamNode {
     serve<FindLinkIK>("FindLinkIK", [this](FindLinkIK::Request& req, FindLinkIK::Response& res) {
       const int robot = session_.robot(req.robIndx);
       const int link = req.link.empty() ? session_.ik_link(robot) : session_.link(robot, req.link);
-      if (!(req.time_limit >= 0) || !std::isfinite(req.time_limit)) throw kautham::Error("time_limit must be a finite number >= 0 (0: ~ik_time)");
+      if (!(req.time_limit >= 0)) throw kautham::Error("time_limit must be a number >= 0 (0: ~ik_time)");
       res.link = session_.scene().robot(robot).links[link].name;  // told on failure too
       const kautham::IKResult r = session_.find_ik(robot, link, kautham::pose_from_quaternion(doubles(req.pos, "pos"), "pos"),
                                                    doubles(req.conf, "conf"), req.time_limit > 0 ? req.time_limit : ik_time());

@@ -1,0 +1,129 @@
+// Input a user did not write: files that are not regular, file contents in messages, rows outside
+// the limits, invalid URDF geometry, huge limits, memory held by removed obstacles.
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+
+#include <cmath>
+#include <functional>
+
+#include "error.h"
+#include "fixtures.h"
+#include "pose.h"
+#include "session.h"
+
+using namespace kautham;
+using namespace kautham::test;
+
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+const char* kStl = "solid c\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 0.1 0 0 vertex 0 0.1 0 endloop endfacet\nendsolid c\n";
+
+}  // namespace
+
+TEST(HostileInput, OnlyRegularFilesAreRead) {
+  TempDir dir;
+  const std::string fifo = dir.path("fifo.xml");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  Session session;
+  // A FIFO would block the reader (and every later request) until someone writes to it.
+  EXPECT_NE(error_of([&] { session.open(fifo, {}); }).find("fifo.xml: a FIFO, not a regular file"), std::string::npos);
+  EXPECT_NE(error_of([&] { session.open(dir.path(""), {}); }).find("a directory, not a file"), std::string::npos);
+  EXPECT_NE(error_of([&] { session.open("/dev/zero", {}); }).find("/dev/zero: a device, not a regular file"), std::string::npos);
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  ASSERT_EQ(mkfifo(dir.path("pipe.urdf").c_str(), 0600), 0);
+  EXPECT_NE(error_of([&] { session.open(dir.write("p.xml", planar_problem("pipe.urdf", 0, 1, {})), {}); }).find("a FIFO, not a regular file"),
+            std::string::npos);
+  ASSERT_EQ(mkfifo(dir.path("pipe.cntr").c_str(), 0600), 0);
+  session.open(dir.write("q.xml", planar_problem("robot.urdf", 0, 1, {})), {});
+  EXPECT_NE(error_of([&] { session.robot_controls_file("pipe.cntr"); }).find("a FIFO, not a regular file"), std::string::npos);
+  EXPECT_TRUE(session.is_open()) << "the session stays usable";
+}
+
+TEST(HostileInput, MessagesQuoteNoMoreThanAShortPrintableExcerpt) {
+  TempDir dir;
+  const std::string secret(5000, 'S');
+  // Not XML at all (say, /etc/passwd): the parser's verdict, none of the text.
+  const std::string passwd = dir.write("passwd", "root:x:0:0:root:/root:/bin/bash\n" + secret + "\n");
+  const std::string not_xml = error_of([&] { read_problem(passwd); });
+  EXPECT_NE(not_xml.find("malformed XML"), std::string::npos) << not_xml;
+  EXPECT_EQ(not_xml.find("root:x"), std::string::npos) << not_xml;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("long.cntr", "<ControlSet><Control name=\"c\"><DOF name=\"" + secret + "\x01\" value=\"1\"/></Control></ControlSet>");
+  const std::string long_name = error_of([&] {
+    Session s;
+    s.open(dir.write("p.xml", planar_problem("robot.urdf", 0, 1, {}, "<Controls robot=\"long.cntr\"/>")), {});
+  });
+  EXPECT_NE(long_name.find("unknown DOF 'SSSSSSSSSSSSSSSSSSSSSSSSSSSSSSSS...'"), std::string::npos) << long_name.substr(0, 300);
+  EXPECT_LT(long_name.size(), 400u);
+}
+
+TEST(HostileInput, RowsOutsideTheLimitsAreRefused) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  Session session;
+  session.open(dir.write("p.xml", planar_problem("robot.urdf", -3, 3, {})), {});
+  ASSERT_EQ(session.scene().row_names().size(), 7u);
+  EXPECT_TRUE(session.check({0, 0, 0, 0, 0, 0, 1}).free);
+  EXPECT_NE(error_of([&] { session.check({100, 0, 0, 0, 0, 0, 1}); }).find("robot robot: base X = 100.000000 is outside its Limits [-3.000000, 3.000000]"),
+            std::string::npos);
+  EXPECT_NE(error_of([&] { session.set_robots_config({1e20, 1e20, 0, 0, 0, 0, 1}); }).find("outside its Limits"), std::string::npos);
+  EXPECT_NE(error_of([&] { session.check({0, 0, NAN, 0, 0, 0, 1}); }).find("value 2 of the row is not a finite number"), std::string::npos);
+}
+
+TEST(HostileInput, InvalidUrdfGeometryAndUrdfdomsReasonAreReported) {
+  TempDir dir;
+  dir.write("bad.urdf", R"(<?xml version="1.0"?>
+<robot name="bad">
+  <link name="body">
+    <collision><geometry><cylinder radius="-1" length="nan"/></geometry></collision>
+    <visual><geometry><box size="0.1 0.1 0.1"/></geometry></visual>
+  </link>
+</robot>)");
+  const std::string dropped = error_of([&] { Scene scene(read_problem(dir.write("p.xml", planar_problem("bad.urdf", 0, 1, {})))); });
+  EXPECT_NE(dropped.find("bad.urdf: line 3, <link name=\"body\">: a <collision> or <visual> element has invalid geometry"), std::string::npos) << dropped;
+  dir.write("roots.urdf", "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/></robot>");
+  const std::string roots = error_of([&] { Scene scene(read_problem(dir.write("q.xml", planar_problem("roots.urdf", 0, 1, {})))); });
+  EXPECT_NE(roots.find("roots.urdf: invalid URDF (urdfdom: "), std::string::npos) << roots;
+}
+
+TEST(HostileInput, HugeTimeLimitsMeanNoLimit) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  Session session;
+  session.open(dir.write("p.xml", planar_problem("robot.urdf", 0, 4, {})), {});
+  session.set_query({0.2, 0.2}, {0.8, 0.8});
+  for (const char* limit : {"9e9", "1e300", "inf"}) {
+    session.set_parameter("_Max Planning Time", limit);
+    EXPECT_EQ(error_of([&] { session.solve(); }), "") << limit;
+    session.set_query({0.2, 0.2}, {0.8, 0.8 - 0.01});
+  }
+  EXPECT_NE(error_of([&] { session.set_parameter("_Max Planning Time", "-inf"); }).find("expected a number"), std::string::npos);
+}
+
+TEST(HostileInput, RemovedObstaclesReleaseTheirMeshes) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("tri.stl", kStl);
+  dir.write("mesh.urdf", body_urdf("mesh", "<mesh filename=\"tri.stl\"/>"));
+  Session session;
+  session.open(dir.write("p.xml", planar_problem("robot.urdf", 0, 4, {})), {});
+  const size_t before = session.scene().meshes_loaded();
+  for (int k = 0; k < 50; ++k) {
+    session.add_obstacle(dir.path("mesh.urdf"), 1 + k * 0.01, pose_from_axis_angle(3, 3, 0, 0, 0, 1, 0));  // a new scale: a new mesh
+    EXPECT_EQ(session.scene().meshes_loaded(), before + 1);
+    session.remove_obstacle("mesh");
+  }
+  EXPECT_EQ(session.scene().meshes_loaded(), before);
+  EXPECT_NE(error_of([&] { session.add_obstacle(dir.path("mesh.urdf"), INFINITY, pose_from_axis_angle(3, 3, 0, 0, 0, 1, 0)); })
+                .find("scale must be a positive finite number"),
+            std::string::npos);
+}
