@@ -2,7 +2,10 @@
 #pragma once
 #include <ompl/util/RandomNumbers.h>
 
+#include "error.h"
+
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <string>
 
@@ -56,6 +59,16 @@ inline std::string planar_problem(const std::string& robot_urdf, double lo, doub
 
 // Where the demo's files are (the tests run from anywhere).
 inline std::string demo_file(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/demo/tiago_kitchen/" + name; }
+
+// The message of the kautham::Error that f throws; "" when it throws none.
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // Unit tests use one fixed seed for OMPL's random numbers.
 inline const bool kSeeded = (ompl::RNG::setSeed(42), true);

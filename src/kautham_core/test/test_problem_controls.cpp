@@ -24,15 +24,6 @@ const char* kTorsoRobot = R"(<?xml version="1.0"?>
     <safety_controller soft_lower_limit="-1" soft_upper_limit="1" k_velocity="1"/></joint>
 </robot>)";
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
-
 }  // namespace
 
 // The checked numbers of the notes: offsets X 0.603, Y 0.602, X3 0.740 on [-3, 3], torso 0.759

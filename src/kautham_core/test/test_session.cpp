@@ -76,14 +76,6 @@ TEST(Session, RobotPoseFollowsItsHome) {
 
 TEST(Session, ErrorsSayWhatIsMissingAndNameNoService) {
   Session session;
-  auto error_of = [](const std::function<void()>& f) -> std::string {
-    try {
-      f();
-    } catch (const Error& e) {
-      return e.what();
-    }
-    return "";
-  };
   EXPECT_EQ(error_of([&] { session.solve(); }), "no problem is open");
   EXPECT_EQ(error_of([&] { session.path_rows(); }), "no problem is open");
   TempDir dir;
