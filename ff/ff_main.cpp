@@ -14,12 +14,14 @@ enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kMemo
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-m MIB] [-s ehc|bfs] [--no-agenda] [--plan-file PATH]\n"
+               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-m MIB] [-s SEARCH] [--no-agenda] [--plan-file PATH]\n"
                "  -o DOMAIN        PDDL domain file\n"
                "  -f PROBLEM       PDDL problem file\n"
                "  -t SECONDS       time limit (wall clock); default none\n"
                "  -m MIB           memory for the best-first search's states; default 1536, 0 = none\n"
-               "  -s ehc|bfs       search: enforced hill-climbing then best-first (default), or best-first only\n"
+               "  -s SEARCH        search (default %s):\n", ff::search_names()[0].name);
+  for (const ff::SearchName& s : ff::search_names()) std::fprintf(out, "                     %s: %s\n", s.name, s.description);
+  std::fprintf(out,
                "  --no-agenda      do not split the goals into a goal agenda\n"
                "  --plan-file PATH also write the plan there, one (ACTION ARG ...) per line\n"
                "exit status: 0 plan found, 1 proven unsolvable, 2 input error, 3 time limit, 4 memory limit,\n"
@@ -61,9 +63,9 @@ int main(int argc, char** argv) {
       if (*end || options.memory_limit_mb < 0) { std::fprintf(stderr, "ff: -m expects MiB >= 0, got '%s'\n", v.c_str()); return kUsage; }
     } else if (arg == "-s") {
       const std::string v = value();
-      if (v == "ehc") options.mode = ff::SearchMode::EhcThenBestFirst;
-      else if (v == "bfs") options.mode = ff::SearchMode::BestFirst;
-      else { std::fprintf(stderr, "ff: -s expects ehc or bfs, got '%s'\n", v.c_str()); return kUsage; }
+      const ff::SearchName* search = ff::find_search(v);
+      if (!search) { std::fprintf(stderr, "ff: -s expects %s, got '%s'\n", ff::known_search_names().c_str(), v.c_str()); return kUsage; }
+      options.mode = search->mode;
     } else if (arg == "--no-agenda") options.goal_agenda = false;
     else if (arg == "--plan-file") plan_file = value();
     else if (arg == "-h" || arg == "--help") { usage(stdout); return kSolved; }

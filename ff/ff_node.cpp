@@ -1,7 +1,7 @@
 // ff_node: the task planner as ROS services. A translation layer: request -> ff::plan_* -> response.
 //   /FFPlan            flextamp/Plan      (file paths; the original FF service's type and fields)
 //   ~PlanPDDL          flextamp/PlanPDDL  (paths or PDDL text; plan, error message and timings)
-// Parameters: ~time_limit (s, default 60), ~search ("ehc" or "bfs", default "ehc").
+// Parameters: ~time_limit (s, default 60), ~search (a name of ff::search_names(), default "ehc").
 #include <ros/ros.h>
 
 #include "ff/pddl.h"
@@ -26,9 +26,9 @@ class FFNode {
     private_nh_.param("time_limit", default_limit, 60.0);
     o.time_limit = time_limit > 0 ? time_limit : default_limit;
     std::string mode = search;
-    if (mode.empty()) private_nh_.param<std::string>("search", mode, "ehc");
-    if (mode == "bfs") o.mode = ff::SearchMode::BestFirst;
-    else if (mode != "ehc") error = "unknown search '" + mode + "': expected 'ehc' or 'bfs'";
+    if (mode.empty()) private_nh_.param<std::string>("search", mode, ff::search_names()[0].name);
+    if (const ff::SearchName* s = ff::find_search(mode)) o.mode = s->mode;
+    else error = "unknown search '" + mode + "': expected " + ff::known_search_names();
     return o;
   }
 

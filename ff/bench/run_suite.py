@@ -7,13 +7,14 @@ per-domain table: solved, median and total CPU time, median plan length, next to
 
 usage: run_suite.py [--suite DIR] [--ff PATH] [--validate PATH] [--limit SECONDS]
                     [--domains a,b] [--quick SECONDS] [--tsv OUT.tsv] [--markdown OUT.md] [--jobs N]
-                    [--ff-args "OPTIONS"]
+                    [--ff-args "OPTIONS"] [--plans DIR]
 """
 import argparse
 import csv
 import os
 import re
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -43,7 +44,7 @@ def read_reference(suite):
     return ref
 
 
-def run_one(ff, validate, domain_file, problem_file, limit, extra):
+def run_one(ff, validate, domain_file, problem_file, limit, extra, keep_plan=None):
     with tempfile.TemporaryDirectory() as tmp:
         plan_file = os.path.join(tmp, "plan")
 
@@ -70,6 +71,9 @@ def run_one(ff, validate, domain_file, problem_file, limit, extra):
             result["valid"] = "1" if check.returncode == 0 else "0"
             if check.returncode != 0:
                 result["why_invalid"] = (check.stdout + check.stderr).strip()
+            if keep_plan:
+                Path(keep_plan).parent.mkdir(parents=True, exist_ok=True)
+                shutil.copyfile(plan_file, keep_plan)
         result["status"] = {0: "solved", 1: "unsolvable", 2: "error", 3: "timeout", 4: "memory-limit"}.get(
             proc.returncode, "cpu-timeout" if proc.returncode in (-9, -24, 152, 137) else f"exit{proc.returncode}")
         if proc.returncode < 0:
@@ -132,6 +136,8 @@ def main():
     parser.add_argument("--markdown", default="", help="replace the FF section of this markdown file")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--ff-args", default="", help="extra options for ff, e.g. '-s bfs'")
+    parser.add_argument("--plans", default="",
+                        help="keep every plan as DIR/DOMAIN/INSTANCE.plan (compare two builds with diff -r)")
     parser.add_argument("--from-tsv", default="", help="run nothing: report on the results of an earlier run")
     args = parser.parse_args()
     if args.from_tsv:
@@ -158,7 +164,8 @@ def main():
 
     def work(job):
         domain, instance, domain_file, problem_file = job
-        result = run_one(args.ff, args.validate, domain_file, problem_file, args.limit, args.ff_args.split())
+        keep = os.path.join(args.plans, domain, instance + ".plan") if args.plans else None
+        result = run_one(args.ff, args.validate, domain_file, problem_file, args.limit, args.ff_args.split(), keep)
         result.update(domain=domain, instance=instance)
         print(f"{domain}/{instance}: {result['status']} {result['seconds']} s length {result['plan_length']} "
               f"{'INVALID ' + result.get('why_invalid', '') if result['valid'] == '0' else ''}", flush=True)

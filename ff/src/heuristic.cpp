@@ -1,7 +1,6 @@
 #include "heuristic.h"
 
 #include <algorithm>
-#include <tuple>
 
 namespace ff {
 
@@ -35,10 +34,10 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const GroundTask& task) : task_(task)
   }
   const size_t m = units_.size();
   for (auto* v : {&fact_layer_, &fact_stamp_, &target_stamp_, &mark_hi_, &mark_lo_, &mark_stamp_, &goal_stamp_, &added_stamp_,
-                  &needed_stamp_})
+                  &kept_stamp_})
     v->assign(n, 0);
   for (auto* v : {&unit_counter_, &unit_layer_, &unit_stamp_}) v->assign(m, 0);
-  helpful_stamp_.assign(task.actions.size(), 0);
+  preferred_stamp_.assign(task.actions.size(), 0);
   selected_stamp_.assign(task.actions.size(), 0);
   selected_layer_.assign(task.actions.size(), 0);
 }
@@ -77,7 +76,9 @@ bool RelaxedPlanHeuristic::build_graph(const Word* state, const std::vector<int>
       for (int f : units_[u].add) {
         if (reached(f)) continue;
         reach(f, t + 1);
-        if (target_stamp_[f] == stamp_) --goals_left;
+        if (target_stamp_[f] != stamp_) continue;
+        --goals_left;
+        if (t == 0) out.goals_one_step_away.push_back(f);
       }
     }
     if (goals_left == 0) { max_layer_ = t + 1; return true; }
@@ -108,14 +109,18 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
       if (!(selected_stamp_[unit.action] == stamp_ && selected_layer_[unit.action] == t - 1)) {
         selected_stamp_[unit.action] = stamp_;
         selected_layer_[unit.action] = t - 1;
+        if (t == 1) out.first_step_actions.push_back(unit.action);
         ++h;
       }
       if (!added_goals.empty())
         for (int d : unit.del)
           if (added_stamp_[d] == stamp_) out.deletes_added_goal = true;
       for (int p : unit.pre) {
-        // Needed: kept true by this action. A fact it consumes (deletes) is not needed by it.
-        if (std::find(unit.del.begin(), unit.del.end(), p) == unit.del.end()) needed_stamp_[p] = stamp_;
+        // Kept: needed and kept true by this action. A fact it consumes (deletes) is not kept.
+        if (kept_stamp_[p] != stamp_ && std::find(unit.del.begin(), unit.del.end(), p) == unit.del.end()) {
+          kept_stamp_[p] = stamp_;
+          out.kept_preconditions.push_back(p);
+        }
         const int layer = fact_layer_[p];
         if (layer == 0 || goal_stamp_[p] == stamp_ || marked_true(p, t - 1)) continue;
         goal_stamp_[p] = stamp_;
@@ -131,50 +136,11 @@ int RelaxedPlanHeuristic::extract_plan(const std::vector<int>& goal, const std::
   if (max_layer_ >= 1)
     for (int g : goals_at_[1])
       for (int u : achievers_[g])
-        if (unit_stamp_[u] == stamp_ && unit_layer_[u] == 0 && helpful_stamp_[units_[u].action] != stamp_) {
-          helpful_stamp_[units_[u].action] = stamp_;
-          out.helpful.push_back(units_[u].action);
+        if (unit_stamp_[u] == stamp_ && unit_layer_[u] == 0 && preferred_stamp_[units_[u].action] != stamp_) {
+          preferred_stamp_[units_[u].action] = stamp_;
+          out.preferred.push_back(units_[u].action);
         }
   return h;
-}
-
-void RelaxedPlanHeuristic::order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out) {
-  // The order decides which improving successor enforced hill-climbing finds first: actions that
-  // achieve goals of the task itself come first (in Satellite, taking an image before turning
-  // away), then actions deleting no goal and no fact a relaxed-plan action needs and keeps, then
-  // actions sharing an object with the previous action (in Satellite, going on with the satellite
-  // just calibrated rather than turning one whose pointing is still needed: 34 evaluations a step
-  // on p28 otherwise), then the relaxed plan's first-layer actions, then the other helpful ones,
-  // each group in action order (schema order, then bindings).
-  for (int g : goal) needed_stamp_[g] = stamp_;
-  auto deletes_needed = [&](int a) {
-    for (const GroundEffect& e : task_.actions[a].effects)
-      for (int f : e.del)
-        if (needed_stamp_[f] == stamp_) return true;
-    return false;
-  };
-  auto goals_added = [&](int a) {
-    int n = 0;
-    for (const GroundEffect& e : task_.actions[a].effects)
-      for (int f : e.add) n += target_stamp_[f] == stamp_ && fact_layer_[f] == 1 && fact_stamp_[f] == stamp_;
-    return n;
-  };
-  auto in_relaxed_plan = [&](int a) { return selected_stamp_[a] == stamp_ && selected_layer_[a] == 0; };
-  auto shares_object = [&](int a) {
-    if (previous_action < 0) return false;
-    const std::vector<int>& previous = task_.actions[previous_action].args;
-    for (int o : task_.actions[a].args)
-      if (std::find(previous.begin(), previous.end(), o) != previous.end()) return true;
-    return false;
-  };
-  struct Keyed { int goals_added; bool harmless, local, in_relaxed_plan; int action; };
-  std::vector<Keyed> keyed;
-  for (int a : out.helpful) keyed.push_back({goals_added(a), !deletes_needed(a), shares_object(a), in_relaxed_plan(a), a});
-  std::sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
-    return std::tie(y.goals_added, y.harmless, y.local, y.in_relaxed_plan, x.action) <
-           std::tie(x.goals_added, x.harmless, x.local, x.in_relaxed_plan, y.action);
-  });
-  for (size_t i = 0; i < keyed.size(); ++i) out.helpful[i] = keyed[i].action;
 }
 
 void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals,
@@ -182,7 +148,10 @@ void RelaxedPlanHeuristic::evaluate(const Word* state, const std::vector<int>& g
   ++stamp_;
   ++evaluations_;
   out.applicable.clear();
-  out.helpful.clear();
+  out.preferred.clear();
+  out.first_step_actions.clear();
+  out.kept_preconditions.clear();
+  out.goals_one_step_away.clear();
   out.deletes_added_goal = false;
   if (holds_all(state, goal)) { out.h = 0; return; }
   if (!build_graph(state, goal, out)) { out.h = Evaluation::kInfinity; return; }

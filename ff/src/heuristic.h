@@ -1,33 +1,22 @@
 // h_FF (Hoffmann & Nebel 2001): the length of a relaxed plan extracted from the relaxed planning
-// graph, plus the helpful actions. Conditional effects are relaxed as separate units.
+// graph; its preferred actions are the helpful actions: applicable actions adding a (sub)goal the
+// relaxed plan places at layer 1. Conditional effects are relaxed as separate units.
 #pragma once
-#include <climits>
 #include <vector>
 
-#include "state.h"
+#include "evaluator.h"
 
 namespace ff {
 
-struct Evaluation {
-  static constexpr int kInfinity = INT_MAX;
-  int h = kInfinity;
-  std::vector<int> applicable;        // actions applicable in the state
-  std::vector<int> helpful;           // applicable actions adding a (sub)goal placed at layer 1
-  bool deletes_added_goal = false;    // the relaxed plan deletes one of the given added goals
-};
-
-class RelaxedPlanHeuristic {
+class RelaxedPlanHeuristic : public Evaluator {
  public:
   explicit RelaxedPlanHeuristic(const GroundTask& task);
-  // added_goals (may be empty): goals the last action achieved, for added-goal deletion.
-  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals, Evaluation& out);
-  // Orders out.helpful, the helpful actions of the last evaluate() on goal, for enforced
-  // hill-climbing; previous_action (-1: none) is the action that led to the state.
-  void order_helpful(const std::vector<int>& goal, int previous_action, Evaluation& out);
+  void evaluate(const Word* state, const std::vector<int>& goal, const std::vector<int>& added_goals,
+                Evaluation& out) override;
   // Extends `reached` (per fact) with every fact relaxed-reachable from it by the actions not in
   // `excluded` (per action). Invalidates the last evaluation.
   void extend_reachable(std::vector<char>& reached, const std::vector<char>& excluded);
-  long evaluations() const { return evaluations_; }
+  long evaluations() const override { return evaluations_; }
 
  private:
   struct Unit {
@@ -62,8 +51,8 @@ class RelaxedPlanHeuristic {
   std::vector<int> layer_facts_, layer_start_;    // facts in order of first layer
   std::vector<int> layer_units_;                  // units in order of layer
   std::vector<int> target_stamp_;                 // facts of the goal being evaluated
-  std::vector<int> mark_hi_, mark_lo_, mark_stamp_, goal_stamp_, added_stamp_, helpful_stamp_;
-  std::vector<int> needed_stamp_;                 // goals, and facts relaxed-plan actions need and keep
+  std::vector<int> mark_hi_, mark_lo_, mark_stamp_, goal_stamp_, added_stamp_, preferred_stamp_;
+  std::vector<int> kept_stamp_;                   // facts relaxed-plan actions need and keep
   std::vector<int> selected_stamp_, selected_layer_;
   std::vector<std::vector<int>> goals_at_;
   int max_layer_ = 0;

@@ -106,6 +106,28 @@ PlanResult plan_text(const std::string& domain_text, const std::string& problem_
   return run(domain_text, domain_name, problem_text, problem_name, false, options);
 }
 
+const std::vector<SearchName>& search_names() {
+  static const std::vector<SearchName> names = {
+      {"ehc", SearchMode::EhcThenBestFirst, "enforced hill-climbing, then best-first search if it gives up"},
+      {"bfs", SearchMode::BestFirst, "best-first search only"},
+  };
+  return names;
+}
+
+const SearchName* find_search(const std::string& name) {
+  for (const SearchName& s : search_names())
+    if (name == s.name) return &s;
+  return nullptr;
+}
+
+std::string known_search_names() {
+  std::string text;
+  const std::vector<SearchName>& names = search_names();
+  for (size_t i = 0; i < names.size(); ++i)
+    text += (i == 0 ? "'" : i + 1 == names.size() ? " or '" : ", '") + std::string(names[i].name) + "'";
+  return text;
+}
+
 const char* to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::Solved: return "solved";

@@ -72,7 +72,53 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   return agenda;
 }
 
-SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
+HelpfulActionOrder::HelpfulActionOrder(const GroundTask& task)
+    : task_(task), needed_stamp_(task.facts.size(), 0), goal_stamp_(task.facts.size(), 0),
+      first_step_stamp_(task.actions.size(), 0) {}
+
+void HelpfulActionOrder::order(const std::vector<int>& goal, int previous_action, Evaluation& e) {
+  // Actions that achieve goals of the task itself come first (in Satellite, taking an image before
+  // turning away), then actions deleting no goal and no fact a relaxed-plan action needs and keeps,
+  // then actions sharing an object with the previous action (in Satellite, going on with the
+  // satellite just calibrated rather than turning one whose pointing is still needed: 34
+  // evaluations a step on p28 otherwise), then the relaxed plan's first-layer actions, then the
+  // other helpful ones, each group in action order (schema order, then bindings).
+  ++stamp_;
+  for (int g : goal) needed_stamp_[g] = stamp_;
+  for (int f : e.kept_preconditions) needed_stamp_[f] = stamp_;
+  for (int g : e.goals_one_step_away) goal_stamp_[g] = stamp_;
+  for (int a : e.first_step_actions) first_step_stamp_[a] = stamp_;
+  auto deletes_needed = [&](int a) {
+    for (const GroundEffect& eff : task_.actions[a].effects)
+      for (int f : eff.del)
+        if (needed_stamp_[f] == stamp_) return true;
+    return false;
+  };
+  auto goals_added = [&](int a) {
+    int n = 0;
+    for (const GroundEffect& eff : task_.actions[a].effects)
+      for (int f : eff.add) n += goal_stamp_[f] == stamp_;
+    return n;
+  };
+  auto shares_object = [&](int a) {
+    if (previous_action < 0) return false;
+    const std::vector<int>& previous = task_.actions[previous_action].args;
+    for (int o : task_.actions[a].args)
+      if (std::find(previous.begin(), previous.end(), o) != previous.end()) return true;
+    return false;
+  };
+  struct Keyed { int goals_added; bool harmless, local, in_relaxed_plan; int action; };
+  std::vector<Keyed> keyed;
+  for (int a : e.preferred)
+    keyed.push_back({goals_added(a), !deletes_needed(a), shares_object(a), first_step_stamp_[a] == stamp_, a});
+  std::sort(keyed.begin(), keyed.end(), [](const Keyed& x, const Keyed& y) {
+    return std::tie(y.goals_added, y.harmless, y.local, y.in_relaxed_plan, x.action) <
+           std::tie(x.goals_added, x.harmless, x.local, x.in_relaxed_plan, y.action);
+  });
+  for (size_t i = 0; i < keyed.size(); ++i) e.preferred[i] = keyed[i].action;
+}
+
+SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));
@@ -81,15 +127,16 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
   bool is_new;
   int current = registry.insert(initial_state(task, words).data(), is_new);
   Evaluation eval;
+  HelpfulActionOrder helpful_order(task);
   std::vector<int> added;
   std::vector<int> visited_in(1, -1);  // per state id: the breadth-first search that saw it
   int bfs_count = 0;
   for (const std::vector<int>& goal : agenda) {
     h.evaluate(registry.get(current), goal, added, eval);
     if (eval.h == Evaluation::kInfinity) { result.status = SearchResult::Status::GaveUp; return result; }
-    h.order_helpful(goal, -1, eval);
+    helpful_order.order(goal, -1, eval);
     int current_h = eval.h;
-    std::vector<int> current_helpful = eval.helpful;
+    std::vector<int> current_helpful = eval.preferred;
     std::vector<char> is_goal(task.facts.size(), 0);
     for (int g : goal) is_goal[g] = 1;
     while (current_h > 0) {
@@ -127,14 +174,14 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
           ++plateau_evaluations;
           nodes.push_back({child, node, a, {}});
           if (eval.h == Evaluation::kInfinity || eval.deletes_added_goal) continue;
-          h.order_helpful(goal, a, eval);
+          helpful_order.order(goal, a, eval);
           if (eval.h < current_h) {
             found = static_cast<int>(nodes.size()) - 1;
             found_h = eval.h;
-            current_helpful = eval.helpful;
+            current_helpful = eval.preferred;
             break;
           }
-          nodes.back().helpful = eval.helpful;
+          nodes.back().helpful = eval.preferred;
           queue.push_back(static_cast<int>(nodes.size()) - 1);
         }
       }
@@ -155,7 +202,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic
 // times out, and the five fallback-heavy domains as a whole: 156 of 157 solved against 155.
 constexpr int kHeuristicWeight = 10;
 
-SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
                                size_t memory_limit_bytes) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));
@@ -168,24 +215,24 @@ SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h
   std::vector<char> expanded{0};
   // Entries (h of the parent, insertion order, state): lazy evaluation at expansion.
   using Entry = std::tuple<int, long, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_all, open_helpful;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_all, open_preferred;
   long order = 0;
   open_all.push({0, order++, start});
   int best_h = Evaluation::kInfinity, boost = 0;
-  bool pick_helpful = false;
+  bool pick_preferred = false;
   Evaluation eval;
   const std::vector<int> no_added;
-  std::vector<char> helpful_mark(task.actions.size(), 0);
-  while (!open_all.empty() || !open_helpful.empty()) {
+  std::vector<char> preferred_mark(task.actions.size(), 0);
+  while (!open_all.empty() || !open_preferred.empty()) {
     if (deadline.passed()) { result.status = SearchResult::Status::TimeLimit; return result; }
     // States (bitset, hash slot, parent, expanded flag) and open-list entries.
     const size_t bytes = registry.size() * (registry.words() * sizeof(Word) + 2 * sizeof(int) + sizeof(Parent) + 1) +
-                         (open_all.size() + open_helpful.size()) * sizeof(Entry);
+                         (open_all.size() + open_preferred.size()) * sizeof(Entry);
     if (memory_limit_bytes && bytes > memory_limit_bytes) { result.status = SearchResult::Status::MemoryLimit; return result; }
-    bool from_helpful = !open_helpful.empty() && (open_all.empty() || boost > 0 || pick_helpful);
-    pick_helpful = !pick_helpful;
-    if (boost > 0 && from_helpful) --boost;
-    auto& open = from_helpful ? open_helpful : open_all;
+    bool from_preferred = !open_preferred.empty() && (open_all.empty() || boost > 0 || pick_preferred);
+    pick_preferred = !pick_preferred;
+    if (boost > 0 && from_preferred) --boost;
+    auto& open = from_preferred ? open_preferred : open_all;
     const int state = std::get<2>(open.top());
     open.pop();
     if (expanded[state]) continue;
@@ -199,7 +246,7 @@ SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h
     }
     if (eval.h == Evaluation::kInfinity) continue;
     if (eval.h < best_h) { best_h = eval.h; boost += 1000; }
-    for (int a : eval.helpful) helpful_mark[a] = 1;
+    for (int a : eval.preferred) preferred_mark[a] = 1;
     for (int a : eval.applicable) {
       apply_action(task.actions[a], registry.get(state), buffer.data(), words);
       const int child = registry.insert(buffer.data(), is_new);
@@ -209,10 +256,10 @@ SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h
       const int key = kHeuristicWeight * eval.h + depth;  // g + 10 h
       expanded.push_back(0);
       open_all.push({key, order, child});
-      if (helpful_mark[a]) open_helpful.push({key, order, child});
+      if (preferred_mark[a]) open_preferred.push({key, order, child});
       ++order;
     }
-    for (int a : eval.helpful) helpful_mark[a] = 0;
+    for (int a : eval.preferred) preferred_mark[a] = 0;
   }
   result.status = SearchResult::Status::Unsolvable;
   return result;

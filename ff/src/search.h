@@ -1,4 +1,4 @@
-// Search algorithms over the grounded task, all guided by h_FF.
+// Search algorithms over the grounded task, guided by an Evaluator (h_FF in the planner).
 #pragma once
 #include <chrono>
 #include <vector>
@@ -28,20 +28,34 @@ struct SearchResult {
 // The reachability tests run on h's relaxed actions.
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h);
 
-// Enforced hill-climbing over helpful actions, with breadth-first search out of plateaus and
+// Enforced hill-climbing's order of the preferred (helpful) actions of an evaluation: which
+// improving successor it finds first. Reads the evaluation's relaxed-plan fields.
+class HelpfulActionOrder {
+ public:
+  explicit HelpfulActionOrder(const GroundTask& task);
+  // Orders e.preferred for goal; previous_action (-1: none) is the action that led to the state.
+  void order(const std::vector<int>& goal, int previous_action, Evaluation& e);
+
+ private:
+  const GroundTask& task_;
+  int stamp_ = 0;
+  std::vector<int> needed_stamp_, goal_stamp_, first_step_stamp_;  // per fact, fact, action
+};
+
+// Enforced hill-climbing over preferred actions in HelpfulActionOrder, with breadth-first search out of plateaus and
 // added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search
 // exhausts its space or evaluates more than kMaxPlateauEvaluations states (FF would search the
 // plateau to its end; in Blocksworld that takes minutes where best-first search takes
 // milliseconds): the caller then falls back to a complete search.
 constexpr long kMaxPlateauEvaluations = 2000;
-SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
+SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
 
 // Complete best-first search ordered by g + 10 h (FF's weighted A* uses 5), with lazy evaluation and two
-// open lists (all successors, successors by helpful actions), the helpful one boosted after each
+// open lists (all successors, successors by preferred actions), the preferred one boosted after each
 // progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
-SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
+SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
                                size_t memory_limit_bytes = 0);
 
 }  // namespace ff

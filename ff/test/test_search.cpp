@@ -31,8 +31,8 @@ TEST(Heuristic, CorridorChainValueAndHelpfulActions) {
   Evaluation e;
   h.evaluate(f.init.data(), f.task.goal, {}, e);
   EXPECT_EQ(e.h, 2);  // move r1 r2, move r2 r3
-  ASSERT_EQ(e.helpful.size(), 1u);
-  EXPECT_EQ(f.name(e.helpful[0]), "MOVE R1 R2");
+  ASSERT_EQ(e.preferred.size(), 1u);
+  EXPECT_EQ(f.name(e.preferred[0]), "MOVE R1 R2");
   ASSERT_EQ(e.applicable.size(), 1u);
 }
 
@@ -45,7 +45,7 @@ TEST(Heuristic, SussmanRelaxedPlanIsHandChecked) {
   // unstack c a deletes handempty only in reality: pick-up b also uses it in the relaxation.
   EXPECT_EQ(e.h, 5);
   std::vector<std::string> helpful;
-  for (int a : e.helpful) helpful.push_back(f.name(a));
+  for (int a : e.preferred) helpful.push_back(f.name(a));
   std::sort(helpful.begin(), helpful.end());
   EXPECT_EQ(helpful, (std::vector<std::string>{"PICK-UP B", "UNSTACK C A"}));
 }
@@ -65,12 +65,13 @@ TEST(Heuristic, HelpfulActionsHarmlessFirstThenSharingAnObjectWithThePreviousAct
     (:goal (and (shot a) (shot x) (shot y)))))";
   Fixture f(domain, problem);
   RelaxedPlanHeuristic h(f.task);
+  HelpfulActionOrder order(f.task);
   auto helpful = [&](int previous_action) {
     Evaluation e;
     h.evaluate(f.init.data(), f.task.goal, {}, e);
-    h.order_helpful(f.task.goal, previous_action, e);
+    order.order(f.task.goal, previous_action, e);
     std::vector<std::string> names;
-    for (int a : e.helpful) names.push_back(f.name(a));
+    for (int a : e.preferred) names.push_back(f.name(a));
     return names;
   };
   EXPECT_EQ(helpful(-1), (std::vector<std::string>{"TURN C2 Y B", "PREPARE C1", "TURN C1 X A"}));
@@ -81,7 +82,67 @@ TEST(Heuristic, HelpfulActionsHarmlessFirstThenSharingAnObjectWithThePreviousAct
   EXPECT_EQ(helpful(prepare_c1), (std::vector<std::string>{"PREPARE C1", "TURN C2 Y B", "TURN C1 X A"}));
 }
 
-TEST(Heuristic, GoalStateIsZeroAndDeadEndIsInfinite) {
+TEST(Heuristic, HelpfulActionsAreOnlyThoseAddingAFirstLayerSubgoal) {
+  // From r2 both moves apply; only r2 -> r3 adds the goal.
+  const std::string problem = "(define (problem p) (:domain corridor) (:objects r1 r2 r3 - room)"
+                              " (:init (at r2) (connected r1 r2) (connected r2 r1) (connected r2 r3)) (:goal (at r3)))";
+  Fixture f(test::kCorridorDomain, problem);
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 1);
+  EXPECT_EQ(e.applicable.size(), 2u);
+  ASSERT_EQ(e.preferred.size(), 1u);
+  EXPECT_EQ(f.name(e.preferred[0]), "MOVE R2 R3");
+}
+
+TEST(Heuristic, RelaxedPlanTakesTheAchieverOfSmallestDifficulty) {
+  // g1 and g2 each have a cheap achiever (needs p) and a dear one (needs p and q), the dear one
+  // first for g1 and last for g2, so no fixed achiever order gives the right value.
+  const std::string domain = R"((define (domain achievers) (:predicates (s) (p) (q) (g1) (g2))
+    (:action make-p :parameters () :precondition (s) :effect (p))
+    (:action make-q :parameters () :precondition (s) :effect (q))
+    (:action dear1 :parameters () :precondition (and (p) (q)) :effect (g1))
+    (:action cheap1 :parameters () :precondition (p) :effect (g1))
+    (:action cheap2 :parameters () :precondition (p) :effect (g2))
+    (:action dear2 :parameters () :precondition (and (p) (q)) :effect (g2))))";
+  Fixture f(domain, "(define (problem x) (:domain achievers) (:init (s)) (:goal (and (g1) (g2))))");
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 3);  // make-p, cheap1, cheap2
+  ASSERT_EQ(e.preferred.size(), 1u);
+  EXPECT_EQ(f.name(e.preferred[0]), "MAKE-P");
+}
+
+TEST(Heuristic, DeadEndStateHasInfiniteValueAndNoPreferredActions) {
+  // A one-way door: once through, the key is out of reach.
+  const std::string domain = R"((define (domain door) (:predicates (in-a) (in-b) (has-key))
+    (:action go :parameters () :precondition (in-a) :effect (and (in-b) (not (in-a))))
+    (:action take :parameters () :precondition (in-a) :effect (has-key))))";
+  Fixture f(domain, "(define (problem p) (:domain door) (:init (in-a)) (:goal (and (has-key) (in-b))))");
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 2);
+  int go = -1;
+  for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
+    if (f.name(a) == "GO") go = a;
+  ASSERT_GE(go, 0);
+  std::vector<Word> through(f.init.size());
+  apply_action(f.task.actions[go], f.init.data(), through.data(), static_cast<int>(through.size()));
+  h.evaluate(through.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, Evaluation::kInfinity);
+  EXPECT_TRUE(e.preferred.empty());
+  // Enforced hill-climbing must not step into it: it takes the key first.
+  const Deadline none(0);
+  SearchResult r = enforced_hill_climbing(f.task, h, {f.task.goal}, none);
+  ASSERT_EQ(r.status, SearchResult::Status::Solved);
+  ASSERT_EQ(r.plan.size(), 2u);
+  EXPECT_EQ(f.name(r.plan[0]), "TAKE");
+}
+
+TEST(Heuristic, GoalStateIsZeroAndAGoalNoActionReachesIsFalse) {
   Fixture f(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   RelaxedPlanHeuristic h(f.task);
   Evaluation e;

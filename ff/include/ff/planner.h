@@ -10,6 +10,16 @@ enum class SearchMode {
   BestFirst,         // greedy best-first search only
 };
 
+// The searches by the names the command line (-s) and the node (search) take; the first is the default.
+struct SearchName {
+  const char* name;
+  SearchMode mode;
+  const char* description;
+};
+const std::vector<SearchName>& search_names();
+const SearchName* find_search(const std::string& name);  // nullptr when unknown
+std::string known_search_names();                          // "'ehc' or 'bfs'", for messages
+
 struct PlanOptions {
   double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
   SearchMode mode = SearchMode::EhcThenBestFirst;
