@@ -8,6 +8,9 @@ set_target_properties(flextamp_ff PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_executable(ff_command ff_main.cpp)
 set_target_properties(ff_command PROPERTIES OUTPUT_NAME ff)
 target_link_libraries(ff_command flextamp_ff)
+# Linked statically: on a task of a few milliseconds, loading and relocating libstdc++ was a
+# quarter of the run (see docs/benchmarks.md, small tasks).
+target_link_options(ff_command PRIVATE -static)
 
 add_executable(ff_node ff_node.cpp)
 target_include_directories(ff_node PRIVATE ${catkin_INCLUDE_DIRS})
@@ -16,6 +19,7 @@ add_dependencies(ff_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(ff_validate ff_validate_main.cpp)
 target_link_libraries(ff_validate flextamp_ff)
+target_link_options(ff_validate PRIVATE -static)
 
 install(TARGETS flextamp_ff ff_command ff_validate ff_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

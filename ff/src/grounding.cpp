@@ -129,6 +129,12 @@ class Grounder {
  public:
   explicit Grounder(const pddl::Task& task) : task_(task) {
     fluent_.assign(task.predicates.size(), false);
+    for (const auto& a : task.actions) {
+      literal_precondition_.push_back(is_conjunction_of_literals(a.precondition));
+      unconditional_effects_.push_back(std::all_of(a.effects.begin(), a.effects.end(), [](const pddl::Effect& e) {
+        return e.condition.kind == FormulaKind::True;
+      }));
+    }
     reached_by_predicate_.assign(task.predicates.size(), 0);
     for (const auto& a : task.actions)
       for (const auto& e : a.effects) fluent_[e.predicate] = true;
@@ -378,10 +384,76 @@ class Grounder {
     binding[i] = -1;
   }
 
+  // A precondition that is a conjunction of literals (STRIPS, most IPC domains) needs no NNF tree
+  // and no DNF: its literals are collected directly. Same atoms, created in the same order.
+  static bool is_conjunction_of_literals(const Formula& f) {
+    switch (f.kind) {
+      case FormulaKind::True:
+      case FormulaKind::Atom:
+      case FormulaKind::Equal: return true;
+      case FormulaKind::Not: return f.children[0].kind == FormulaKind::Atom || f.children[0].kind == FormulaKind::Equal;
+      case FormulaKind::And: return std::all_of(f.children.begin(), f.children.end(), is_conjunction_of_literals);
+      default: return false;
+    }
+  }
+
+  // Appends the fluent literals of a conjunction of literals; false when a static one fails.
+  bool collect_literals(const Formula& f, const std::vector<int>& binding, bool negated, Conjunction& out) {
+    switch (f.kind) {
+      case FormulaKind::Equal:
+        return (resolve(f.args[0], binding) == resolve(f.args[1], binding)) != negated;
+      case FormulaKind::Atom: {
+        const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
+        if (!fluent_[f.predicate]) return (static_true_.count(atom_key) > 0) != negated;
+        out.push_back({atom_id(atom_key), !negated});
+        return true;
+      }
+      case FormulaKind::Not: return collect_literals(f.children[0], binding, !negated, out);
+      case FormulaKind::And: {
+        bool holds = true;  // every child is visited, so atoms are numbered as by instantiate()
+        for (const Formula& c : f.children) holds = collect_literals(c, binding, negated, out) && holds;
+        return holds;
+      }
+      default: return true;
+    }
+  }
+
+  std::vector<Conjunction> precondition_dnf(int s, std::vector<int>& binding) {
+    const pddl::Action& a = task_.actions[s];
+    if (!literal_precondition_[s]) return to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where);
+    Conjunction literals;
+    if (!collect_literals(a.precondition, binding, false, literals)) return {};
+    std::sort(literals.begin(), literals.end());
+    literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
+    for (size_t i = 1; i < literals.size(); ++i)
+      if (literals[i].atom == literals[i - 1].atom) return {};  // p and not p
+    return {std::move(literals)};
+  }
+
+  static void sort_unique(std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+
   void instantiate_action(int s, std::vector<int>& binding) {
     const pddl::Action& a = task_.actions[s];
-    std::vector<Conjunction> pres = to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where);
+    std::vector<Conjunction> pres = precondition_dnf(s, binding);
     if (pres.empty()) return;
+    std::vector<int> args(binding.begin(), binding.begin() + a.num_parameters);
+    if (unconditional_effects_[s]) {  // one effect, no conditions to group by
+      Candidate::Effect effect;
+      for (const pddl::Effect& e : a.effects)
+        expand(e.forall, 0, binding, a.variables, [&] {
+          (e.is_delete ? effect.del : effect.add).push_back(atom_id(scratch_key(e.predicate, e.args, binding)));
+        });
+      sort_unique(effect.add);
+      sort_unique(effect.del);
+      for (Conjunction& pre : pres) {
+        candidates_.push_back({s, args, std::move(pre), {}});
+        if (!effect.add.empty() || !effect.del.empty()) candidates_.back().effects.push_back(effect);
+      }
+      return;
+    }
     // Effects grouped by condition; each condition disjunct becomes its own conditional effect.
     std::map<Conjunction, Candidate::Effect> by_condition;
     for (const pddl::Effect& e : a.effects) {
@@ -395,7 +467,6 @@ class Grounder {
         }
       });
     }
-    std::vector<int> args(binding.begin(), binding.begin() + a.num_parameters);
     for (Conjunction& pre : pres) {
       Candidate c{s, args, pre, {}};
       std::map<Conjunction, Candidate::Effect> effects;
@@ -414,10 +485,8 @@ class Grounder {
         target.del.insert(target.del.end(), effect.del.begin(), effect.del.end());
       }
       for (auto& [condition, effect] : effects) {
-        std::sort(effect.add.begin(), effect.add.end());
-        effect.add.erase(std::unique(effect.add.begin(), effect.add.end()), effect.add.end());
-        std::sort(effect.del.begin(), effect.del.end());
-        effect.del.erase(std::unique(effect.del.begin(), effect.del.end()), effect.del.end());
+        sort_unique(effect.add);
+        sort_unique(effect.del);
         c.effects.push_back(std::move(effect));  // std::map order puts the empty condition first
       }
       candidates_.push_back(std::move(c));
@@ -567,6 +636,7 @@ class Grounder {
     if (g.goal_status != GroundTask::GoalStatus::Normal) return g;
 
     std::vector<GroundAction> actions;
+    actions.reserve(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
       if (!reachable_[i]) continue;
       const Candidate& c = candidates_[i];
@@ -640,13 +710,13 @@ class Grounder {
     std::vector<std::string> facts;
     for (int f = 0; f < n; ++f)
       if (relevant[f]) { renumber[f] = static_cast<int>(facts.size()); facts.push_back(g.facts[f]); }
-    auto map_facts = [&](std::vector<int>& v) {
-      std::vector<int> out;
+    auto map_facts = [&](std::vector<int>& v) {  // in place: no allocation
+      size_t kept_facts = 0;
       for (int f : v)
-        if (renumber[f] >= 0) out.push_back(renumber[f]);
-      std::sort(out.begin(), out.end());
-      out.erase(std::unique(out.begin(), out.end()), out.end());
-      v = std::move(out);
+        if (renumber[f] >= 0) v[kept_facts++] = renumber[f];
+      v.resize(kept_facts);
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
     };
     std::vector<GroundAction> actions;
     for (size_t i = 0; i < g.actions.size(); ++i) {
@@ -671,6 +741,7 @@ class Grounder {
 
   const pddl::Task& task_;
   std::vector<bool> fluent_;
+  std::vector<bool> literal_precondition_, unconditional_effects_;  // per schema: the fast paths of instantiate_action
   std::unordered_map<std::vector<int>, int, IntVectorHash> static_true_;
   std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;

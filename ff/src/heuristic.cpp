@@ -8,6 +8,13 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const GroundTask& task) : task_(task)
   const size_t n = task.facts.size();
   units_needing_.resize(n);
   achievers_.resize(n);
+  size_t num_units = 0;
+  for (const GroundAction& action : task.actions) {
+    num_units += 1;
+    for (const GroundEffect& e : action.effects) num_units += !e.condition.empty();
+  }
+  units_.reserve(num_units);
+  base_unit_.reserve(task.actions.size());
   for (int a = 0; a < static_cast<int>(task.actions.size()); ++a) {
     const GroundAction& action = task.actions[a];
     Unit base{a, action.pre, {}, {}};

@@ -1,8 +1,12 @@
 // PDDL parser: S-expressions to the lifted task, with every error naming file, line and column.
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
-#include <fstream>
+#include <cerrno>
+#include <cstring>
 #include <set>
-#include <sstream>
 #include <unordered_map>
 
 #include "ff/pddl.h"
@@ -43,11 +47,25 @@ int Task::find_predicate(const std::string& name) const { return find_by_name(pr
 int Task::find_action(const std::string& name) const { return find_by_name(actions, name); }
 
 std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(Location{path, 0, 0}, "cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  // POSIX calls, not iostreams: a small task's whole run is a few milliseconds.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) throw Error(Location{path, 0, 0}, "cannot open file");
+  std::string text;
+  struct stat st;
+  if (::fstat(fd, &st) == 0 && st.st_size > 0) text.reserve(static_cast<size_t>(st.st_size));
+  char buffer[65536];
+  for (;;) {
+    const ssize_t got = ::read(fd, buffer, sizeof buffer);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) {
+      ::close(fd);
+      throw Error(Location{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno));
+    }
+    if (got == 0) break;
+    text.append(buffer, static_cast<size_t>(got));
+  }
+  ::close(fd);
+  return text;
 }
 
 namespace {
@@ -67,7 +85,10 @@ class Parser {
   explicit Parser(Task& task)
       : task_(task),
         has_action_costs_(std::find(task.requirements.begin(), task.requirements.end(), ":action-costs") !=
-                          task.requirements.end()) {}
+                          task.requirements.end()) {
+    for (size_t i = 0; i < task.objects.size(); ++i) object_index_.emplace(task.objects[i].name, static_cast<int>(i));
+    for (size_t i = 0; i < task.predicates.size(); ++i) predicate_index_.emplace(task.predicates[i].name, static_cast<int>(i));
+  }
 
   void domain(const SExpr& root) {
     expect_define(root, "domain", task_.domain_name);
@@ -75,7 +96,7 @@ class Parser {
     for (size_t i = 2; i < root.items.size(); ++i) {
       const SExpr& section = root.items[i];
       if (!section.is_list || section.items.empty() || section.items[0].is_list)
-        throw Error(section.where, "expected a domain section such as (:predicates ...) or (:action ...)");
+        throw Error(section.where(), "expected a domain section such as (:predicates ...) or (:action ...)");
       const std::string& key = section.items[0].atom;
       if (key == ":requirements") requirements(section);
       else if (key == ":types") types(section);
@@ -83,9 +104,9 @@ class Parser {
       else if (key == ":predicates") predicates(section);
       else if (key == ":functions") functions(section);
       else if (key == ":action") action(section);
-      else if (key == ":derived") throw Error(section.where, "derived predicates (:derived) are not supported");
-      else if (key == ":durative-action") throw Error(section.where, "durative actions are not supported");
-      else throw Error(section.items[0].where, "unknown domain section '" + key + "'");
+      else if (key == ":derived") throw Error(section.where(), "derived predicates (:derived) are not supported");
+      else if (key == ":durative-action") throw Error(section.where(), "durative actions are not supported");
+      else throw Error(section.items[0].where(), "unknown domain section " + quoted(key));
     }
   }
 
@@ -95,27 +116,27 @@ class Parser {
     for (size_t i = 2; i < root.items.size(); ++i) {
       const SExpr& section = root.items[i];
       if (!section.is_list || section.items.empty() || section.items[0].is_list)
-        throw Error(section.where, "expected a problem section such as (:objects ...) or (:goal ...)");
+        throw Error(section.where(), "expected a problem section such as (:objects ...) or (:goal ...)");
       const std::string& key = section.items[0].atom;
       if (key == ":domain") {
         if (section.items.size() != 2 || section.items[1].is_list)
-          throw Error(section.where, "expected (:domain NAME)");
+          throw Error(section.where(), "expected (:domain NAME)");
         if (section.items[1].atom != task_.domain_name)
-          task_.warnings.push_back(location_text(section.items[1].where) + "problem names domain '" +
-                                   section.items[1].atom + "' but the domain is '" + task_.domain_name + "'");
+          task_.warnings.push_back(location_text(section.items[1].where()) + "problem names domain " +
+                                   quoted(section.items[1].atom) + " but the domain is " + quoted(task_.domain_name));
       } else if (key == ":requirements") requirements(section);
       else if (key == ":objects") objects(section);
       else if (key == ":init") init(section);
       else if (key == ":goal") {
-        if (section.items.size() != 2) throw Error(section.where, "expected (:goal FORMULA)");
+        if (section.items.size() != 2) throw Error(section.where(), "expected (:goal FORMULA)");
         scope_.clear();
         task_.goal = formula(section.items[1], task_.goal_variables);
         have_goal = true;
       } else if (key == ":metric") {
-        if (!has_action_costs_) throw Error(section.where, "(:metric ...) needs :action-costs; numeric planning is not supported");
-      } else throw Error(section.items[0].where, "unknown problem section '" + key + "'");
+        if (!has_action_costs_) throw Error(section.where(), "(:metric ...) needs :action-costs; numeric planning is not supported");
+      } else throw Error(section.items[0].where(), "unknown problem section " + quoted(key));
     }
-    if (!have_goal) throw Error(root.where, "problem has no (:goal ...)");
+    if (!have_goal) throw Error(root.where(), "problem has no (:goal ...)");
   }
 
  private:
@@ -124,16 +145,16 @@ class Parser {
   }
 
   void expect_define(const SExpr& root, const char* kind, std::string& name) {
-    if (!root.starts_with("define")) throw Error(root.where, std::string("expected (define (") + kind + " NAME) ...)");
+    if (!root.starts_with("define")) throw Error(root.where(), std::string("expected (define (") + kind + " NAME) ...)");
     if (root.items.size() < 2 || !root.items[1].starts_with(kind) || root.items[1].items.size() != 2 ||
         root.items[1].items[1].is_list)
-      throw Error(root.items.size() > 1 ? root.items[1].where : root.where,
+      throw Error(root.items.size() > 1 ? root.items[1].where() : root.where(),
                   std::string("expected (") + kind + " NAME) after 'define'");
     name = root.items[1].items[1].atom;
   }
 
   const std::string& symbol(const SExpr& e, const char* what) {
-    if (e.is_list) throw Error(e.where, std::string("expected ") + what + ", found a list");
+    if (e.is_list) throw Error(e.where(), std::string("expected ") + what + ", found a list");
     return e.atom;
   }
 
@@ -142,11 +163,11 @@ class Parser {
       const std::string& r = symbol(section.items[i], "a requirement such as :strips");
       if (r == ":action-costs") {
         has_action_costs_ = true;
-        task_.warnings.push_back(location_text(section.items[i].where) + ":action-costs accepted; costs are ignored");
+        task_.warnings.push_back(location_text(section.items[i].where()) + ":action-costs accepted; costs are ignored");
       } else if (kRefused.count(r)) {
-        throw Error(section.items[i].where, "requirement " + r + " is not supported");
+        throw Error(section.items[i].where(), "requirement " + r + " is not supported");
       } else if (!kSupported.count(r)) {
-        throw Error(section.items[i].where, "unknown requirement '" + r + "'");
+        throw Error(section.items[i].where(), "unknown requirement " + quoted(r));
       }
       task_.requirements.push_back(r);
     }
@@ -156,7 +177,7 @@ class Parser {
     const std::string& name = symbol(e, "a type name");
     int t = find_by_name(task_.types, name);
     if (t >= 0) return t;
-    if (!create) throw Error(e.where, "undefined type '" + name + "'");
+    if (!create) throw Error(e.where(), "undefined type " + quoted(name));
     task_.types.push_back({name, 0});
     return static_cast<int>(task_.types.size()) - 1;
   }
@@ -165,7 +186,7 @@ class Parser {
     if (e.starts_with("either")) {
       std::vector<int> result;
       for (size_t i = 1; i < e.items.size(); ++i) result.push_back(type_named(e.items[i], false));
-      if (result.empty()) throw Error(e.where, "(either) needs at least one type");
+      if (result.empty()) throw Error(e.where(), "(either) needs at least one type");
       return result;
     }
     return {type_named(e, false)};
@@ -178,8 +199,8 @@ class Parser {
     for (size_t i = first; i < list.items.size(); ++i) {
       const SExpr& e = list.items[i];
       if (e.is("-")) {
-        if (i + 1 >= list.items.size()) throw Error(e.where, "expected a type after '-'");
-        if (pending.empty()) throw Error(e.where, "'-' with no names before it");
+        if (i + 1 >= list.items.size()) throw Error(e.where(), "expected a type after '-'");
+        if (pending.empty()) throw Error(e.where(), "'-' with no names before it");
         std::vector<int> types = type_spec(list.items[++i]);
         for (const SExpr* p : pending) add(*p, types);
         pending.clear();
@@ -197,7 +218,7 @@ class Parser {
       const SExpr& e = section.items[i];
       if (e.is("-")) {
         if (i + 1 >= section.items.size() || section.items[i + 1].is_list)
-          throw Error(e.where, "expected a parent type name after '-' ((either ...) is not allowed here)");
+          throw Error(e.where(), "expected a parent type name after '-' ((either ...) is not allowed here)");
         int parent = type_named(section.items[++i], true);
         for (const SExpr* p : pending) set_parent(*p, parent);
         pending.clear();
@@ -210,20 +231,20 @@ class Parser {
 
   void set_parent(const SExpr& e, int parent) {
     int t = type_named(e, true);
-    if (t == 0) throw Error(e.where, "type 'object' cannot have a parent");
+    if (t == 0) throw Error(e.where(), "type 'object' cannot have a parent");
     for (int a = parent; a >= 0; a = task_.types[a].parent)
-      if (a == t) throw Error(e.where, "type '" + e.atom + "' would be its own ancestor");
+      if (a == t) throw Error(e.where(), "type " + quoted(e.atom) + " would be its own ancestor");
     task_.types[t].parent = parent;
   }
 
   void objects(const SExpr& section) {
     typed_list(section, 1, [&](const SExpr& name, const std::vector<int>& types) {
-      if (types.size() != 1) throw Error(name.where, "an object has one type, not (either ...)");
-      if (name.atom.empty() || name.atom[0] == '?') throw Error(name.where, "expected an object name, found '" + name.atom + "'");
-      int existing = task_.find_object(name.atom);
-      if (existing >= 0) {
-        if (task_.objects[existing].type != types[0])
-          throw Error(name.where, "object '" + name.atom + "' is declared twice with different types");
+      if (types.size() != 1) throw Error(name.where(), "an object has one type, not (either ...)");
+      if (name.atom.empty() || name.atom[0] == '?') throw Error(name.where(), "expected an object name, found " + quoted(name.atom));
+      auto [it, added] = object_index_.emplace(name.atom, static_cast<int>(task_.objects.size()));
+      if (!added) {
+        if (task_.objects[it->second].type != types[0])
+          throw Error(name.where(), "object " + quoted(name.atom) + " is declared twice with different types");
         return;
       }
       task_.objects.push_back({name.atom, types[0]});
@@ -234,12 +255,12 @@ class Parser {
     for (size_t i = 1; i < section.items.size(); ++i) {
       const SExpr& p = section.items[i];
       if (!p.is_list || p.items.empty() || p.items[0].is_list)
-        throw Error(p.where, "expected a predicate declaration such as (on ?x ?y)");
-      if (task_.find_predicate(p.items[0].atom) >= 0)
-        throw Error(p.where, "predicate '" + p.items[0].atom + "' is declared twice");
+        throw Error(p.where(), "expected a predicate declaration such as (on ?x ?y)");
+      if (!predicate_index_.emplace(p.items[0].atom, static_cast<int>(task_.predicates.size())).second)
+        throw Error(p.where(), "predicate " + quoted(p.items[0].atom) + " is declared twice");
       Predicate pred{p.items[0].atom, {}};
       typed_list(p, 1, [&](const SExpr& var, const std::vector<int>& types) {
-        if (var.atom[0] != '?') throw Error(var.where, "expected a variable such as ?x, found '" + var.atom + "'");
+        if (var.atom[0] != '?') throw Error(var.where(), "expected a variable such as ?x, found " + quoted(var.atom));
         pred.arg_types.push_back(types);
       });
       task_.predicates.push_back(std::move(pred));
@@ -247,18 +268,18 @@ class Parser {
   }
 
   void functions(const SExpr& section) {
-    if (!has_action_costs_) throw Error(section.where, "(:functions ...) (numeric fluents) is not supported");
+    if (!has_action_costs_) throw Error(section.where(), "(:functions ...) (numeric fluents) is not supported");
     for (size_t i = 1; i < section.items.size(); ++i) {
       const SExpr& f = section.items[i];
       if (f.is("-") || f.is("number")) continue;
       if (!f.starts_with("total-cost") || f.items.size() != 1)
-        throw Error(f.where, "only the function (total-cost) of :action-costs is supported");
+        throw Error(f.where(), "only the function (total-cost) of :action-costs is supported");
     }
   }
 
   int declare_variable(const SExpr& name, const std::vector<int>& types, std::vector<Variable>& slots) {
     if (name.atom.size() < 2 || name.atom[0] != '?')
-      throw Error(name.where, "expected a variable such as ?x, found '" + name.atom + "'");
+      throw Error(name.where(), "expected a variable such as ?x, found " + quoted(name.atom));
     slots.push_back({name.atom, types});
     int slot = static_cast<int>(slots.size()) - 1;
     scope_.push_back({name.atom, slot});
@@ -266,7 +287,7 @@ class Parser {
   }
 
   std::vector<int> variable_list(const SExpr& list, std::vector<Variable>& slots) {
-    if (!list.is_list) throw Error(list.where, "expected a list of variables such as (?x - type)");
+    if (!list.is_list) throw Error(list.where(), "expected a list of variables such as (?x - type)");
     std::vector<int> bound;
     typed_list(list, 0, [&](const SExpr& var, const std::vector<int>& types) {
       bound.push_back(declare_variable(var, types, slots));
@@ -279,20 +300,22 @@ class Parser {
     if (!name.empty() && name[0] == '?') {
       for (auto it = scope_.rbegin(); it != scope_.rend(); ++it)
         if (it->first == name) return {true, it->second};
-      throw Error(e.where, "undefined variable '" + name + "'");
+      throw Error(e.where(), "undefined variable " + quoted(name));
     }
-    int o = task_.find_object(name);
-    if (o < 0) throw Error(e.where, "undefined object or constant '" + name + "'");
+    const auto found = object_index_.find(name);
+    const int o = found == object_index_.end() ? -1 : found->second;
+    if (o < 0) throw Error(e.where(), "undefined object or constant " + quoted(name));
     return {false, o};
   }
 
   int predicate_use(const SExpr& e, std::vector<Term>& args) {
     const std::string& name = e.items[0].atom;
-    int p = task_.find_predicate(name);
-    if (p < 0) throw Error(e.items[0].where, "undefined predicate '" + name + "'");
+    const auto found = predicate_index_.find(name);
+    const int p = found == predicate_index_.end() ? -1 : found->second;
+    if (p < 0) throw Error(e.items[0].where(), "undefined predicate " + quoted(name));
     size_t arity = task_.predicates[p].arg_types.size();
     if (e.items.size() - 1 != arity)
-      throw Error(e.where, "predicate '" + name + "' takes " + std::to_string(arity) + " argument(s), given " +
+      throw Error(e.where(), "predicate " + quoted(name) + " takes " + std::to_string(arity) + " argument(s), given " +
                                std::to_string(e.items.size() - 1));
     for (size_t i = 1; i < e.items.size(); ++i) args.push_back(term(e.items[i]));
     return p;
@@ -300,15 +323,15 @@ class Parser {
 
   Formula formula(const SExpr& e, std::vector<Variable>& slots) {
     Formula f;
-    f.where = e.where;
-    if (!e.is_list) throw Error(e.where, "expected a formula in parentheses, found '" + e.atom + "'");
+    f.where = e.where();
+    if (!e.is_list) throw Error(e.where(), "expected a formula in parentheses, found " + quoted(e.atom));
     if (e.items.empty()) return f;  // () is true
-    if (e.items[0].is_list) throw Error(e.items[0].where, "expected a connective or predicate name");
+    if (e.items[0].is_list) throw Error(e.items[0].where(), "expected a connective or predicate name");
     const std::string& head = e.items[0].atom;
     size_t n = e.items.size() - 1;
     auto children = [&](size_t expected) {
       if (expected && n != expected)
-        throw Error(e.where, "'" + head + "' takes " + std::to_string(expected) + " argument(s), given " + std::to_string(n));
+        throw Error(e.where(), quoted(head) + " takes " + std::to_string(expected) + " argument(s), given " + std::to_string(n));
       for (size_t i = 1; i < e.items.size(); ++i) f.children.push_back(formula(e.items[i], slots));
     };
     if (head == "and") { f.kind = FormulaKind::And; children(0); }
@@ -317,19 +340,19 @@ class Parser {
     else if (head == "imply") { f.kind = FormulaKind::Imply; children(2); }
     else if (head == "exists" || head == "forall") {
       f.kind = head == "exists" ? FormulaKind::Exists : FormulaKind::Forall;
-      if (n != 2) throw Error(e.where, "expected (" + head + " (VARIABLES) FORMULA)");
+      if (n != 2) throw Error(e.where(), "expected (" + head + " (VARIABLES) FORMULA)");
       size_t depth = scope_.size();
       f.bound = variable_list(e.items[1], slots);
       f.children.push_back(formula(e.items[2], slots));
       scope_.resize(depth);
     } else if (head == "=") {
-      if (n != 2) throw Error(e.where, "'=' takes 2 arguments, given " + std::to_string(n));
+      if (n != 2) throw Error(e.where(), "'=' takes 2 arguments, given " + std::to_string(n));
       if (e.items[1].is_list || e.items[2].is_list)
-        throw Error(e.where, "numeric comparisons are not supported; '=' compares two objects");
+        throw Error(e.where(), "numeric comparisons are not supported; '=' compares two objects");
       f.kind = FormulaKind::Equal;
       f.args = {term(e.items[1]), term(e.items[2])};
     } else if (head == "<" || head == ">" || head == "<=" || head == ">=") {
-      throw Error(e.where, "numeric comparison '" + head + "' is not supported");
+      throw Error(e.where(), "numeric comparison " + quoted(head) + " is not supported");
     } else {
       f.kind = FormulaKind::Atom;
       f.predicate = predicate_use(e, f.args);
@@ -348,53 +371,53 @@ class Parser {
   }
 
   void effect(const SExpr& e, Action& a, const std::vector<int>& forall, const Formula& condition) {
-    if (!e.is_list) throw Error(e.where, "expected an effect in parentheses, found '" + e.atom + "'");
+    if (!e.is_list) throw Error(e.where(), "expected an effect in parentheses, found " + quoted(e.atom));
     if (e.items.empty()) return;
-    if (e.items[0].is_list) throw Error(e.items[0].where, "expected an effect such as (and ...) or (not ...)");
+    if (e.items[0].is_list) throw Error(e.items[0].where(), "expected an effect such as (and ...) or (not ...)");
     const std::string& head = e.items[0].atom;
     if (head == "and") {
       for (size_t i = 1; i < e.items.size(); ++i) effect(e.items[i], a, forall, condition);
     } else if (head == "forall") {
-      if (e.items.size() != 3) throw Error(e.where, "expected (forall (VARIABLES) EFFECT)");
+      if (e.items.size() != 3) throw Error(e.where(), "expected (forall (VARIABLES) EFFECT)");
       size_t depth = scope_.size();
       std::vector<int> vars = forall;
       for (int v : variable_list(e.items[1], a.variables)) vars.push_back(v);
       effect(e.items[2], a, vars, condition);
       scope_.resize(depth);
     } else if (head == "when") {
-      if (e.items.size() != 3) throw Error(e.where, "expected (when CONDITION EFFECT)");
+      if (e.items.size() != 3) throw Error(e.where(), "expected (when CONDITION EFFECT)");
       effect(e.items[2], a, forall, conjoin(condition, formula(e.items[1], a.variables)));
     } else if (head == "increase" || head == "decrease" || head == "assign" || head == "scale-up" || head == "scale-down") {
       if (!(has_action_costs_ && head == "increase"))
-        throw Error(e.where, "numeric effect '" + head + "' is not supported");
+        throw Error(e.where(), "numeric effect " + quoted(head) + " is not supported");
     } else {
       Effect eff;
       eff.forall = forall;
       eff.condition = condition;
-      eff.where = e.where;
+      eff.where = e.where();
       const SExpr* atom = &e;
       if (head == "not") {
         if (e.items.size() != 2 || !e.items[1].is_list || e.items[1].items.empty() || e.items[1].items[0].is_list)
-          throw Error(e.where, "expected (not (PREDICATE ARGS...)) in an effect");
+          throw Error(e.where(), "expected (not (PREDICATE ARGS...)) in an effect");
         eff.is_delete = true;
         atom = &e.items[1];
       }
-      if (atom->items[0].is("=")) throw Error(atom->where, "'=' cannot be an effect");
+      if (atom->items[0].is("=")) throw Error(atom->where(), "'=' cannot be an effect");
       eff.predicate = predicate_use(*atom, eff.args);
       a.effects.push_back(std::move(eff));
     }
   }
 
   void action(const SExpr& section) {
-    if (section.items.size() < 2 || section.items[1].is_list) throw Error(section.where, "expected (:action NAME ...)");
+    if (section.items.size() < 2 || section.items[1].is_list) throw Error(section.where(), "expected (:action NAME ...)");
     Action a;
     a.name = section.items[1].atom;
-    a.where = section.where;
-    if (task_.find_action(a.name) >= 0) throw Error(section.items[1].where, "action '" + a.name + "' is defined twice");
+    a.where = section.where();
+    if (task_.find_action(a.name) >= 0) throw Error(section.items[1].where(), "action " + quoted(a.name) + " is defined twice");
     scope_.clear();
     for (size_t i = 2; i < section.items.size(); i += 2) {
       const SExpr& key = section.items[i];
-      if (i + 1 >= section.items.size()) throw Error(key.where, "expected a value after '" + key.atom + "'");
+      if (i + 1 >= section.items.size()) throw Error(key.where(), "expected a value after " + quoted(key.atom));
       const SExpr& value = section.items[i + 1];
       if (key.is(":parameters")) {
         variable_list(value, a.variables);
@@ -404,7 +427,7 @@ class Parser {
       } else if (key.is(":effect")) {
         effect(value, a, {}, Formula{});
       } else {
-        throw Error(key.where, "expected :parameters, :precondition or :effect, found '" + key.atom + "'");
+        throw Error(key.where(), "expected :parameters, :precondition or :effect, found " + quoted(key.atom));
       }
     }
     task_.actions.push_back(std::move(a));
@@ -414,17 +437,17 @@ class Parser {
     for (size_t i = 1; i < section.items.size(); ++i) {
       const SExpr& e = section.items[i];
       if (!e.is_list || e.items.empty() || e.items[0].is_list)
-        throw Error(e.where, "expected a ground atom such as (on a b)");
+        throw Error(e.where(), "expected a ground atom such as (on a b)");
       if (e.items[0].is("=")) {
         if (has_action_costs_) continue;  // (= (total-cost) 0)
-        throw Error(e.where, "numeric initial values are not supported");
+        throw Error(e.where(), "numeric initial values are not supported");
       }
-      if (e.items[0].is("not")) throw Error(e.where, "negated initial facts are not needed: the initial state is closed-world");
+      if (e.items[0].is("not")) throw Error(e.where(), "negated initial facts are not needed: the initial state is closed-world");
       std::vector<Term> args;
       Atom atom;
       atom.predicate = predicate_use(e, args);
       for (size_t k = 0; k < args.size(); ++k) {
-        if (args[k].is_variable) throw Error(e.items[k + 1].where, "variables are not allowed in :init");
+        if (args[k].is_variable) throw Error(e.items[k + 1].where(), "variables are not allowed in :init");
         atom.args.push_back(args[k].index);
       }
       task_.init.push_back(std::move(atom));
@@ -432,6 +455,7 @@ class Parser {
   }
 
   Task& task_;
+  std::unordered_map<std::string, int> object_index_, predicate_index_;  // names of task_'s objects, predicates
   std::vector<std::pair<std::string, int>> scope_;
   bool has_action_costs_;
 };

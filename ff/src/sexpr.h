@@ -11,8 +11,12 @@ struct SExpr {
   bool is_list = false;
   std::string atom;  // lower-cased symbol when !is_list
   std::vector<SExpr> items;
-  Location where;
+  // Position; the file name is shared (read_sexpr's argument, which must outlive the tree) rather
+  // than copied into every token.
+  const std::string* file = nullptr;
+  int line = 0, column = 0;
 
+  Location where() const { return Location{*file, line, column}; }
   bool is(const char* symbol) const { return !is_list && atom == symbol; }
   bool starts_with(const char* symbol) const { return is_list && !items.empty() && items[0].is(symbol); }
 };

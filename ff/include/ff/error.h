@@ -11,6 +11,14 @@ struct Location {
   int column = 0;
 };
 
+// A token of the input for a message: in quotes, cut to 40 characters, so that a message never
+// carries a file's contents (the lexer admits only printable ASCII into tokens).
+inline std::string quoted(const std::string& token) {
+  constexpr size_t kMax = 40;
+  if (token.size() <= kMax) return "'" + token + "'";
+  return "'" + token.substr(0, kMax) + "...' (" + std::to_string(token.size()) + " characters)";
+}
+
 class Error : public std::runtime_error {
  public:
   Error(const Location& where, const std::string& what)
