@@ -27,8 +27,11 @@ install(TARGETS flextamp_ff ff_command ff_validate ff_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(ff_tests test/test_parser.cpp test/test_grounding.cpp test/test_search.cpp test/test_planner.cpp)
+  catkin_add_gtest(ff_tests test/test_parser.cpp test/test_grounding.cpp test/test_search.cpp test/test_planner.cpp
+                   test/test_command.cpp)
   target_include_directories(ff_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_definitions(ff_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(ff_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FF_COMMAND="$<TARGET_FILE:ff_command>")
+  add_dependencies(ff_tests ff_command)
   target_link_libraries(ff_tests flextamp_ff gtest_main)
 endif()

@@ -14,7 +14,7 @@ enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kMemo
 
 void usage(FILE* out) {
   std::fprintf(out,
-               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-m MIB] [-s SEARCH] [--no-agenda] [--plan-file PATH]\n"
+               "usage: ff -o DOMAIN -f PROBLEM [-t SECONDS] [-m MIB] [-s SEARCH] [--no-agenda] [-q] [--plan-file PATH]\n"
                "  -o DOMAIN        PDDL domain file\n"
                "  -f PROBLEM       PDDL problem file\n"
                "  -t SECONDS       time limit (wall clock); default none\n"
@@ -23,6 +23,7 @@ void usage(FILE* out) {
   for (const ff::SearchName& s : ff::search_names()) std::fprintf(out, "                     %s: %s\n", s.name, s.description);
   std::fprintf(out,
                "  --no-agenda      do not split the goals into a goal agenda\n"
+               "  -q, --quiet      no progress lines on stderr\n"
                "  --plan-file PATH also write the plan there, one (ACTION ARG ...) per line\n"
                "exit status: 0 plan found, 1 proven unsolvable, 2 input error, 3 time limit, 4 memory limit,\n"
                "             64 usage error\n");
@@ -43,6 +44,7 @@ bool write_plan_file(const std::string& path, const std::vector<std::string>& pl
 int main(int argc, char** argv) {
   std::string domain, problem, plan_file;
   ff::PlanOptions options;
+  bool quiet = false;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     auto value = [&]() -> std::string {
@@ -67,11 +69,14 @@ int main(int argc, char** argv) {
       if (!search) { std::fprintf(stderr, "ff: -s expects %s, got '%s'\n", ff::known_search_names().c_str(), v.c_str()); return kUsage; }
       options.mode = search->mode;
     } else if (arg == "--no-agenda") options.goal_agenda = false;
+    else if (arg == "-q" || arg == "--quiet") quiet = true;
     else if (arg == "--plan-file") plan_file = value();
     else if (arg == "-h" || arg == "--help") { usage(stdout); return kSolved; }
     else { std::fprintf(stderr, "ff: unknown option '%s'\n", arg.c_str()); usage(stderr); return kUsage; }
   }
   if (domain.empty() || problem.empty()) { usage(stderr); return kUsage; }
+  // Progress goes to stderr, so that stdout stays what FF prints.
+  if (!quiet) options.progress = [](const std::string& line) { std::fprintf(stderr, "ff: %s\n", line.c_str()); };
 
   const ff::PlanResult r = ff::plan_files(domain, problem, options);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "ff: warning: %s\n", w.c_str());

@@ -25,6 +25,7 @@ class FFNode {
     double default_limit = 60;
     private_nh_.param("time_limit", default_limit, 60.0);
     o.time_limit = time_limit > 0 ? time_limit : default_limit;
+    o.progress = [](const std::string& line) { ROS_DEBUG("ff_node: %s", line.c_str()); };
     std::string mode = search;
     if (mode.empty()) private_nh_.param<std::string>("search", mode, ff::search_names()[0].name);
     if (const ff::SearchName* s = ff::find_search(mode)) o.mode = s->mode;

@@ -64,12 +64,15 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   if (options.mode == SearchMode::EhcThenBestFirst) {
     result.search = "EHC";
     const std::vector<std::vector<int>> agenda = options.goal_agenda ? goal_agenda(task, h) : std::vector<std::vector<int>>{task.goal};
-    found = enforced_hill_climbing(task, h, agenda, deadline);
+    found = enforced_hill_climbing(task, h, agenda, deadline, options.progress);
+    if (found.status == SearchResult::Status::GaveUp && options.progress)
+      options.progress("enforced hill-climbing gave up (" + found.why_gave_up + "): best-first search from the initial state");
   }
   if (found.status == SearchResult::Status::GaveUp) {
     result.search = "BFS";
     found = weighted_best_first(task, h, deadline,
-                              options.memory_limit_mb > 0 ? static_cast<size_t>(options.memory_limit_mb * (1 << 20)) : 0);
+                              options.memory_limit_mb > 0 ? static_cast<size_t>(options.memory_limit_mb * (1 << 20)) : 0,
+                              options.progress);
   }
   result.search_time = seconds_since(clock);
   result.evaluated_states = h.evaluations();

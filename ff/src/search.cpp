@@ -119,8 +119,19 @@ void HelpfulActionOrder::order(const std::vector<int>& goal, int previous_action
 }
 
 SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
-                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline) {
+                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline,
+                                    const Progress& progress) {
   SearchResult result;
+  auto give_up = [&](std::string why) {
+    result.status = SearchResult::Status::GaveUp;
+    result.why_gave_up = std::move(why);
+    return result;
+  };
+  auto report = [&](int goal_distance, size_t entry) {
+    if (progress)
+      progress("EHC: goal distance " + std::to_string(goal_distance) + " (agenda entry " + std::to_string(entry + 1) + " of " +
+               std::to_string(agenda.size()) + "; states evaluated: " + std::to_string(h.evaluations()) + ")");
+  };
   StateRegistry registry(static_cast<int>(task.facts.size()));
   const int words = registry.words();
   std::vector<Word> buffer(words);
@@ -131,9 +142,11 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
   std::vector<int> added;
   std::vector<int> visited_in(1, -1);  // per state id: the breadth-first search that saw it
   int bfs_count = 0;
-  for (const std::vector<int>& goal : agenda) {
+  for (size_t entry = 0; entry < agenda.size(); ++entry) {
+    const std::vector<int>& goal = agenda[entry];
     h.evaluate(registry.get(current), goal, added, eval);
-    if (eval.h == Evaluation::kInfinity) { result.status = SearchResult::Status::GaveUp; return result; }
+    if (eval.h == Evaluation::kInfinity) return give_up("agenda entry " + std::to_string(entry + 1) + " is a dead end");
+    report(eval.h, entry);
     helpful_order.order(goal, -1, eval);
     int current_h = eval.h;
     std::vector<int> current_helpful = eval.preferred;
@@ -152,7 +165,9 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
       int found = -1, found_h = 0;
       long plateau_evaluations = 0;
       while (!queue.empty() && found < 0) {
-        if (plateau_evaluations > kMaxPlateauEvaluations) { result.status = SearchResult::Status::GaveUp; return result; }
+        if (plateau_evaluations > kMaxPlateauEvaluations)
+          return give_up("no better state within " + std::to_string(kMaxPlateauEvaluations) + " states of goal distance " +
+                         std::to_string(current_h));
         const int node = queue.front();
         queue.pop_front();
         const std::vector<int> helpful = std::move(nodes[node].helpful);
@@ -185,13 +200,14 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
           queue.push_back(static_cast<int>(nodes.size()) - 1);
         }
       }
-      if (found < 0) { result.status = SearchResult::Status::GaveUp; return result; }
+      if (found < 0) return give_up("every state reachable from goal distance " + std::to_string(current_h) + " is worse");
       std::vector<int> steps;
       for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) steps.push_back(nodes[n].action);
       result.plan.insert(result.plan.end(), steps.rbegin(), steps.rend());
       current = nodes[found].state;
       current_h = found_h;
       added.clear();
+      if (current_h > 0) report(current_h, entry);
     }
   }
   result.status = SearchResult::Status::Solved;
@@ -203,7 +219,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
 constexpr int kHeuristicWeight = 10;
 
 SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
-                               size_t memory_limit_bytes) {
+                               size_t memory_limit_bytes, const Progress& progress) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));
   const int words = registry.words();
@@ -245,7 +261,13 @@ SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Dea
       return result;
     }
     if (eval.h == Evaluation::kInfinity) continue;
-    if (eval.h < best_h) { best_h = eval.h; boost += 1000; }
+    if (eval.h < best_h) {
+      best_h = eval.h;
+      boost += 1000;
+      if (progress)
+        progress("BFS: best goal distance " + std::to_string(best_h) + " at depth " + std::to_string(parents[state].depth) +
+                 " (states evaluated: " + std::to_string(h.evaluations()) + ")");
+    }
     for (int a : eval.preferred) preferred_mark[a] = 1;
     for (int a : eval.applicable) {
       apply_action(task.actions[a], registry.get(state), buffer.data(), words);

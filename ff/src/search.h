@@ -1,6 +1,8 @@
 // Search algorithms over the grounded task, guided by an Evaluator (h_FF in the planner).
 #pragma once
 #include <chrono>
+#include <functional>
+#include <string>
 #include <vector>
 
 #include "heuristic.h"
@@ -20,7 +22,11 @@ class Deadline {
 struct SearchResult {
   enum class Status { Solved, GaveUp, Unsolvable, TimeLimit, MemoryLimit } status = Status::GaveUp;
   std::vector<int> plan;  // action indices
+  std::string why_gave_up;  // GaveUp: the reason, for the progress line
 };
+
+// Receives a progress line (no newline) when the best h improves; may be empty.
+using Progress = std::function<void(const std::string&)>;
 
 // Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
 // A goal A is ordered before B when, approximately, A cannot be reached once B holds without
@@ -49,13 +55,14 @@ class HelpfulActionOrder {
 // milliseconds): the caller then falls back to a complete search.
 constexpr long kMaxPlateauEvaluations = 2000;
 SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
-                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
+                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline,
+                                    const Progress& progress = {});
 
 // Complete best-first search ordered by g + 10 h (FF's weighted A* uses 5), with lazy evaluation and two
 // open lists (all successors, successors by preferred actions), the preferred one boosted after each
 // progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
 SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
-                               size_t memory_limit_bytes = 0);
+                               size_t memory_limit_bytes = 0, const Progress& progress = {});
 
 }  // namespace ff

@@ -68,6 +68,35 @@ TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   EXPECT_EQ(exhausted.search, "BFS");
 }
 
+TEST(Planner, ReportsProgressWhenTheGoalDistanceFallsAndWhenFallingBack) {
+  std::vector<std::string> lines;
+  PlanOptions o;
+  o.goal_agenda = false;
+  o.progress = [&](const std::string& line) { lines.push_back(line); };
+  PlanResult r = plan_text(test::kBlocksDomain, test::kSussman, o);
+  ASSERT_EQ(r.status, PlanStatus::Solved);
+  ASSERT_GE(lines.size(), 2u);
+  int previous = 1 << 30;
+  for (const std::string& line : lines) {
+    ASSERT_EQ(line.rfind("EHC: goal distance ", 0), 0u) << line;
+    const int distance = std::stoi(line.substr(19));
+    EXPECT_LT(distance, previous) << line;  // a line only when the best distance falls
+    previous = distance;
+  }
+  EXPECT_EQ(lines[0].substr(0, 21), "EHC: goal distance 5 ");  // h of the initial state, hand-checked
+  lines.clear();
+  std::string problem;
+  const std::string domain = toggles(3, problem);
+  plan_text(domain, problem, o);
+  bool fell_back = false, best_first = false;
+  for (const std::string& line : lines) {
+    fell_back = fell_back || line.find("enforced hill-climbing gave up") != std::string::npos;
+    best_first = best_first || (fell_back && line.rfind("BFS: best goal distance ", 0) == 0);
+  }
+  EXPECT_TRUE(fell_back);
+  EXPECT_TRUE(best_first);
+}
+
 TEST(Planner, StopsAtTheTimeLimit) {
   std::string problem;
   const std::string domain = toggles(40, problem);

@@ -1,5 +1,6 @@
 // The task planner's library API: PDDL in, plan out. Re-entrant: no global state.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,9 @@ struct PlanOptions {
   SearchMode mode = SearchMode::EhcThenBestFirst;
   bool goal_agenda = true;
   double memory_limit_mb = 1536;  // for the best-first search's states and open lists; <= 0: none
+  // Called with a line (no newline) when a search's best goal distance improves and when enforced
+  // hill-climbing gives up for best-first search; empty: silent.
+  std::function<void(const std::string&)> progress;
 };
 
 enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError };
