@@ -656,6 +656,19 @@ class Grounder {
       }
       actions.push_back(std::move(a));
     }
+    // PDDL applies adds after deletes: an atom an action both deletes and adds (drive ?from ?to
+    // with ?from = ?to) stays true. Such a delete is dropped whenever the add fires with it (its
+    // condition implies the add's), else the complementary fact below would hold next to the atom.
+    for (GroundAction& a : actions) {
+      for (GroundEffect& e : a.effects) std::sort(e.condition.begin(), e.condition.end());
+      for (GroundEffect& d : a.effects)
+        d.del.erase(std::remove_if(d.del.begin(), d.del.end(), [&](int f) {
+          return std::any_of(a.effects.begin(), a.effects.end(), [&](const GroundEffect& e) {
+            return std::find(e.add.begin(), e.add.end(), f) != e.add.end() &&
+                   std::includes(d.condition.begin(), d.condition.end(), e.condition.begin(), e.condition.end());
+          });
+        }), d.del.end());
+    }
     // Complementary facts follow their atoms: adding p deletes (not p) and vice versa.
     // Facts created here (a complementary fact no condition needs) are pruned as irrelevant below.
     for (GroundAction& a : actions)

@@ -67,4 +67,53 @@ inline const std::string kLiftProblem = R"(
   (:goal (forall (?p - passenger) (served ?p))))
 )";
 
+// Compiled ADL in the style of issue 16: a corridor of rooms to visit one after the other (a long
+// chain of goals), each entered only when it is unlocked or its key is there (a disjunctive
+// precondition: two ground actions) and holds no heavy box (forall/imply: one ground action per
+// combination of "box not in the room" and "box not heavy", negated facts as complementary atoms).
+inline const std::string kCorridorAdlDomain = R"(
+(define (domain corridor-adl) (:requirements :adl :typing)
+ (:types room box)
+ (:predicates (next ?a ?b - room) (at ?r - room) (visited ?r - room) (locked ?r - room) (key ?r - room)
+              (in ?b - box ?r - room) (heavy ?b - box) (carrying ?b - box) (hands-full))
+ (:action move :parameters (?a ?b - room)
+   :precondition (and (at ?a) (next ?a ?b) (or (not (locked ?b)) (key ?b))
+                      (forall (?x - box) (imply (in ?x ?b) (not (heavy ?x)))))
+   :effect (and (at ?b) (not (at ?a)) (visited ?b)))
+ (:action pick :parameters (?x - box ?r - room)
+   :precondition (and (at ?r) (in ?x ?r) (not (hands-full)))
+   :effect (and (carrying ?x) (hands-full) (not (in ?x ?r))))
+ (:action drop :parameters (?x - box ?r - room)
+   :precondition (and (at ?r) (carrying ?x) (or (not (locked ?r)) (visited ?r)))
+   :effect (and (in ?x ?r) (not (hands-full)) (not (carrying ?x))))
+ (:action lighten :parameters (?x - box ?r ?a - room)
+   :precondition (and (at ?a) (or (= ?a ?r) (next ?a ?r)) (heavy ?x) (or (in ?x ?r) (carrying ?x)))
+   :effect (not (heavy ?x)))
+ (:action unlock :parameters (?a ?b - room)
+   :precondition (and (at ?a) (next ?a ?b) (locked ?b) (not (hands-full)))
+   :effect (not (locked ?b))))
+)";
+// Rooms r0..r<rooms>, boxes spread over them (every other one heavy), every fifth room locked;
+// goal: every room visited and every third box brought back to r0.
+inline std::string corridor_adl_problem(int rooms, int boxes) {
+  std::string objects, init = "(at r0) (visited r0)", goal;
+  for (int i = 0; i <= rooms; ++i) objects += " r" + std::to_string(i);
+  objects += " - room";
+  for (int j = 0; j < boxes; ++j) objects += " b" + std::to_string(j);
+  objects += " - box";
+  for (int i = 0; i < rooms; ++i) {
+    const std::string a = "r" + std::to_string(i), b = "r" + std::to_string(i + 1);
+    init += " (next " + a + " " + b + ") (next " + b + " " + a + ")";
+    goal += " (visited " + b + ")";
+  }
+  for (int j = 0; j < boxes; ++j) {
+    init += " (in b" + std::to_string(j) + " r" + std::to_string((j * 3 + 2) % (rooms + 1)) + ")";
+    if (j % 2 == 0) init += " (heavy b" + std::to_string(j) + ")";
+    if (j % 3 == 0) goal += " (in b" + std::to_string(j) + " r0)";
+  }
+  for (int i = 4; i <= rooms; i += 5) init += " (locked r" + std::to_string(i) + ")";
+  return "(define (problem corridor) (:domain corridor-adl) (:objects" + objects + ") (:init " + init + ") (:goal (and" +
+         goal + ")))";
+}
+
 }  // namespace ff::test

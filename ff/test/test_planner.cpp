@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -52,6 +53,36 @@ TEST(Planner, SolvesStripsAndAdlTasksWithValidPlans) {
     EXPECT_EQ(lift.status, PlanStatus::Solved);
     EXPECT_GE(lift.plan.size(), 4u);
   }
+}
+
+TEST(Planner, HillClimbingDescendsOnCompiledAdlStepByStep) {
+  // Disjunctive, universal and negative preconditions over a long chain of goals: enforced
+  // hill-climbing must not give up; the goal distance falls at every reported step.
+  const std::string problem = test::corridor_adl_problem(20, 4);
+  std::vector<int> distances;
+  PlanOptions o;
+  o.progress = [&](const std::string& line) {
+    if (line.rfind("EHC: goal distance ", 0) == 0) distances.push_back(std::stoi(line.substr(19)));
+  };
+  PlanResult r = plan_and_validate(test::kCorridorAdlDomain, problem, o);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_EQ(r.search, "EHC");
+  ASSERT_GE(distances.size(), 20u);
+  for (size_t i = 1; i < distances.size(); ++i) EXPECT_LT(distances[i], distances[i - 1]);
+}
+
+TEST(Planner, AnAtomDeletedAndAddedByOneActionStaysTrueForItsComplement) {
+  // reset a a deletes and adds (p a): (p a) stays true, so (not (p a)) must not become true.
+  const std::string domain = R"((define (domain addel) (:requirements :adl) (:constants a b)
+    (:predicates (p ?x) (q) (r) (s ?x))
+    (:action reset :parameters (?x ?y) :precondition (and (s ?x) (s ?y)) :effect (and (not (p ?x)) (p ?y)))
+    (:action use :parameters () :precondition (and (not (p a)) (q)) :effect (r))
+    (:action start :parameters () :precondition () :effect (q))))";
+  PlanResult stuck = plan_and_validate(domain, "(define (problem x) (:domain addel) (:init (p a) (s a)) (:goal (r)))");
+  EXPECT_EQ(stuck.status, PlanStatus::Unsolvable);
+  PlanResult r = plan_and_validate(domain, "(define (problem x) (:domain addel) (:init (p a) (s a) (s b)) (:goal (r)))");
+  ASSERT_EQ(r.status, PlanStatus::Solved);
+  EXPECT_NE(std::find(r.plan.begin(), r.plan.end(), "RESET A B"), r.plan.end());
 }
 
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {

@@ -142,6 +142,64 @@ TEST(Heuristic, DeadEndStateHasInfiniteValueAndNoPreferredActions) {
   EXPECT_EQ(f.name(r.plan[0]), "TAKE");
 }
 
+namespace {
+std::vector<std::string> names(const Fixture& f, const std::vector<int>& actions) {
+  std::vector<std::string> out;
+  for (int a : actions) out.push_back(f.name(a));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+}  // namespace
+
+TEST(Heuristic, AnActionSplitFromADisjunctionIsHelpfulThroughWhicheverDisjunctHolds) {
+  // enter needs (or (not (locked)) (key)): two ground actions ENTER. Whichever disjunct holds,
+  // ENTER is helpful and h is 1; with both, both copies are.
+  const std::string domain = R"((define (domain door) (:requirements :adl)
+    (:predicates (locked) (key) (inside) (noise))
+    (:action enter :parameters () :precondition (or (not (locked)) (key)) :effect (inside))
+    (:action knock :parameters () :precondition () :effect (noise))
+    (:action lock :parameters () :precondition () :effect (locked))
+    (:action fetch :parameters () :precondition () :effect (key))))";
+  for (const std::string init : {"", "(locked) (key)", "(key)"}) {
+    Fixture f(domain, "(define (problem p) (:domain door) (:init " + init + ") (:goal (inside)))");
+    ASSERT_EQ(std::count_if(f.task.actions.begin(), f.task.actions.end(), [](const GroundAction& a) { return a.name == "ENTER"; }), 2);
+    RelaxedPlanHeuristic h(f.task);
+    Evaluation e;
+    h.evaluate(f.init.data(), f.task.goal, {}, e);
+    EXPECT_EQ(e.h, 1) << init;
+    const size_t copies_applicable = init == "(key)" ? 2 : 1;
+    EXPECT_EQ(names(f, e.preferred), std::vector<std::string>(copies_applicable, "ENTER")) << init;
+  }
+  // Locked without the key: no copy applies; the relaxed plan fetches the key first.
+  Fixture f(domain, "(define (problem p) (:domain door) (:init (locked)) (:goal (inside)))");
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 2);
+  EXPECT_EQ(names(f, e.preferred), std::vector<std::string>{"FETCH"});
+}
+
+TEST(Heuristic, AComplementaryAtomIsAchievedByTheActionsDeletingItsAtom) {
+  // finish needs (not (on)) and (ready), with (on) true: the relaxed plan must turn the switch off
+  // to reach (NOT (ON)); and (ON) itself, needed by prepare, must still count as true.
+  const std::string domain = R"((define (domain switch) (:requirements :negative-preconditions)
+    (:predicates (on) (ready) (done))
+    (:action off :parameters () :precondition (on) :effect (not (on)))
+    (:action switch-on :parameters () :precondition (not (on)) :effect (on))
+    (:action prepare :parameters () :precondition (on) :effect (ready))
+    (:action finish :parameters () :precondition (and (not (on)) (ready)) :effect (done))))";
+  Fixture f(domain, "(define (problem p) (:domain switch) (:init (on)) (:goal (done)))");
+  RelaxedPlanHeuristic h(f.task);
+  Evaluation e;
+  h.evaluate(f.init.data(), f.task.goal, {}, e);
+  EXPECT_EQ(e.h, 3);  // off, prepare, finish
+  EXPECT_EQ(names(f, e.preferred), (std::vector<std::string>{"OFF", "PREPARE"}));
+  const Deadline none(0);
+  SearchResult r = enforced_hill_climbing(f.task, h, {f.task.goal}, none);
+  ASSERT_EQ(r.status, SearchResult::Status::Solved);
+  EXPECT_EQ(names(f, r.plan), (std::vector<std::string>{"FINISH", "OFF", "PREPARE"}));
+}
+
 TEST(Heuristic, GoalStateIsZeroAndAGoalNoActionReachesIsFalse) {
   Fixture f(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   RelaxedPlanHeuristic h(f.task);
