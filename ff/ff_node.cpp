@@ -1,8 +1,17 @@
 // ff_node: the task planner as ROS services. A translation layer: request -> ff::plan_* -> response.
 //   /FFPlan            flextamp/Plan      (file paths; the original FF service's type and fields)
 //   ~PlanPDDL          flextamp/PlanPDDL  (paths or PDDL text; plan, error message and timings)
-// Parameters: ~time_limit (s, default 60), ~search (a name of ff::search_names(), default "ehc").
+// Parameters: ~time_limit (s, default 60), ~max_time_limit (s, default 300: the most a request
+// may ask), ~memory_limit_mb (MiB per plan, default 1536), ~max_concurrent_plans (default 2),
+// ~search (a name of ff::search_names(), default "ehc").
+// Requests are served by several threads: up to ~max_concurrent_plans plan at once, each within
+// its time and memory limits; a request beyond that is refused at once with the reason.
+// Files named in requests are read when they are regular files (anywhere the node may read);
+// devices, FIFOs and directories are refused.
 #include <ros/ros.h>
+
+#include <algorithm>
+#include <atomic>
 
 #include "ff/pddl.h"
 #include "ff/planner.h"
@@ -13,23 +22,47 @@ namespace {
 
 class FFNode {
  public:
-  FFNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) : private_nh_(private_nh) {
+  // Parameters are read once, here: handlers run on several threads.
+  FFNode(ros::NodeHandle& nh, ros::NodeHandle& private_nh) {
+    private_nh.param("max_concurrent_plans", max_plans_, 2);
+    if (max_plans_ < 1) max_plans_ = 1;
+    private_nh.param("time_limit", default_time_limit_, 60.0);
+    private_nh.param("max_time_limit", max_time_limit_, 300.0);
+    private_nh.param("memory_limit_mb", memory_limit_mb_, 1536.0);
+    private_nh.param<std::string>("search", default_search_, ff::search_names()[0].name);
     plan_service_ = nh.advertiseService("/FFPlan", &FFNode::plan, this);
     plan_pddl_service_ = private_nh.advertiseService("PlanPDDL", &FFNode::plan_pddl, this);
-    ROS_INFO("ff_node: serving /FFPlan and %s", plan_pddl_service_.getService().c_str());
+    ROS_INFO("ff_node: serving /FFPlan and %s (%d plans at once)", plan_pddl_service_.getService().c_str(), max_plans_);
   }
+  int max_plans() const { return max_plans_; }
 
  private:
+  // A place among the plans running at once, held while a request is served; taken() is false
+  // when all were in use.
+  class Slot {
+   public:
+    explicit Slot(FFNode& node) : node_(node), taken_(++node.running_ <= node.max_plans_) {}
+    ~Slot() { --node_.running_; }
+    bool taken() const { return taken_; }
+
+   private:
+    FFNode& node_;
+    bool taken_;
+  };
+
+  std::string busy_message() const {
+    return "busy: " + std::to_string(max_plans_) + " plans are running (~max_concurrent_plans); try again later";
+  }
+
   ff::PlanOptions options(double time_limit, const std::string& search, std::string& error) const {
     ff::PlanOptions o;
-    double default_limit = 60;
-    private_nh_.param("time_limit", default_limit, 60.0);
-    o.time_limit = time_limit > 0 ? time_limit : default_limit;
+    // A request may ask less time than the node allows, not more (1e300 and inf included).
+    o.time_limit = std::min(time_limit > 0 ? time_limit : default_time_limit_, max_time_limit_);
+    o.memory_limit_mb = memory_limit_mb_;
     o.progress = [](const std::string& line) { ROS_DEBUG("ff_node: %s", line.c_str()); };
-    std::string mode = search;
-    if (mode.empty()) private_nh_.param<std::string>("search", mode, ff::search_names()[0].name);
+    const std::string mode = search.empty() ? default_search_ : search;
     if (const ff::SearchName* s = ff::find_search(mode)) o.mode = s->mode;
-    else error = "unknown search '" + mode + "': expected " + ff::known_search_names();
+    else error = "unknown search " + ff::quoted(mode) + ": expected " + ff::known_search_names();
     return o;
   }
 
@@ -53,13 +86,19 @@ class FFNode {
       return ff::plan_text(text_of(domain), text_of(problem), o, name_of(domain, "<domain>"), name_of(problem, "<problem>"));
     } catch (const ff::Error& e) {
       failed.message = e.what();
-    } catch (const std::exception& e) {  // e.g. out of memory: the node must survive the request
+    } catch (const std::exception& e) {  // the node must survive the request
       failed.message = std::string("internal error: ") + e.what();
     }
     return failed;
   }
 
   bool plan(flextamp::Plan::Request& req, flextamp::Plan::Response& res) {
+    Slot slot(*this);
+    if (!slot.taken()) {
+      ROS_WARN("ff_node: /FFPlan refused: %s", busy_message().c_str());
+      res.response = false;
+      return true;
+    }
     std::string error;
     const ff::PlanOptions o = options(0, "", error);
     const ff::PlanResult r = run(req.domain, req.problem, o);
@@ -70,7 +109,8 @@ class FFNode {
   }
 
   bool plan_pddl(flextamp::PlanPDDL::Request& req, flextamp::PlanPDDL::Response& res) {
-    std::string error;
+    Slot slot(*this);
+    std::string error = slot.taken() ? "" : busy_message();
     const ff::PlanOptions o = options(req.time_limit, req.search, error);
     if (!error.empty()) {
       ROS_ERROR("ff_node: %s", error.c_str());
@@ -90,8 +130,11 @@ class FFNode {
     return true;
   }
 
-  ros::NodeHandle& private_nh_;
   ros::ServiceServer plan_service_, plan_pddl_service_;
+  int max_plans_ = 2;
+  double default_time_limit_ = 60, max_time_limit_ = 300, memory_limit_mb_ = 1536;
+  std::string default_search_;
+  std::atomic<int> running_{0};
 };
 
 }  // namespace
@@ -100,6 +143,9 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "ff_node");
   ros::NodeHandle nh, private_nh("~");
   FFNode node(nh, private_nh);
-  ros::spin();
+  // One thread more than plans may run, so that a caller beyond them is answered (refused) at once.
+  ros::AsyncSpinner spinner(node.max_plans() + 1);
+  spinner.start();
+  ros::waitForShutdown();
   return 0;
 }

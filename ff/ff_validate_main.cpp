@@ -2,7 +2,7 @@
 // PLAN holds one step per line, "(ACTION ARG ...)" or "ACTION ARG ..."; ';' starts a comment.
 // Exit status: 0 valid, 1 invalid, 2 input error.
 #include <cstdio>
-#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "ff/pddl.h"
@@ -15,8 +15,7 @@ int main(int argc, char** argv) {
   }
   try {
     const ff::pddl::Task task = ff::pddl::parse(ff::pddl::read_file(argv[1]), argv[1], ff::pddl::read_file(argv[2]), argv[2]);
-    std::ifstream in(argv[3]);
-    if (!in) throw ff::Error({argv[3], 0, 0}, "cannot open file");
+    std::istringstream in(ff::pddl::read_file(argv[3]));  // a regular file, as the PDDL files
     std::vector<std::string> plan;
     for (std::string line; std::getline(in, line);) {
       line = line.substr(0, line.find(';'));

@@ -8,7 +8,9 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "ff/limits.h"
 #include "ff/task.h"
+#include "normal_form.h"
 
 namespace ff {
 namespace {
@@ -16,6 +18,7 @@ namespace {
 using pddl::Formula;
 using pddl::FormulaKind;
 using pddl::Term;
+using namespace grounding;
 
 struct IntVectorHash {
   size_t operator()(const std::vector<int>& v) const {
@@ -24,94 +27,6 @@ struct IntVectorHash {
     return h;
   }
 };
-
-struct Literal {
-  int atom;
-  bool positive;
-  bool operator<(const Literal& o) const { return atom != o.atom ? atom < o.atom : positive < o.positive; }
-  bool operator==(const Literal& o) const { return atom == o.atom && positive == o.positive; }
-};
-using Conjunction = std::vector<Literal>;  // sorted, no duplicates, no complementary pair
-
-// Ground formula in negation normal form.
-struct NNF {
-  enum Kind { True, False, Lit, And, Or } kind = True;
-  Literal literal{};
-  std::vector<NNF> children;
-};
-
-NNF make_junction(NNF::Kind kind, std::vector<NNF> children) {
-  const NNF::Kind absorbing = kind == NNF::And ? NNF::False : NNF::True;
-  const NNF::Kind neutral = kind == NNF::And ? NNF::True : NNF::False;
-  NNF result;
-  result.kind = kind;
-  for (NNF& c : children) {
-    if (c.kind == absorbing) { NNF a; a.kind = absorbing; return a; }
-    if (c.kind == neutral) continue;
-    if (c.kind == kind) for (NNF& g : c.children) result.children.push_back(std::move(g));
-    else result.children.push_back(std::move(c));
-  }
-  if (result.children.empty()) { NNF n; n.kind = neutral; return n; }
-  if (result.children.size() == 1) return std::move(result.children[0]);
-  return result;
-}
-
-bool conjoin_into(Conjunction& into, const Conjunction& with) {
-  Conjunction merged;
-  std::merge(into.begin(), into.end(), with.begin(), with.end(), std::back_inserter(merged));
-  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
-  for (size_t i = 1; i < merged.size(); ++i)
-    if (merged[i].atom == merged[i - 1].atom) return false;  // p and not p
-  into = std::move(merged);
-  return true;
-}
-
-// DNF is exponential in the worst case; past this many disjuncts the task is refused with an error
-// naming the formula, rather than left to exhaust time and memory.
-constexpr size_t kMaxDisjuncts = 100000;
-
-std::vector<Conjunction> to_dnf(const NNF& f, const Location& where) {
-  switch (f.kind) {
-    case NNF::True: return {Conjunction{}};
-    case NNF::False: return {};
-    case NNF::Lit: return {Conjunction{f.literal}};
-    case NNF::Or: {
-      std::vector<Conjunction> result;
-      for (const NNF& c : f.children)
-        for (Conjunction& d : to_dnf(c, where)) result.push_back(std::move(d));
-      if (result.size() > kMaxDisjuncts)
-        throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) + " disjuncts in disjunctive normal form");
-      return result;
-    }
-    case NNF::And: {
-      // The literal children make one conjunction at once; the others multiply it out.
-      Conjunction literals;
-      for (const NNF& c : f.children)
-        if (c.kind == NNF::Lit) literals.push_back(c.literal);
-      std::sort(literals.begin(), literals.end());
-      literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
-      for (size_t i = 1; i < literals.size(); ++i)
-        if (literals[i].atom == literals[i - 1].atom) return {};  // p and not p
-      std::vector<Conjunction> result{std::move(literals)};
-      for (const NNF& c : f.children) {
-        if (c.kind == NNF::Lit) continue;
-        std::vector<Conjunction> next;
-        for (const Conjunction& d : to_dnf(c, where))
-          for (const Conjunction& r : result) {
-            Conjunction merged = r;
-            if (conjoin_into(merged, d)) next.push_back(std::move(merged));
-            if (next.size() > kMaxDisjuncts)
-              throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) +
-                                     " disjuncts in disjunctive normal form; simplify its quantifiers and disjunctions");
-          }
-        result = std::move(next);
-        if (result.empty()) break;
-      }
-      return result;
-    }
-  }
-  return {};
-}
 
 // A ground action before reachability analysis: literals over atom ids.
 struct Candidate {
@@ -127,7 +42,7 @@ struct Candidate {
 
 class Grounder {
  public:
-  explicit Grounder(const pddl::Task& task) : task_(task) {
+  Grounder(const pddl::Task& task, Budget* budget) : task_(task), budget_(budget), transient_{budget}, static_true_(task.init) {
     fluent_.assign(task.predicates.size(), false);
     for (const auto& a : task.actions) {
       literal_precondition_.push_back(is_conjunction_of_literals(a.precondition));
@@ -138,10 +53,14 @@ class Grounder {
     reached_by_predicate_.assign(task.predicates.size(), 0);
     for (const auto& a : task.actions)
       for (const auto& e : a.effects) fluent_[e.predicate] = true;
-    for (const auto& atom : task.init) {
+    static_true_.reserve(task.init.size());
+    charge(task.init.size() * 2 * sizeof(int));
+    for (size_t i = 0; i < task.init.size(); ++i) {
+      const pddl::Atom& atom = task.init[i];
       if (fluent_[atom.predicate]) init_atoms_.push_back(atom_id(atom.predicate, atom.args));
       else {
-        static_true_.emplace(key(atom.predicate, atom.args), 1);
+        charge(atom.args.size() * sizeof(int));  // its static-index entries
+        static_true_.insert(static_cast<int>(i));
         for (size_t p = 0; p < atom.args.size(); ++p) static_index_[index_key(atom.predicate, p, atom.args)].push_back(atom.args[p]);
       }
     }
@@ -220,6 +139,7 @@ class Grounder {
   int atom_id(const std::vector<int>& atom_key) {
     auto it = atom_ids_.find(atom_key);
     if (it != atom_ids_.end()) return it->second;
+    charge(sizeof(pddl::Atom) + 96 + 2 * atom_key.size() * sizeof(int));  // the atom, its hash-map node and key
     atoms_.push_back({atom_key[0], std::vector<int>(atom_key.begin() + 1, atom_key.end())});
     return atom_ids_.emplace(atom_key, static_cast<int>(atoms_.size()) - 1).first->second;
   }
@@ -243,6 +163,7 @@ class Grounder {
   }
 
   NNF instantiate(const Formula& f, std::vector<int>& binding, const std::vector<pddl::Variable>& vars, bool negated) {
+    transient_.charge(sizeof(NNF));
     NNF result;
     switch (f.kind) {
       case FormulaKind::True:
@@ -257,7 +178,7 @@ class Grounder {
       case FormulaKind::Atom: {
         const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
         if (!fluent_[f.predicate]) {
-          bool holds = static_true_.count(atom_key) > 0;
+          bool holds = static_true_.contains(atom_key);
           result.kind = (holds != negated) ? NNF::True : NNF::False;
         } else {
           result.kind = NNF::Lit;
@@ -329,7 +250,7 @@ class Grounder {
         auto it = atom_ids_.find(atom_key);
         holds = it != atom_ids_.end() && it->second < static_cast<int>(reached_.size()) && reached_[it->second];
       } else {
-        holds = static_true_.count(atom_key) > 0;
+        holds = static_true_.contains(atom_key);
       }
     }
     return holds != c.negated;
@@ -368,12 +289,17 @@ class Grounder {
     if (i == a.num_parameters) {
       index_scratch_.assign({s});
       index_scratch_.insert(index_scratch_.end(), binding.begin(), binding.begin() + a.num_parameters);
-      if (seen_bindings_.insert(index_scratch_).second) instantiate_action(s, binding);
+      if (seen_bindings_.insert(index_scratch_).second) {
+        charge(64 + index_scratch_.size() * sizeof(int));  // the hash-set node and key
+        instantiate_action(s, binding);
+        transient_.release();
+      }
       return;
     }
     const std::vector<int>& typed = objects_of(a.variables[i]);
     const std::vector<int>* domain = candidates_for(a, i, binding, checks_at[i + 1]);
     for (int o : *domain) {
+      if (budget_) budget_->tick("grounding");
       if (domain != &typed && !task_.object_has_type(o, a.variables[i].types)) continue;
       binding[i] = o;
       bool ok = true;
@@ -404,7 +330,7 @@ class Grounder {
         return (resolve(f.args[0], binding) == resolve(f.args[1], binding)) != negated;
       case FormulaKind::Atom: {
         const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
-        if (!fluent_[f.predicate]) return (static_true_.count(atom_key) > 0) != negated;
+        if (!fluent_[f.predicate]) return (static_true_.contains(atom_key)) != negated;
         out.push_back({atom_id(atom_key), !negated});
         return true;
       }
@@ -420,7 +346,7 @@ class Grounder {
 
   std::vector<Conjunction> precondition_dnf(int s, std::vector<int>& binding) {
     const pddl::Action& a = task_.actions[s];
-    if (!literal_precondition_[s]) return to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where);
+    if (!literal_precondition_[s]) return to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where, transient_);
     Conjunction literals;
     if (!collect_literals(a.precondition, binding, false, literals)) return {};
     std::sort(literals.begin(), literals.end());
@@ -451,6 +377,7 @@ class Grounder {
       for (Conjunction& pre : pres) {
         candidates_.push_back({s, args, std::move(pre), {}});
         if (!effect.add.empty() || !effect.del.empty()) candidates_.back().effects.push_back(effect);
+        charge_candidate(candidates_.back());
       }
       return;
     }
@@ -458,7 +385,7 @@ class Grounder {
     std::map<Conjunction, Candidate::Effect> by_condition;
     for (const pddl::Effect& e : a.effects) {
       expand(e.forall, 0, binding, a.variables, [&] {
-        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where);
+        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where, transient_);
         if (conditions.empty()) return;
         int atom = atom_id(scratch_key(e.predicate, e.args, binding));
         for (Conjunction& c : conditions) {
@@ -490,12 +417,26 @@ class Grounder {
         c.effects.push_back(std::move(effect));  // std::map order puts the empty condition first
       }
       candidates_.push_back(std::move(c));
+      charge_candidate(candidates_.back());
     }
+  }
+
+  void charge(size_t bytes) {
+    if (budget_) budget_->charge(bytes, "grounding");
+  }
+
+  // A candidate and, later, its ground action and the reachability counters: about three times
+  // its lists.
+  void charge_candidate(const Candidate& c) {
+    size_t ints = c.args.size() + 2 * c.pre.size();
+    for (const Candidate::Effect& e : c.effects) ints += 2 * e.condition.size() + e.add.size() + e.del.size();
+    charge(3 * (sizeof(Candidate) + sizeof(GroundAction) + c.effects.size() * 96 + ints * sizeof(int)));
   }
 
   void ground_goal() {
     std::vector<int> binding(task_.goal_variables.size(), -1);
-    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false), task_.goal.where);
+    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false), task_.goal.where, transient_);
+    transient_.release();
     // Each disjunct of a disjunctive goal becomes an artificial action achieving one goal fact.
     if (goal_dnf_.size() > 1) {
       goal_atom_ = atom_id(-1, {});
@@ -753,9 +694,11 @@ class Grounder {
   }
 
   const pddl::Task& task_;
+  Budget* budget_;  // may be null
+  Transient transient_;
   std::vector<bool> fluent_;
   std::vector<bool> literal_precondition_, unconditional_effects_;  // per schema: the fast paths of instantiate_action
-  std::unordered_map<std::vector<int>, int, IntVectorHash> static_true_;
+  StaticAtoms static_true_;
   std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
   std::vector<pddl::Atom> atoms_;
@@ -778,6 +721,6 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const pddl::Task& task) { return Grounder(task).run(); }
+GroundTask ground(const pddl::Task& task, Budget* budget) { return Grounder(task, budget).run(); }
 
 }  // namespace ff

@@ -46,25 +46,48 @@ int Task::find_object(const std::string& name) const { return find_by_name(objec
 int Task::find_predicate(const std::string& name) const { return find_by_name(predicates, name); }
 int Task::find_action(const std::string& name) const { return find_by_name(actions, name); }
 
-std::string read_file(const std::string& path) {
-  // POSIX calls, not iostreams: a small task's whole run is a few milliseconds.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) throw Error(Location{path, 0, 0}, "cannot open file");
-  std::string text;
+namespace {
+
+const char* kind_of_file(mode_t mode) {
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a regular file";
+}
+
+[[noreturn]] void refuse(const std::string& path, mode_t mode) {
+  throw Error(Location{path, 0, 0}, std::string("is ") + kind_of_file(mode) +
+                                        ", not a PDDL file: only regular files are read");
+}
+
+}  // namespace
+
+std::string read_file(const std::string& path, Budget* budget) {
+  // Looked at before opening, so that a device is never opened and a FIFO never waited on; looked
+  // at again on the open file, in case the path changed in between. POSIX calls, not iostreams:
+  // a small task's whole run is a few milliseconds.
   struct stat st;
-  if (::fstat(fd, &st) == 0 && st.st_size > 0) text.reserve(static_cast<size_t>(st.st_size));
+  if (::stat(path.c_str(), &st) != 0) throw Error(Location{path, 0, 0}, std::string("cannot open file: ") + std::strerror(errno));
+  if (!S_ISREG(st.st_mode)) refuse(path, st.st_mode);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+  if (fd < 0) throw Error(Location{path, 0, 0}, std::string("cannot open file: ") + std::strerror(errno));
+  struct Closer { int fd; ~Closer() { ::close(fd); } } closer{fd};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) refuse(path, st.st_mode);
+  std::string text;
+  if (budget) budget->charge(static_cast<size_t>(st.st_size), "reading the input");
+  text.reserve(static_cast<size_t>(st.st_size));
   char buffer[65536];
   for (;;) {
     const ssize_t got = ::read(fd, buffer, sizeof buffer);
     if (got < 0 && errno == EINTR) continue;
-    if (got < 0) {
-      ::close(fd);
-      throw Error(Location{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno));
-    }
+    if (got < 0) throw Error(Location{path, 0, 0}, std::string("cannot read file: ") + std::strerror(errno));
     if (got == 0) break;
+    if (budget && text.size() + static_cast<size_t>(got) > static_cast<size_t>(st.st_size))
+      budget->charge(static_cast<size_t>(got), "reading the input");  // a file that grows, e.g. under /proc
     text.append(buffer, static_cast<size_t>(got));
   }
-  ::close(fd);
   return text;
 }
 
@@ -82,64 +105,92 @@ const std::set<std::string> kRefused = {
 class Parser {
  public:
   // :action-costs declared in the domain also allows (= (total-cost) 0) and :metric in the problem.
-  explicit Parser(Task& task)
+  Parser(Task& task, Budget* budget)
       : task_(task),
+        budget_(budget),
         has_action_costs_(std::find(task.requirements.begin(), task.requirements.end(), ":action-costs") !=
                           task.requirements.end()) {
     for (size_t i = 0; i < task.objects.size(); ++i) object_index_.emplace(task.objects[i].name, static_cast<int>(i));
     for (size_t i = 0; i < task.predicates.size(); ++i) predicate_index_.emplace(task.predicates[i].name, static_cast<int>(i));
   }
 
-  void domain(const SExpr& root) {
-    expect_define(root, "domain", task_.domain_name);
+  // Sections are handled as each closes and then dropped, so that no whole tree is held.
+  void domain(const std::string& text, const std::string& file) {
     if (task_.types.empty()) task_.types.push_back({"object", -1});
-    for (size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& section = root.items[i];
-      if (!section.is_list || section.items.empty() || section.items[0].is_list)
-        throw Error(section.where(), "expected a domain section such as (:predicates ...) or (:action ...)");
-      const std::string& key = section.items[0].atom;
-      if (key == ":requirements") requirements(section);
-      else if (key == ":types") types(section);
-      else if (key == ":constants") objects(section);
-      else if (key == ":predicates") predicates(section);
-      else if (key == ":functions") functions(section);
-      else if (key == ":action") action(section);
-      else if (key == ":derived") throw Error(section.where(), "derived predicates (:derived) are not supported");
-      else if (key == ":durative-action") throw Error(section.where(), "durative actions are not supported");
-      else throw Error(section.items[0].where(), "unknown domain section " + quoted(key));
-    }
+    read_definition(text, file, "domain", [&](const SExpr& section) { domain_section(section); });
   }
 
-  void problem(const SExpr& root) {
-    expect_define(root, "problem", task_.problem_name);
+  void problem(const std::string& text, const std::string& file) {
     bool have_goal = false;
-    for (size_t i = 2; i < root.items.size(); ++i) {
-      const SExpr& section = root.items[i];
-      if (!section.is_list || section.items.empty() || section.items[0].is_list)
-        throw Error(section.where(), "expected a problem section such as (:objects ...) or (:goal ...)");
-      const std::string& key = section.items[0].atom;
-      if (key == ":domain") {
-        if (section.items.size() != 2 || section.items[1].is_list)
-          throw Error(section.where(), "expected (:domain NAME)");
-        if (section.items[1].atom != task_.domain_name)
-          task_.warnings.push_back(location_text(section.items[1].where()) + "problem names domain " +
-                                   quoted(section.items[1].atom) + " but the domain is " + quoted(task_.domain_name));
-      } else if (key == ":requirements") requirements(section);
-      else if (key == ":objects") objects(section);
-      else if (key == ":init") init(section);
-      else if (key == ":goal") {
-        if (section.items.size() != 2) throw Error(section.where(), "expected (:goal FORMULA)");
-        scope_.clear();
-        task_.goal = formula(section.items[1], task_.goal_variables);
-        have_goal = true;
-      } else if (key == ":metric") {
-        if (!has_action_costs_) throw Error(section.where(), "(:metric ...) needs :action-costs; numeric planning is not supported");
-      } else throw Error(section.items[0].where(), "unknown problem section " + quoted(key));
-    }
+    SExpr root = read_definition(text, file, "problem", [&](const SExpr& section) {
+      have_goal = problem_section(section) || have_goal;
+    });
     if (!have_goal) throw Error(root.where(), "problem has no (:goal ...)");
   }
 
  private:
+  // Reads (define (KIND NAME) SECTION...), calling handle on every section in order; the items of
+  // (:init ...) are streamed to init_atom one by one (a 10 MB problem is mostly them).
+  template <class Handle>
+  SExpr read_definition(const std::string& text, const std::string& file, const char* kind, Handle handle) {
+    bool defined = false;
+    SExprStream stream;
+    stream.budget = budget_;
+    stream.on_section = [&](const SExpr& root, const SExpr& section) {
+      if (!defined) { expect_define(root, kind, kind == std::string("domain") ? task_.domain_name : task_.problem_name); defined = true; }
+      handle(section);
+    };
+    stream.streamed = ":init";
+    stream.on_item = [&](const SExpr& item) { init_atom(item); };
+    SExpr root = read_sexpr(text, file, stream);
+    if (!defined) expect_define(root, kind, kind == std::string("domain") ? task_.domain_name : task_.problem_name);
+    for (size_t i = 2; i < root.items.size(); ++i) handle(root.items[i]);  // items that are not sections: errors
+    return root;
+  }
+
+  void domain_section(const SExpr& section) {
+    if (!section.is_list || section.items.empty() || section.items[0].is_list)
+      throw Error(section.where(), "expected a domain section such as (:predicates ...) or (:action ...)");
+    const std::string& key = section.items[0].atom;
+    if (key == ":requirements") requirements(section);
+    else if (key == ":types") types(section);
+    else if (key == ":constants") objects(section);
+    else if (key == ":predicates") predicates(section);
+    else if (key == ":functions") functions(section);
+    else if (key == ":action") action(section);
+    else if (key == ":derived") throw Error(section.where(), "derived predicates (:derived) are not supported");
+    else if (key == ":durative-action") throw Error(section.where(), "durative actions are not supported");
+    else if (key == ":constraints") throw Error(section.where(), "constraints (:constraints) are not supported");
+    else throw Error(section.items[0].where(), "unknown domain section " + quoted(key));
+  }
+
+  // Returns true for the goal section.
+  bool problem_section(const SExpr& section) {
+    if (!section.is_list || section.items.empty() || section.items[0].is_list)
+      throw Error(section.where(), "expected a problem section such as (:objects ...) or (:goal ...)");
+    const std::string& key = section.items[0].atom;
+    if (key == ":domain") {
+      if (section.items.size() != 2 || section.items[1].is_list)
+        throw Error(section.where(), "expected (:domain NAME)");
+      if (section.items[1].atom != task_.domain_name)
+        task_.warnings.push_back(location_text(section.items[1].where()) + "problem names domain " +
+                                 quoted(section.items[1].atom) + " but the domain is " + quoted(task_.domain_name));
+    } else if (key == ":requirements") requirements(section);
+    else if (key == ":objects") objects(section);
+    else if (key == ":init") {
+      for (size_t i = 1; i < section.items.size(); ++i) init_atom(section.items[i]);  // what was not streamed
+    } else if (key == ":goal") {
+      if (section.items.size() != 2) throw Error(section.where(), "expected (:goal FORMULA)");
+      scope_.clear();
+      task_.goal = formula(section.items[1], task_.goal_variables);
+      return true;
+    } else if (key == ":metric") {
+      if (!has_action_costs_) throw Error(section.where(), "(:metric ...) needs :action-costs; numeric planning is not supported");
+    } else if (key == ":constraints") throw Error(section.where(), "constraints (:constraints) are not supported");
+    else throw Error(section.items[0].where(), "unknown problem section " + quoted(key));
+    return false;
+  }
+
   static std::string location_text(const Location& w) {
     return w.file + ":" + std::to_string(w.line) + ":" + std::to_string(w.column) + ": ";
   }
@@ -351,6 +402,8 @@ class Parser {
         throw Error(e.where(), "numeric comparisons are not supported; '=' compares two objects");
       f.kind = FormulaKind::Equal;
       f.args = {term(e.items[1]), term(e.items[2])};
+    } else if (head == "preference") {
+      throw Error(e.where(), "preferences (preference NAME FORMULA) are not supported (:preferences)");
     } else if (head == "<" || head == ">" || head == "<=" || head == ">=") {
       throw Error(e.where(), "numeric comparison " + quoted(head) + " is not supported");
     } else {
@@ -433,28 +486,32 @@ class Parser {
     task_.actions.push_back(std::move(a));
   }
 
-  void init(const SExpr& section) {
-    for (size_t i = 1; i < section.items.size(); ++i) {
-      const SExpr& e = section.items[i];
-      if (!e.is_list || e.items.empty() || e.items[0].is_list)
-        throw Error(e.where(), "expected a ground atom such as (on a b)");
-      if (e.items[0].is("=")) {
-        if (has_action_costs_) continue;  // (= (total-cost) 0)
-        throw Error(e.where(), "numeric initial values are not supported");
-      }
-      if (e.items[0].is("not")) throw Error(e.where(), "negated initial facts are not needed: the initial state is closed-world");
-      std::vector<Term> args;
-      Atom atom;
-      atom.predicate = predicate_use(e, args);
-      for (size_t k = 0; k < args.size(); ++k) {
-        if (args[k].is_variable) throw Error(e.items[k + 1].where(), "variables are not allowed in :init");
-        atom.args.push_back(args[k].index);
-      }
-      task_.init.push_back(std::move(atom));
+  void init_atom(const SExpr& e) {
+    if (budget_) budget_->tick("parsing");
+    if (!e.is_list || e.items.empty() || e.items[0].is_list)
+      throw Error(e.where(), "expected a ground atom such as (on a b)");
+    if (e.items[0].is("=")) {
+      if (has_action_costs_) return;  // (= (total-cost) 0)
+      throw Error(e.where(), "numeric initial values are not supported");
     }
+    if (e.items[0].is("not")) throw Error(e.where(), "negated initial facts are not needed: the initial state is closed-world");
+    if (e.items[0].is("at") && e.items.size() == 3 && !e.items[1].is_list && e.items[2].is_list &&
+        e.items[1].atom.find_first_not_of("0123456789.") == std::string::npos)
+      throw Error(e.where(), "timed initial literals (at TIME LITERAL) are not supported (:timed-initial-literals)");
+    std::vector<Term> args;
+    Atom atom;
+    atom.predicate = predicate_use(e, args);
+    atom.args.reserve(args.size());
+    for (size_t k = 0; k < args.size(); ++k) {
+      if (args[k].is_variable) throw Error(e.items[k + 1].where(), "variables are not allowed in :init");
+      atom.args.push_back(args[k].index);
+    }
+    if (budget_) budget_->charge(sizeof(Atom) + 16 + atom.args.size() * sizeof(int), "parsing");
+    task_.init.push_back(std::move(atom));
   }
 
   Task& task_;
+  Budget* budget_;  // may be null
   std::unordered_map<std::string, int> object_index_, predicate_index_;  // names of task_'s objects, predicates
   std::vector<std::pair<std::string, int>> scope_;
   bool has_action_costs_;
@@ -462,19 +519,19 @@ class Parser {
 
 }  // namespace
 
-void parse_domain(const std::string& text, const std::string& file, Task& task) {
-  Parser(task).domain(read_sexpr(text, file));
+void parse_domain(const std::string& text, const std::string& file, Task& task, Budget* budget) {
+  Parser(task, budget).domain(text, file);
 }
 
-void parse_problem(const std::string& text, const std::string& file, Task& task) {
-  Parser(task).problem(read_sexpr(text, file));
+void parse_problem(const std::string& text, const std::string& file, Task& task, Budget* budget) {
+  Parser(task, budget).problem(text, file);
 }
 
 Task parse(const std::string& domain_text, const std::string& domain_file, const std::string& problem_text,
-           const std::string& problem_file) {
+           const std::string& problem_file, Budget* budget) {
   Task task;
-  parse_domain(domain_text, domain_file, task);
-  parse_problem(problem_text, problem_file, task);
+  parse_domain(domain_text, domain_file, task, budget);
+  parse_problem(problem_text, problem_file, task, budget);
   return task;
 }
 

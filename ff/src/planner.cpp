@@ -1,7 +1,10 @@
 #include "ff/planner.h"
 
 #include <chrono>
+#include <cstdio>
+#include <new>
 
+#include "ff/limits.h"
 #include "ff/pddl.h"
 #include "ff/task.h"
 #include "plan_improvement.h"
@@ -14,34 +17,47 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+std::string number_text(double seconds) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", seconds);
+  return text;
+}
+
 
 PlanResult run(const std::string& domain, const std::string& domain_name, const std::string& problem,
                const std::string& problem_name, bool from_files, const PlanOptions& options) {
   PlanResult result;
-  const Deadline deadline(options.time_limit);
+  // One budget for reading, parsing and grounding; the search keeps its own estimate of its
+  // states against the same number of MiB, and the deadline.
+  Budget budget(options.time_limit, options.memory_limit_mb);
+  const Deadline& deadline = budget.deadline();
   auto clock = std::chrono::steady_clock::now();
-  pddl::Task lifted;
-  try {
-    const std::string domain_text = from_files ? pddl::read_file(domain) : domain;
-    const std::string problem_text = from_files ? pddl::read_file(problem) : problem;
-    lifted = pddl::parse(domain_text, domain_name, problem_text, problem_name);
-  } catch (const Error& e) {
-    result.status = PlanStatus::InputError;
-    result.message = e.what();
-    result.parse_time = seconds_since(clock);
+  bool grounding = false;
+  auto stop = [&](PlanStatus status, const std::string& message) {
+    result.status = status;
+    result.message = message;
+    (grounding ? result.ground_time : result.parse_time) = seconds_since(clock);
     return result;
-  }
-  result.warnings = lifted.warnings;
-  result.parse_time = seconds_since(clock);
-
-  clock = std::chrono::steady_clock::now();
+  };
+  pddl::Task lifted;
   GroundTask task;
   try {
-    task = ground(lifted);
+    {
+      const std::string domain_text = from_files ? pddl::read_file(domain, &budget) : domain;
+      const std::string problem_text = from_files ? pddl::read_file(problem, &budget) : problem;
+      lifted = pddl::parse(domain_text, domain_name, problem_text, problem_name, &budget);
+    }
+    result.warnings = lifted.warnings;
+    result.parse_time = seconds_since(clock);
+    clock = std::chrono::steady_clock::now();
+    grounding = true;
+    task = ground(lifted, &budget);
   } catch (const Error& e) {
-    result.status = PlanStatus::InputError;
-    result.message = e.what();
-    return result;
+    return stop(PlanStatus::InputError, e.what());
+  } catch (const LimitReached& e) {
+    if (e.kind() == LimitReached::Kind::Time)
+      return stop(PlanStatus::TimeLimit, "time limit of " + number_text(options.time_limit) + " s reached while " + e.stage());
+    return stop(PlanStatus::MemoryLimit, "memory limit of " + number_text(options.memory_limit_mb) + " MiB reached while " + e.stage());
   }
   result.ground_time = seconds_since(clock);
   result.facts = task.facts.size();
@@ -71,7 +87,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   if (found.status == SearchResult::Status::GaveUp) {
     result.search = "BFS";
     found = weighted_best_first(task, h, deadline,
-                              options.memory_limit_mb > 0 ? static_cast<size_t>(options.memory_limit_mb * (1 << 20)) : 0,
+                              budget.memory_limit_bytes(),
                               options.progress);
   }
   result.search_time = seconds_since(clock);
@@ -85,11 +101,11 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
       break;
     case SearchResult::Status::TimeLimit:
       result.status = PlanStatus::TimeLimit;
-      result.message = "time limit of " + std::to_string(options.time_limit) + " s reached";
+      result.message = "time limit of " + number_text(options.time_limit) + " s reached while searching";
       break;
     case SearchResult::Status::MemoryLimit:
       result.status = PlanStatus::MemoryLimit;
-      result.message = "memory limit of " + std::to_string(static_cast<long>(options.memory_limit_mb)) + " MiB for the search reached";
+      result.message = "memory limit of " + number_text(options.memory_limit_mb) + " MiB reached while searching";
       break;
     default:
       result.status = PlanStatus::Unsolvable;
@@ -98,15 +114,30 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   return result;
 }
 
+
+// An allocation that fails past the budget's estimates (the command also limits its address
+// space) ends the call, not the process.
+PlanResult run_guarded(const std::string& domain, const std::string& domain_name, const std::string& problem,
+                       const std::string& problem_name, bool from_files, const PlanOptions& options) {
+  try {
+    return run(domain, domain_name, problem, problem_name, from_files, options);
+  } catch (const std::bad_alloc&) {
+    PlanResult result;
+    result.status = PlanStatus::MemoryLimit;
+    result.message = "out of memory";
+    return result;
+  }
+}
+
 }  // namespace
 
 PlanResult plan_files(const std::string& domain_path, const std::string& problem_path, const PlanOptions& options) {
-  return run(domain_path, domain_path, problem_path, problem_path, true, options);
+  return run_guarded(domain_path, domain_path, problem_path, problem_path, true, options);
 }
 
 PlanResult plan_text(const std::string& domain_text, const std::string& problem_text, const PlanOptions& options,
                      const std::string& domain_name, const std::string& problem_name) {
-  return run(domain_text, domain_name, problem_text, problem_name, false, options);
+  return run_guarded(domain_text, domain_name, problem_text, problem_name, false, options);
 }
 
 const std::vector<SearchName>& search_names() {

@@ -7,13 +7,6 @@
 
 namespace ff {
 
-Deadline::Deadline(double seconds)
-    : active_(seconds > 0),
-      at_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                                 std::chrono::duration<double>(seconds > 0 ? seconds : 0))) {}
-
-bool Deadline::passed() const { return active_ && std::chrono::steady_clock::now() >= at_; }
-
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h) {
   const std::vector<int>& goals = task.goal;
   const int n = static_cast<int>(goals.size());

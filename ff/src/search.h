@@ -5,19 +5,10 @@
 #include <string>
 #include <vector>
 
+#include "ff/limits.h"
 #include "heuristic.h"
 
 namespace ff {
-
-class Deadline {
- public:
-  explicit Deadline(double seconds);  // <= 0: none
-  bool passed() const;
-
- private:
-  bool active_;
-  std::chrono::steady_clock::time_point at_;
-};
 
 struct SearchResult {
   enum class Status { Solved, GaveUp, Unsolvable, TimeLimit, MemoryLimit } status = Status::GaveUp;

@@ -8,9 +8,21 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' |
 // Symbols are printable ASCII: whatever else a file holds is refused, never echoed back.
 bool is_symbol_char(char c) { return c > ' ' && c < 127 && c != '(' && c != ')' && c != ';'; }
 
+size_t count_nodes(const SExpr& e) {
+  size_t n = 1;
+  for (const SExpr& c : e.items) n += count_nodes(c);
+  return n;
+}
+
+bool is_section(const SExpr& e) { return !e.items.empty() && !e.items[0].is_list && e.items[0].atom[0] == ':'; }
+
 }  // namespace
 
-SExpr read_sexpr(const std::string& text, const std::string& file) {
+SExpr read_sexpr(const std::string& text, const std::string& file, const SExprStream& stream) {
+  Budget* const budget = stream.budget;
+  // A node's own size plus a share of its parent's item array: what the held tree costs.
+  constexpr size_t kNodeBytes = 2 * sizeof(SExpr);
+  auto dropped = [&](const SExpr& e) { if (budget) budget->release(count_nodes(e) * kNodeBytes); };
   std::vector<SExpr> open;  // lists being read, innermost last
   SExpr result;
   bool have_result = false, seen_token = false;
@@ -18,7 +30,15 @@ SExpr read_sexpr(const std::string& text, const std::string& file) {
   size_t i = 0;
   const size_t n = text.size();
   auto here = [&] { return Location{file, line, column}; };
-  auto place = [&](SExpr& e) { e.file = &file; e.line = line; e.column = column; };
+  auto place = [&](SExpr& e) {
+    e.file = &file;
+    e.line = line;
+    e.column = column;
+    if (budget) {
+      budget->tick("parsing");
+      budget->charge(kNodeBytes, "parsing");
+    }
+  };
   while (i < n) {
     const char c = text[i];
     if (c == '\n') { ++line; column = 1; ++i; continue; }
@@ -44,8 +64,19 @@ SExpr read_sexpr(const std::string& text, const std::string& file) {
       if (open.empty()) throw Error(here(), "unmatched ')'");
       SExpr done = std::move(open.back());
       open.pop_back();
-      if (open.empty()) { result = std::move(done); have_result = true; }
-      else open.back().items.push_back(std::move(done));
+      if (open.empty()) {
+        result = std::move(done);
+        have_result = true;
+      } else if (open.size() == 1 && stream.on_section && is_section(done)) {
+        stream.on_section(open[0], done);
+        dropped(done);
+      } else if (open.size() == 2 && stream.on_item && open[1].items.size() == 1 && is_section(open[1]) &&
+                 stream.streamed && open[1].items[0].atom == stream.streamed && done.is_list) {
+        stream.on_item(done);
+        dropped(done);
+      } else {
+        open.back().items.push_back(std::move(done));
+      }
       ++i;
       ++column;
     } else if (!is_symbol_char(c)) {

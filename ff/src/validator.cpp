@@ -97,18 +97,18 @@ Validation validate_plan(const pddl::Task& task, const std::vector<std::string>&
     std::istringstream words(lower(plan[step]));
     std::string name, word;
     words >> name;
-    const std::string at = "step " + std::to_string(step) + " (" + plan[step] + "): ";
+    const std::string at = "step " + std::to_string(step) + " (" + printable(plan[step]) + "): ";
     const int index = task.find_action(name);
-    if (index < 0) return {false, at + "unknown action '" + name + "'"};
+    if (index < 0) return {false, at + "unknown action " + quoted(name)};
     const pddl::Action& a = task.actions[index];
     std::vector<int> binding(a.variables.size(), -1);
     int given = 0;
     while (words >> word) {
       if (given >= a.num_parameters) return {false, at + "too many arguments"};
       const int o = task.find_object(word);
-      if (o < 0) return {false, at + "unknown object '" + word + "'"};
+      if (o < 0) return {false, at + "unknown object " + quoted(word)};
       if (!task.object_has_type(o, a.variables[given].types))
-        return {false, at + "object '" + word + "' has the wrong type for " + a.variables[given].name};
+        return {false, at + "object " + quoted(word) + " has the wrong type for " + a.variables[given].name};
       binding[given++] = o;
     }
     if (given != a.num_parameters)

@@ -1,11 +1,13 @@
 // The `ff` command as a process: what it prints where, and its exit statuses.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "pddl_fixtures.h"
@@ -55,6 +57,14 @@ class Command : public ::testing::Test {
     return r;
   }
 
+  std::set<fs::path> entries() const {
+    std::set<fs::path> names;
+    for (const auto& e : fs::recursive_directory_iterator(dir_)) names.insert(e.path());
+    names.erase(dir_ / "stdout");
+    names.erase(dir_ / "stderr");
+    return names;
+  }
+
   fs::path dir_;
 };
 
@@ -71,4 +81,65 @@ TEST_F(Command, ProgressGoesToStderrAndThePlanToStdoutAsFFPrintsIt) {
   EXPECT_EQ(quiet.exit, 0);
   EXPECT_EQ(quiet.err, "");
   EXPECT_EQ(quiet.out.substr(0, quiet.out.find("time spent")), r.out.substr(0, r.out.find("time spent")));
+}
+
+TEST_F(Command, PlanFileIsWrittenWholeOnlyAsARegularFileOrANewPath) {
+  const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);
+  const std::string plan = (dir_ / "plan").string();
+  Outcome r = ff("-q -o " + d + " -f " + p + " --plan-file " + plan);
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(slurp(plan).rfind("(UNSTACK C A)\n", 0), 0u);
+  write("plan", "old contents\n");
+  EXPECT_EQ(ff("-q -o " + d + " -f " + p + " --plan-file " + plan).exit, 0);  // a regular file is replaced
+  EXPECT_EQ(slurp(plan).rfind("(UNSTACK C A)\n", 0), 0u);
+  // A FIFO, a directory, a missing folder: refused before planning; nothing created or left.
+  const std::string fifo = (dir_ / "fifo").string(), folder = (dir_ / "folder").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  fs::create_directories(folder);
+  for (const std::string& target : {fifo, folder, (dir_ / "missing" / "plan").string()}) {
+    const std::set<fs::path> before = entries();
+    Outcome bad = ff("-q -o " + d + " -f " + p + " --plan-file " + target);
+    EXPECT_EQ(bad.exit, 64) << target;
+    EXPECT_NE(bad.err.find("ff: error: --plan-file " + target + ": "), std::string::npos) << bad.err;
+    EXPECT_EQ(entries(), before) << target;
+  }
+  struct stat st;
+  ASSERT_EQ(::stat(fifo.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  ASSERT_EQ(::stat(folder.c_str(), &st), 0);
+  EXPECT_TRUE(S_ISDIR(st.st_mode));
+}
+
+TEST_F(Command, DevicesFifosAndDirectoriesAreNotReadAsPddl) {
+  const std::string d = write("d.pddl", ff::test::kBlocksDomain);
+  Outcome zero = ff("-o " + d + " -f /dev/zero");
+  EXPECT_EQ(zero.exit, 2);
+  EXPECT_NE(zero.err.find("/dev/zero: is a character device, not a PDDL file"), std::string::npos) << zero.err;
+  const std::string fifo = (dir_ / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  Outcome blocked = ff("-o " + d + " -f " + fifo);  // would never return if it waited for a writer
+  EXPECT_EQ(blocked.exit, 2);
+  EXPECT_NE(blocked.err.find("is a FIFO"), std::string::npos) << blocked.err;
+  Outcome folder = ff("-o " + dir_.string() + " -f " + d);
+  EXPECT_EQ(folder.exit, 2);
+  EXPECT_NE(folder.err.find(dir_.string() + ": is a directory, not a PDDL file"), std::string::npos) << folder.err;
+}
+
+TEST_F(Command, ClosedOrFullStdoutIsAnErrorNotASilentSuccess) {
+  const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);
+  Outcome closed = ff("-q -o " + d + " -f " + p, ">&-");
+  EXPECT_EQ(closed.exit, 74);
+  EXPECT_NE(closed.err.find("standard output is closed"), std::string::npos) << closed.err;
+  Outcome full = ff("-q -o " + d + " -f " + p, ">/dev/full");
+  EXPECT_EQ(full.exit, 74);
+  EXPECT_NE(full.err.find("cannot write to standard output"), std::string::npos) << full.err;
+}
+
+TEST_F(Command, HugeOrInfiniteLimitsMeanNoLimit) {
+  const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);
+  for (const char* limit : {"1e10", "3e9", "inf", "1e300"}) {
+    EXPECT_EQ(ff(std::string("-q -t ") + limit + " -m " + limit + " -o " + d + " -f " + p).exit, 0) << limit;
+  }
+  EXPECT_EQ(ff("-q -t nan -o " + d + " -f " + p).exit, 64);
+  EXPECT_EQ(ff("-q -t 0 -o " + d + " -f " + p).exit, 64);
 }

@@ -4,7 +4,13 @@
 #include "pddl_fixtures.h"
 #include "../fuzz/fuzz_target.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
 #include <filesystem>
+#include <future>
 
 using namespace ff;
 
@@ -95,13 +101,89 @@ TEST(Parser, RefusesHostileNesting) {
   EXPECT_NE(parse_error(deep, kTinyProblem).find("nesting deeper than"), std::string::npos);
 }
 
+TEST(Parser, OnlyRegularFilesAreRead) {
+  auto error_of = [](const std::string& path) {
+    try {
+      pddl::read_file(path);
+      return std::string("read");
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(error_of("/dev/zero"), "/dev/zero: is a character device, not a PDDL file: only regular files are read");
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("ff_read_test_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  EXPECT_EQ(error_of(dir.string()), dir.string() + ": is a directory, not a PDDL file: only regular files are read");
+  // A FIFO nobody writes to: refused at once, not waited on.
+  const std::string fifo = (dir / "fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto pending = std::async(std::launch::async, error_of, fifo);
+  if (pending.wait_for(std::chrono::seconds(3)) != std::future_status::ready) {
+    const int unblock = ::open(fifo.c_str(), O_RDWR);  // lets the blocked read end, then fail the test
+    ADD_FAILURE() << "read_file blocked on a FIFO";
+    pending.wait();
+    ::close(unblock);
+  } else {
+    EXPECT_EQ(pending.get(), fifo + ": is a FIFO, not a PDDL file: only regular files are read");
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Parser, MissingFileIsAnError) {
   try {
     pddl::read_file("/nonexistent/domain.pddl");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_EQ(std::string(e.what()), "/nonexistent/domain.pddl: cannot open file");
+    EXPECT_EQ(std::string(e.what()), "/nonexistent/domain.pddl: cannot open file: No such file or directory");
   }
+}
+
+TEST(Parser, MessagesNeverCarryTheContentsOfAFileThatIsNotPddl) {
+  const std::string passwd = "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n";
+  const std::string e = parse_error(passwd, kTinyProblem);
+  EXPECT_EQ(e, "d.pddl:1:1: does not look like PDDL: expected '(define ...)' at the start of the file");
+  EXPECT_EQ(e.find("root"), std::string::npos);
+  // After comments and white space, still not PDDL.
+  EXPECT_NE(parse_error("; a comment\n  secret-token (x)", kTinyProblem).find("2:3: does not look like PDDL"), std::string::npos);
+}
+
+TEST(Parser, MessagesQuoteAShortPrintableExcerptOnly) {
+  // A 100 KB token is cut to 40 characters.
+  const std::string huge = "(define (domain d) (:" + std::string(100000, 'a') + "))";
+  const std::string e = parse_error(huge, kTinyProblem);
+  EXPECT_NE(e.find("unknown domain section ':aaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaaa...' (100001 characters)"), std::string::npos) << e;
+  EXPECT_LT(e.size(), 120u);
+  // Control characters and other bytes are refused by value, never echoed.
+  for (const std::string& bad : {std::string("(define (domain d\x01\x02))"), std::string("(define (domain d\xc3\xa9))"),
+                                std::string("(define (domain d) \x1b[2J)")}) {
+    const std::string m = parse_error(bad, kTinyProblem);
+    EXPECT_NE(m.find("unexpected byte 0x"), std::string::npos) << m;
+    for (char c : m) EXPECT_TRUE(c >= ' ' && c < 127) << "byte " << int(static_cast<unsigned char>(c)) << " in: " << m;
+  }
+}
+
+TEST(Parser, TimedLiteralsAndPreferencesAreNamedNotUndefinedPredicates) {
+  const std::string domain = "(define (domain d) (:predicates (p ?x) (at ?x)))";
+  EXPECT_NE(parse_error(domain, "(define (problem q) (:domain d) (:objects a) (:init (at 10 (p a))) (:goal (p a)))")
+                .find("p.pddl:1:53: timed initial literals (at TIME LITERAL) are not supported"),
+            std::string::npos);
+  EXPECT_NE(parse_error("(define (domain d) (:predicates (p ?x)))",
+                        "(define (problem q) (:domain d) (:objects a) (:init) (:goal (preference g (p a))))")
+                .find("p.pddl:1:61: preferences (preference NAME FORMULA) are not supported"),
+            std::string::npos);
+  EXPECT_NE(parse_error(domain, "(define (problem q) (:domain d) (:objects a) (:init) (:goal (p a)) (:constraints (p a)))")
+                .find("constraints (:constraints) are not supported"),
+            std::string::npos);
+}
+
+TEST(Parser, AnInitialStateIsReadAtomByAtom) {
+  // The atoms of (:init ...) are streamed into the task as they are read: order and errors as before.
+  const std::string domain = "(define (domain d) (:predicates (p ?x) (q ?x ?y)))";
+  pddl::Task t = pddl::parse(domain, "d", "(define (problem q) (:domain d) (:objects a b) (:init (p a) (q a b) (p b)) (:goal (p a)))", "p");
+  ASSERT_EQ(t.init.size(), 3u);
+  EXPECT_EQ(t.init[1].args, (std::vector<int>{0, 1}));
+  EXPECT_EQ(parse_error(domain, "(define (problem q) (:domain d) (:objects a) (:init (p a) (p c)) (:goal (p a)))"),
+            "p.pddl:1:62: undefined object or constant 'c'");
 }
 
 // Inputs the fuzzer found crashing (and hand-made hostile ones) are replayed: each must end in a

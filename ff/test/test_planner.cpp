@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -138,6 +140,89 @@ TEST(Planner, StopsAtTheTimeLimit) {
   EXPECT_LT(r.parse_time + r.ground_time + r.search_time, 2.0);
 }
 
+// One action with 60 parameters over 8 objects: 8^60 bindings to enumerate.
+std::string wide_action_domain() {
+  std::string params, pre;
+  for (int i = 0; i < 60; ++i) {
+    params += " ?v" + std::to_string(i);
+    pre += " (o ?v" + std::to_string(i) + ")";
+  }
+  return "(define (domain wide) (:predicates (o ?x) (g)) (:action a :parameters (" + params + ") :precondition (and" + pre +
+         ") :effect (g)))";
+}
+const std::string kWideProblem = "(define (problem w) (:domain wide) (:objects o1 o2 o3 o4 o5 o6 o7 o8)"
+                                 " (:init (o o1) (o o2) (o o3) (o o4) (o o5) (o o6) (o o7) (o o8)) (:goal (g)))";
+
+// A forall over 5 variables and 60 objects in the goal: 60^5 atoms.
+std::string wide_goal_problem() {
+  std::string objects;
+  for (int i = 0; i < 60; ++i) objects += " x" + std::to_string(i);
+  return "(define (problem f) (:domain fan) (:objects" + objects +
+         ") (:init) (:goal (forall (?a ?b ?c ?d ?e) (r ?a ?b ?c ?d ?e))))";
+}
+const std::string kFanDomain = "(define (domain fan) (:requirements :adl) (:predicates (r ?a ?b ?c ?d ?e))"
+                               " (:action set :parameters (?a ?b ?c ?d ?e) :precondition () :effect (r ?a ?b ?c ?d ?e)))";
+
+double seconds_of(const PlanResult& r) { return r.parse_time + r.ground_time + r.search_time; }
+
+TEST(Planner, TimeLimitCoversGrounding) {
+  PlanOptions o;
+  o.time_limit = 1;
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult r = plan_text(wide_action_domain(), kWideProblem, o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_EQ(r.message, "time limit of 1 s reached while grounding");
+  EXPECT_LT(elapsed, 2.0);
+}
+
+TEST(Planner, MemoryLimitCoversGrounding) {
+  PlanOptions o;
+  o.time_limit = 30;
+  o.memory_limit_mb = 64;
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult r = plan_text(kFanDomain, wide_goal_problem(), o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, PlanStatus::MemoryLimit) << r.message;
+  EXPECT_EQ(r.message, "memory limit of 64 MiB reached while grounding");
+  EXPECT_LT(elapsed, 10.0);
+  // And the same task under a time limit alone stops at it.
+  PlanOptions t;
+  t.time_limit = 1;
+  t.memory_limit_mb = 0;
+  EXPECT_EQ(plan_text(kFanDomain, wide_goal_problem(), t).status, PlanStatus::TimeLimit);
+}
+
+TEST(Planner, MemoryLimitCoversParsing) {
+  std::string init;
+  for (int i = 0; i < 200000; ++i) init += " (p a)";
+  PlanOptions o;
+  o.memory_limit_mb = 8;
+  PlanResult r = plan_text("(define (domain d) (:predicates (p ?x)))",
+                           "(define (problem q) (:domain d) (:objects a) (:init" + init + ") (:goal (p a)))", o);
+  EXPECT_EQ(r.status, PlanStatus::MemoryLimit);
+  EXPECT_EQ(r.message, "memory limit of 8 MiB reached while parsing");
+}
+
+TEST(Planner, HugeLimitsMeanNoLimit) {
+  for (double limit : {1e10, 3e9, 9e9, 1e300, std::numeric_limits<double>::infinity()}) {
+    PlanOptions o;
+    o.time_limit = limit;
+    o.memory_limit_mb = limit;
+    PlanResult r = plan_text(test::kBlocksDomain, test::kSussman, o);
+    EXPECT_EQ(r.status, PlanStatus::Solved) << limit << ": " << r.message;
+  }
+  PlanOptions nan;
+  nan.time_limit = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(plan_text(test::kBlocksDomain, test::kSussman, nan).status, PlanStatus::Solved);
+}
+
+TEST(Planner, ADirectoryIsNotAnEmptyFile) {
+  PlanResult r = plan_files(fs::temp_directory_path().string(), "/nonexistent/p.pddl");
+  EXPECT_EQ(r.status, PlanStatus::InputError);
+  EXPECT_NE(r.message.find("is a directory, not a PDDL file"), std::string::npos) << r.message;
+}
+
 TEST(Planner, InputErrorsComeBackAsMessages) {
   PlanResult r = plan_text(test::kBlocksDomain, "(define (problem p) (:domain blocks) (:objects a) (:init (ontable a)) (:goal (on a)))",
                            {}, "blocks.pddl", "bad.pddl");
@@ -145,7 +230,7 @@ TEST(Planner, InputErrorsComeBackAsMessages) {
   EXPECT_EQ(r.message, "bad.pddl:1:78: predicate 'on' takes 2 argument(s), given 1");
   PlanResult missing = plan_files("/nonexistent/d.pddl", "/nonexistent/p.pddl");
   EXPECT_EQ(missing.status, PlanStatus::InputError);
-  EXPECT_EQ(missing.message, "/nonexistent/d.pddl: cannot open file");
+  EXPECT_EQ(missing.message, "/nonexistent/d.pddl: cannot open file: No such file or directory");
 }
 
 TEST(Planner, IsReentrantAcrossProblems) {

@@ -160,7 +160,7 @@ TEST(Heuristic, AnActionSplitFromADisjunctionIsHelpfulThroughWhicheverDisjunctHo
     (:action knock :parameters () :precondition () :effect (noise))
     (:action lock :parameters () :precondition () :effect (locked))
     (:action fetch :parameters () :precondition () :effect (key))))";
-  for (const std::string init : {"", "(locked) (key)", "(key)"}) {
+  for (const std::string& init : std::vector<std::string>{"", "(locked) (key)", "(key)"}) {
     Fixture f(domain, "(define (problem p) (:domain door) (:init " + init + ") (:goal (inside)))");
     ASSERT_EQ(std::count_if(f.task.actions.begin(), f.task.actions.end(), [](const GroundAction& a) { return a.name == "ENTER"; }), 2);
     RelaxedPlanHeuristic h(f.task);

@@ -3,6 +3,8 @@
 import os
 import subprocess
 import tempfile
+import threading
+import time
 import unittest
 
 import rospkg
@@ -17,6 +19,11 @@ DOMAIN = os.path.join(PKG, "demo/tiago_kitchen/pddl/domain.pddl")
 PROBLEM = os.path.join(PKG, "demo/tiago_kitchen/pddl/both_cans_a_to_b.pddl")
 MALFORMED = os.path.join(PKG, "test/data/pddl/malformed_domain.pddl")
 UNSOLVABLE = os.path.join(PKG, "test/data/pddl/unsolvable_problem.pddl")
+# A forall over 5 variables and 60 objects in the goal: 60^5 atoms to ground (a runaway request).
+FAN_DOMAIN = ("(define (domain fan) (:requirements :adl) (:predicates (r ?a ?b ?c ?d ?e))"
+              " (:action set :parameters (?a ?b ?c ?d ?e) :precondition () :effect (r ?a ?b ?c ?d ?e)))")
+FAN_PROBLEM = ("(define (problem f) (:domain fan) (:objects " + " ".join(f"x{i}" for i in range(60)) +
+               ") (:init) (:goal (forall (?a ?b ?c ?d ?e) (r ?a ?b ?c ?d ?e))))")
 
 
 def validate(domain, problem, plan):
@@ -75,6 +82,75 @@ class FFNodeTest(unittest.TestCase):
         self.assertGreaterEqual(res.search_time, 0)
         valid, message = validate(DOMAIN, PROBLEM, res.plan)
         self.assertTrue(valid, message)
+
+    def call_in_thread(self, **request):
+        """Calls PlanPDDL on its own connection in a thread; returns (thread, results list)."""
+        results = []
+
+        def call():
+            proxy = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL)
+            start = time.monotonic()
+            res = proxy(**request)
+            results.append((res, time.monotonic() - start))
+
+        thread = threading.Thread(target=call, daemon=True)
+        thread.start()
+        return thread, results
+
+    def test_file_contents_never_leak_into_messages(self):
+        res = self.plan_pddl(domain="/etc/passwd", problem=PROBLEM)
+        self.assertFalse(res.success)
+        self.assertIn("/etc/passwd:1:1: does not look like PDDL", res.message)
+        self.assertNotIn("root", res.message)
+
+    def test_devices_and_fifos_are_refused_without_waiting(self):
+        res = self.plan_pddl(domain=DOMAIN, problem="/dev/zero")
+        self.assertIn("/dev/zero: is a character device, not a PDDL file", res.message)
+        with tempfile.TemporaryDirectory() as tmp:
+            fifo = os.path.join(tmp, "fifo")
+            os.mkfifo(fifo)
+            thread, results = self.call_in_thread(domain=DOMAIN, problem=fifo)
+            thread.join(5)
+            if thread.is_alive():  # unblock the node before failing
+                os.close(os.open(fifo, os.O_RDWR))
+                self.fail("ff_node waited on a FIFO")
+            self.assertIn("is a FIFO", results[0][0].message)
+        res = self.plan_pddl(domain=os.path.dirname(DOMAIN), problem=PROBLEM)
+        self.assertIn("is a directory, not a PDDL file", res.message)
+
+    def test_a_second_caller_is_served_while_a_runaway_request_is_cut_by_its_limit(self):
+        runaway, runaway_result = self.call_in_thread(domain=FAN_DOMAIN, problem=FAN_PROBLEM, time_limit=4)
+        time.sleep(0.5)
+        start = time.monotonic()
+        res = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL)(domain=DOMAIN, problem=PROBLEM)
+        self.assertTrue(res.success, res.message)
+        self.assertLess(time.monotonic() - start, 2.0)
+        self.assertTrue(runaway.is_alive(), "the runaway request should still be running")
+        runaway.join(20)
+        self.assertFalse(runaway.is_alive())
+        res, seconds = runaway_result[0]
+        self.assertFalse(res.success)
+        self.assertRegex(res.message, r"(time limit of 4 s|memory limit of 512 MiB) reached while grounding")
+        self.assertLess(seconds, 10)
+        self.assert_good_plan()
+
+    def test_callers_beyond_the_concurrent_plans_are_refused_politely(self):
+        runaways = [self.call_in_thread(domain=FAN_DOMAIN, problem=FAN_PROBLEM, time_limit=3) for _ in range(2)]
+        time.sleep(0.5)
+        start = time.monotonic()
+        res = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL)(domain=DOMAIN, problem=PROBLEM)
+        self.assertLess(time.monotonic() - start, 2.0)
+        self.assertFalse(res.success)
+        self.assertIn("busy: 2 plans are running", res.message)
+        for thread, _ in runaways:
+            thread.join(20)
+        self.assert_good_plan()
+
+    def test_huge_time_limits_mean_the_node_maximum(self):
+        res = self.plan_pddl(domain=DOMAIN, problem=PROBLEM, time_limit=1e300)
+        self.assertTrue(res.success, res.message)
+        res = self.plan_pddl(domain=DOMAIN, problem=PROBLEM, time_limit=float("inf"))
+        self.assertTrue(res.success, res.message)
 
 
 if __name__ == "__main__":

@@ -11,12 +11,22 @@ struct Location {
   int column = 0;
 };
 
-// A token of the input for a message: in quotes, cut to 40 characters, so that a message never
-// carries a file's contents (the lexer admits only printable ASCII into tokens).
+// Input text for a message: cut to 40 characters ("..." marks the cut) and other bytes than
+// printable ASCII shown as '?', so that a message never carries a file's contents (the PDDL lexer
+// admits only printable ASCII into tokens; plan files and node requests may hold anything).
+constexpr size_t kExcerptLength = 40;
+inline std::string printable(const std::string& text) {
+  std::string out = text.substr(0, kExcerptLength);
+  for (char& c : out)
+    if (c < ' ' || c > '~') c = '?';
+  return text.size() > kExcerptLength ? out + "..." : out;
+}
+
+// 'abc', or 'abcd...' (100001 characters) when cut.
 inline std::string quoted(const std::string& token) {
-  constexpr size_t kMax = 40;
-  if (token.size() <= kMax) return "'" + token + "'";
-  return "'" + token.substr(0, kMax) + "...' (" + std::to_string(token.size()) + " characters)";
+  std::string q = "'" + printable(token) + "'";
+  if (token.size() > kExcerptLength) q += " (" + std::to_string(token.size()) + " characters)";
+  return q;
 }
 
 class Error : public std::runtime_error {

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "ff/error.h"
+#include "ff/limits.h"
 
 namespace ff::pddl {
 
@@ -88,12 +89,16 @@ struct Task {
   int find_action(const std::string& name) const;
 };
 
-// Parses domain then problem into one task. Throws ff::Error naming file, line and column.
+// Parses domain then problem into one task. Throws ff::Error naming file, line and column, and
+// LimitReached when the budget (may be null) runs out.
 Task parse(const std::string& domain_text, const std::string& domain_file,
-           const std::string& problem_text, const std::string& problem_file);
-void parse_domain(const std::string& text, const std::string& file, Task& task);
-void parse_problem(const std::string& text, const std::string& file, Task& task);
+           const std::string& problem_text, const std::string& problem_file, Budget* budget = nullptr);
+void parse_domain(const std::string& text, const std::string& file, Task& task, Budget* budget = nullptr);
+void parse_problem(const std::string& text, const std::string& file, Task& task, Budget* budget = nullptr);
 
-std::string read_file(const std::string& path);  // throws ff::Error when unreadable
+// The contents of a regular file (a symbolic link to one is fine). Devices, FIFOs, sockets and
+// directories are refused without being read (or, for a FIFO, waited on). Throws ff::Error when
+// unreadable, LimitReached when the file alone exceeds the budget's memory.
+std::string read_file(const std::string& path, Budget* budget = nullptr);
 
 }  // namespace ff::pddl

@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "ff/limits.h"
 #include "ff/pddl.h"
 
 namespace ff {
@@ -31,7 +32,8 @@ struct GroundTask {
 
 // Grounds a lifted task: statics evaluated, quantifiers expanded, negations compiled to
 // complementary facts, disjunctions split, then only relaxed-reachable facts and actions kept.
-// Throws ff::Error when a formula's disjunctive normal form grows past 100,000 disjuncts.
-GroundTask ground(const pddl::Task& task);
+// Throws ff::Error when a formula's disjunctive normal form grows past 100,000 disjuncts, and
+// LimitReached when the budget (may be null) runs out.
+GroundTask ground(const pddl::Task& task, Budget* budget = nullptr);
 
 }  // namespace ff
