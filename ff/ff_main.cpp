@@ -12,6 +12,7 @@
 #include <string>
 
 #include "ff/limits.h"
+#include "ff/pddl.h"
 #include "ff/planner.h"
 
 namespace {
@@ -37,25 +38,16 @@ void usage(FILE* out) {
                "             64 usage error, 74 output error (stdout or plan file not writable)\n");
 }
 
-std::string describe(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 // "" when path may be written: a regular file or a new name in an existing directory.
 std::string plan_file_problem(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) == 0)
-    return S_ISREG(st.st_mode) ? "" : "is " + describe(st.st_mode) + ": only a regular file or a new path is written";
+    return S_ISREG(st.st_mode) ? "" : std::string("is ") + ff::pddl::kind_of_file(st.st_mode) + ": only a regular file or a new path is written";
   if (errno != ENOENT) return std::strerror(errno);
   const size_t slash = path.rfind('/');
   const std::string dir = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
   if (::stat(dir.c_str(), &st) != 0) return "its folder " + dir + ": " + std::strerror(errno);
-  if (!S_ISDIR(st.st_mode)) return "its folder " + dir + " is " + describe(st.st_mode);
+  if (!S_ISDIR(st.st_mode)) return "its folder " + dir + " is " + ff::pddl::kind_of_file(st.st_mode);
   return "";
 }
 

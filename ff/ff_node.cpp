@@ -81,10 +81,14 @@ class FFNode {
     ff::PlanResult failed;
     try {
       if (!is_text(domain) && !is_text(problem)) return ff::plan_files(domain, problem, o);
-      auto text_of = [](const std::string& s) { return is_text(s) ? s : ff::pddl::read_file(s); };
+      ff::Budget reading(0, o.memory_limit_mb);  // a path next to PDDL text: its size counts as in plan_files
+      auto text_of = [&](const std::string& s) { return is_text(s) ? s : ff::pddl::read_file(s, &reading); };
       auto name_of = [](const std::string& s, const char* text_name) { return is_text(s) ? std::string(text_name) : s; };
       return ff::plan_text(text_of(domain), text_of(problem), o, name_of(domain, "<domain>"), name_of(problem, "<problem>"));
     } catch (const ff::Error& e) {
+      failed.message = e.what();
+    } catch (const ff::LimitReached& e) {
+      failed.status = ff::PlanStatus::MemoryLimit;
       failed.message = e.what();
     } catch (const std::exception& e) {  // the node must survive the request
       failed.message = std::string("internal error: ") + e.what();

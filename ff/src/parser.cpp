@@ -46,9 +46,7 @@ int Task::find_object(const std::string& name) const { return find_by_name(objec
 int Task::find_predicate(const std::string& name) const { return find_by_name(predicates, name); }
 int Task::find_action(const std::string& name) const { return find_by_name(actions, name); }
 
-namespace {
-
-const char* kind_of_file(mode_t mode) {
+const char* kind_of_file(unsigned mode) {
   if (S_ISDIR(mode)) return "a directory";
   if (S_ISCHR(mode)) return "a character device";
   if (S_ISBLK(mode)) return "a block device";
@@ -56,6 +54,8 @@ const char* kind_of_file(mode_t mode) {
   if (S_ISSOCK(mode)) return "a socket";
   return "not a regular file";
 }
+
+namespace {
 
 [[noreturn]] void refuse(const std::string& path, mode_t mode) {
   throw Error(Location{path, 0, 0}, std::string("is ") + kind_of_file(mode) +

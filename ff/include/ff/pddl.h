@@ -100,5 +100,7 @@ void parse_problem(const std::string& text, const std::string& file, Task& task,
 // directories are refused without being read (or, for a FIFO, waited on). Throws ff::Error when
 // unreadable, LimitReached when the file alone exceeds the budget's memory.
 std::string read_file(const std::string& path, Budget* budget = nullptr);
+// What a file of this st_mode is, for messages: "a directory", "a FIFO", ...
+const char* kind_of_file(unsigned mode);
 
 }  // namespace ff::pddl
