@@ -299,7 +299,7 @@ class Grounder {
     const std::vector<int>& typed = objects_of(a.variables[i]);
     const std::vector<int>* domain = candidates_for(a, i, binding, checks_at[i + 1]);
     for (int o : *domain) {
-      if (budget_) budget_->tick("grounding");
+      tick();
       if (domain != &typed && !task_.object_has_type(o, a.variables[i].types)) continue;
       binding[i] = o;
       bool ok = true;
@@ -424,6 +424,9 @@ class Grounder {
   void charge(size_t bytes) {
     if (budget_) budget_->charge(bytes, "grounding");
   }
+  void tick() {
+    if (budget_) budget_->tick("grounding");
+  }
 
   // A candidate and, later, its ground action and the reachability counters: about three times
   // its lists.
@@ -485,6 +488,7 @@ class Grounder {
   void add_new_candidates() {
     grow_atom_tables();
     for (int i = static_cast<int>(reachable_.size()); i < static_cast<int>(candidates_.size()); ++i) {
+      tick();
       reachable_.push_back(0);
       fired_.emplace_back(candidates_[i].effects.size(), 0);
       effect_missing_.emplace_back(candidates_[i].effects.size(), 0);
@@ -499,6 +503,7 @@ class Grounder {
       const int atom = queue_.back();
       queue_.pop_back();
       for (size_t w = 0; w < waiting_[atom].size(); ++w) {
+        tick();
         const auto [candidate, effect] = waiting_[atom][w];
         if (effect < 0) {
           if (--pre_missing_[candidate] == 0) make_reachable(candidate);
@@ -579,6 +584,7 @@ class Grounder {
     std::vector<GroundAction> actions;
     actions.reserve(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
+      tick();
       if (!reachable_[i]) continue;
       const Candidate& c = candidates_[i];
       GroundAction a;
@@ -641,13 +647,14 @@ class Grounder {
 
   // Backward relevance from the goal: keep facts some goal or kept action needs, and actions
   // that add one; then renumber the facts densely.
-  static void prune_irrelevant(GroundTask& g) {
+  void prune_irrelevant(GroundTask& g) {
     const int n = static_cast<int>(g.facts.size());
     std::vector<char> relevant(n, 0), kept(g.actions.size(), 0);
     for (int f : g.goal) relevant[f] = 1;
     for (bool changed = true; changed;) {
       changed = false;
       for (size_t i = 0; i < g.actions.size(); ++i) {
+        tick();
         if (kept[i]) continue;
         bool useful = false;
         for (const GroundEffect& e : g.actions[i].effects)

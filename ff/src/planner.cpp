@@ -79,8 +79,13 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   found.status = SearchResult::Status::GaveUp;
   if (options.mode == SearchMode::EhcThenBestFirst) {
     result.search = "EHC";
-    const std::vector<std::vector<int>> agenda = options.goal_agenda ? goal_agenda(task, h) : std::vector<std::vector<int>>{task.goal};
-    found = enforced_hill_climbing(task, h, agenda, deadline, options.progress);
+    std::vector<std::vector<int>> agenda{task.goal};
+    try {
+      if (options.goal_agenda) agenda = goal_agenda(task, h, deadline);
+      found = enforced_hill_climbing(task, h, agenda, deadline, options.progress);
+    } catch (const LimitReached&) {
+      found.status = SearchResult::Status::TimeLimit;
+    }
     if (found.status == SearchResult::Status::GaveUp && options.progress)
       options.progress("enforced hill-climbing gave up (" + found.why_gave_up + "): best-first search from the initial state");
   }

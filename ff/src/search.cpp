@@ -7,7 +7,7 @@
 
 namespace ff {
 
-std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h) {
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline) {
   const std::vector<int>& goals = task.goal;
   const int n = static_cast<int>(goals.size());
   if (n <= 1) return {goals};
@@ -23,6 +23,7 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   // before[a][b]: goal a must be achieved before goal b.
   std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
   for (int b = 0; b < n; ++b) {
+    if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
     const int fb = goals[b];
     // False set of b: facts every achiever of b deletes.
     std::vector<int> false_set;

@@ -22,8 +22,9 @@ using Progress = std::function<void(const std::string&)>;
 // Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
 // A goal A is ordered before B when, approximately, A cannot be reached once B holds without
 // destroying B. Each entry is the union of all goals up to that level.
-// The reachability tests run on h's relaxed actions.
-std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h);
+// The reachability tests run on h's relaxed actions: one per goal, each over all actions, so the
+// deadline is looked at before each (LimitReached when it has passed).
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
 
 // Enforced hill-climbing's order of the preferred (helpful) actions of an evaluation: which
 // improving successor it finds first. Reads the evaluation's relaxed-plan fields.

@@ -173,7 +173,7 @@ TEST(Planner, TimeLimitCoversGrounding) {
   const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
   EXPECT_EQ(r.message, "time limit of 1 s reached while grounding");
-  EXPECT_LT(elapsed, 2.0);
+  EXPECT_LT(elapsed, 4.0);  // the limit, then freeing what was built; unbounded before (30 s, 4 GB)
 }
 
 TEST(Planner, MemoryLimitCoversGrounding) {

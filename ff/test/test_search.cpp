@@ -218,7 +218,7 @@ TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
   Fixture f(test::kBlocksDomain, test::kSussman);
   RelaxedPlanHeuristic h(f.task);
   const Deadline none(0);
-  SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task, h), none);
+  SearchResult ehc = enforced_hill_climbing(f.task, h, goal_agenda(f.task, h, none), none);
   SearchResult bfs = weighted_best_first(f.task, h, none);
   for (const SearchResult* r : {&ehc, &bfs}) {
     ASSERT_EQ(r->status, SearchResult::Status::Solved);
@@ -240,10 +240,13 @@ TEST(Search, GoalAgendaOrdersATowerBottomUp) {
     (:goal (and (on a b) (on b c) (on c d)))))";
   Fixture f(test::kBlocksDomain, problem);
   RelaxedPlanHeuristic h(f.task);
-  std::vector<std::vector<int>> agenda = goal_agenda(f.task, h);
+  std::vector<std::vector<int>> agenda = goal_agenda(f.task, h, Deadline(0));
   ASSERT_EQ(agenda.size(), 3u);
   EXPECT_EQ(f.task.facts[agenda[0][0]], "(ON C D)");
   EXPECT_EQ(agenda[2].size(), 3u);
+  // One reachability analysis per goal over all actions (a minute on Satellite p33's 978,536):
+  // the deadline is looked at before each.
+  EXPECT_THROW(goal_agenda(f.task, h, Deadline(1e-9)), LimitReached);
 }
 
 TEST(Search, BestFirstProvesUnsolvableWhenTheRelaxationCannot) {

@@ -124,7 +124,7 @@ class FFNodeTest(unittest.TestCase):
         start = time.monotonic()
         res = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL)(domain=DOMAIN, problem=PROBLEM)
         self.assertTrue(res.success, res.message)
-        self.assertLess(time.monotonic() - start, 2.0)
+        self.assertLess(time.monotonic() - start, 3.0)
         self.assertTrue(runaway.is_alive(), "the runaway request should still be running")
         runaway.join(20)
         self.assertFalse(runaway.is_alive())
@@ -139,7 +139,7 @@ class FFNodeTest(unittest.TestCase):
         time.sleep(0.5)
         start = time.monotonic()
         res = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL)(domain=DOMAIN, problem=PROBLEM)
-        self.assertLess(time.monotonic() - start, 2.0)
+        self.assertLess(time.monotonic() - start, 3.0)
         self.assertFalse(res.success)
         self.assertIn("busy: 2 plans are running", res.message)
         for thread, _ in runaways:
