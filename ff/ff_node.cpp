@@ -115,16 +115,19 @@ class FFNode {
   bool plan_pddl(flextamp::PlanPDDL::Request& req, flextamp::PlanPDDL::Response& res) {
     Slot slot(*this);
     std::string error = slot.taken() ? "" : busy_message();
-    const ff::PlanOptions o = options(req.time_limit, req.search, error);
+    ff::PlanOptions o = options(req.time_limit, req.search, error);
+    o.excluded_actions = req.exclude;
     if (!error.empty()) {
       ROS_ERROR("ff_node: %s", error.c_str());
       res.success = false;
+      res.status = slot.taken() ? ff::to_string(ff::PlanStatus::InputError) : "busy";
       res.message = error;
       return true;
     }
     const ff::PlanResult r = run(req.domain, req.problem, o);
     log(r);
     res.success = r.status == ff::PlanStatus::Solved;
+    res.status = ff::to_string(r.status);
     res.plan = r.plan;
     res.message = r.message;
     res.parse_time = r.parse_time;

@@ -3,6 +3,7 @@
 // normal form with statics evaluated, DNF split, relaxed reachability, negation compilation,
 // backward relevance, renumbering.
 #include <algorithm>
+#include <sstream>
 #include <cctype>
 #include <map>
 #include <unordered_map>
@@ -42,7 +43,8 @@ struct Candidate {
 
 class Grounder {
  public:
-  Grounder(const pddl::Task& task, Budget* budget) : task_(task), budget_(budget), transient_{budget}, static_true_(task.init) {
+  Grounder(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded)
+      : task_(task), budget_(budget), transient_{budget}, static_true_(task.init), excluded_(normalised(excluded)) {
     fluent_.assign(task.predicates.size(), false);
     for (const auto& a : task.actions) {
       literal_precondition_.push_back(is_conjunction_of_literals(a.precondition));
@@ -534,6 +536,18 @@ class Grounder {
     return upper(name + ")");
   }
 
+  // "pick  tiago RedCan" -> "PICK TIAGO REDCAN": ground action names as they are printed.
+  static std::vector<std::string> normalised(const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::string& name : names) {
+      std::istringstream words(name);
+      std::string word, joined;
+      while (words >> word) joined += (joined.empty() ? "" : " ") + upper(word);
+      if (!joined.empty()) out.push_back(joined);
+    }
+    return out;
+  }
+
   static std::string upper(std::string s) {
     for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     return s;
@@ -634,14 +648,28 @@ class Grounder {
       if (pos_fact[atom] >= 0 && in_init[atom]) g.init.push_back(pos_fact[atom]);
       if (neg_fact[atom] >= 0 && !in_init[atom]) g.init.push_back(neg_fact[atom]);
     }
-    g.actions = std::move(actions);
-    prune_irrelevant(g);
-    for (GroundAction& a : g.actions) {
-      if (a.schema < 0) { a.name = "REACH-GOAL"; ++g.num_artificial; continue; }
+    for (GroundAction& a : actions) {
+      if (a.schema < 0) { a.name = "REACH-GOAL"; continue; }
       a.name = task_.actions[a.schema].name;
       for (int o : a.args) a.name += " " + task_.objects[o].name;
       a.name = upper(a.name);
     }
+    // Ground actions the caller excludes (a TAMP client's geometrically infeasible steps) are
+    // dropped before relevance, as if their schema had no such binding.
+    if (!excluded_.empty()) {
+      std::vector<char> used(excluded_.size(), 0);
+      actions.erase(std::remove_if(actions.begin(), actions.end(), [&](const GroundAction& a) {
+        auto it = std::find(excluded_.begin(), excluded_.end(), a.name);
+        if (a.schema < 0 || it == excluded_.end()) return false;
+        used[it - excluded_.begin()] = 1;
+        return true;
+      }), actions.end());
+      for (size_t i = 0; i < excluded_.size(); ++i)
+        if (!used[i]) g.warnings.push_back("no ground action '" + excluded_[i] + "' to exclude");
+    }
+    g.actions = std::move(actions);
+    prune_irrelevant(g);
+    for (const GroundAction& a : g.actions) g.num_artificial += a.schema < 0;
     return g;
   }
 
@@ -706,6 +734,7 @@ class Grounder {
   std::vector<bool> fluent_;
   std::vector<bool> literal_precondition_, unconditional_effects_;  // per schema: the fast paths of instantiate_action
   StaticAtoms static_true_;
+  std::vector<std::string> excluded_;  // ground action names, normalised
   std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
   std::vector<pddl::Atom> atoms_;
@@ -728,6 +757,8 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const pddl::Task& task, Budget* budget) { return Grounder(task, budget).run(); }
+GroundTask ground(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded_actions) {
+  return Grounder(task, budget, excluded_actions).run();
+}
 
 }  // namespace ff

@@ -281,3 +281,21 @@ TEST(BenchmarkSubset, QuickInstancesAreSolvedWithValidPlans) {
   }
   EXPECT_EQ(checked, 379);
 }
+
+// A TAMP client excludes the ground actions it found geometrically infeasible: the plan goes
+// another way, or there is none.
+TEST(Planner, ExcludedGroundActionsAreNotUsed) {
+  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  EXPECT_EQ(plan_and_validate(domain, problem).plan, std::vector<std::string>{"DRIVE A B"});
+  PlanOptions o;
+  o.excluded_actions = {"drive  a B"};  // any case and spacing
+  const PlanResult around = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(around.plan, (std::vector<std::string>{"DRIVE A C", "DRIVE C B"}));
+  o.excluded_actions = {"DRIVE A B", "DRIVE C B", "FLY A B"};
+  const PlanResult none = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(none.status, PlanStatus::Unsolvable) << none.message;
+  EXPECT_NE(std::find(none.warnings.begin(), none.warnings.end(), "no ground action 'FLY A B' to exclude"), none.warnings.end());
+}

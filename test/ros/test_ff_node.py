@@ -83,6 +83,20 @@ class FFNodeTest(unittest.TestCase):
         valid, message = validate(DOMAIN, PROBLEM, res.plan)
         self.assertTrue(valid, message)
 
+    def test_excluded_actions_and_the_status(self):
+        res = self.plan_pddl(domain=DOMAIN, problem=PROBLEM)
+        self.assertEqual(res.status, "solved")
+        self.assertEqual(self.plan_pddl(domain=MALFORMED, problem=PROBLEM).status, "input-error")
+        self.assertEqual(self.plan_pddl(domain=DOMAIN, problem=UNSOLVABLE).status, "unsolvable")
+        for step in res.plan:  # each step excluded in turn: another valid plan without it, or none
+            other = self.plan_pddl(domain=DOMAIN, problem=PROBLEM, exclude=[step.lower()])
+            if other.success:
+                self.assertNotIn(step, other.plan)
+                valid, message = validate(DOMAIN, PROBLEM, other.plan)
+                self.assertTrue(valid, message)
+            else:
+                self.assertEqual(other.status, "unsolvable", other.message)
+
     def call_in_thread(self, **request):
         """Calls PlanPDDL on its own connection in a thread; returns (thread, results list)."""
         results = []

@@ -29,6 +29,9 @@ struct PlanOptions {
   // Called with a line (no newline) when a search's best goal distance improves and when enforced
   // hill-climbing gives up for best-first search; empty: silent.
   std::function<void(const std::string&)> progress;
+  // Ground actions the plan must not use ("PICK TIAGO REDCAN COUNTERA", any case): what a TAMP
+  // client found geometrically infeasible.
+  std::vector<std::string> excluded_actions;
 };
 
 enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError };

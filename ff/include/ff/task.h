@@ -28,12 +28,14 @@ struct GroundTask {
   std::vector<int> goal;            // facts
   enum class GoalStatus { Normal, TriviallyTrue, TriviallyFalse } goal_status = GoalStatus::Normal;
   int num_artificial = 0;           // goal actions (disjunctive goals); never printed in a plan
+  std::vector<std::string> warnings;  // e.g. an excluded action that does not exist
 };
 
 // Grounds a lifted task: statics evaluated, quantifiers expanded, negations compiled to
 // complementary facts, disjunctions split, then only relaxed-reachable facts and actions kept.
 // Throws ff::Error when a formula's disjunctive normal form grows past 100,000 disjuncts, and
-// LimitReached when the budget (may be null) runs out.
-GroundTask ground(const pddl::Task& task, Budget* budget = nullptr);
+// LimitReached when the budget (may be null) runs out. Ground actions named in excluded_actions
+// ("PICK TIAGO REDCAN COUNTERA", any case and spacing) are left out.
+GroundTask ground(const pddl::Task& task, Budget* budget = nullptr, const std::vector<std::string>& excluded_actions = {});
 
 }  // namespace ff
