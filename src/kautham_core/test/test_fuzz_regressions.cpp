@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -29,24 +30,38 @@ std::string read_all(const std::filesystem::path& p) {
   return text.str();
 }
 
-// "" when the input ran to its end within the time limit, else what happened.
+// Resident memory of a process, in bytes (0 when it is gone).
+size_t resident_bytes(pid_t pid) {
+  std::ifstream statm("/proc/" + std::to_string(pid) + "/statm");
+  size_t pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return resident * static_cast<size_t>(::sysconf(_SC_PAGESIZE));
+}
+
+// "" when the input ran to its end within the limits (10 s, 2 GB), else what happened.
 std::string replay(const std::string& input, const std::filesystem::path& dir, int seconds = 10) {
+  std::fflush(nullptr);  // else the child's exit writes gtest's buffered output a second time
   const pid_t child = ::fork();
   if (child == 0) {
     fuzz::run_readers(input, dir);
     ::_exit(0);
   }
   int status = 0;
+  std::string stopped = "still running after " + std::to_string(seconds) + " s";
   for (auto end = std::chrono::steady_clock::now() + std::chrono::seconds(seconds); std::chrono::steady_clock::now() < end;) {
     if (::waitpid(child, &status, WNOHANG) == child) {
       if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
       return WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status)) : "exit status " + std::to_string(WEXITSTATUS(status));
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (resident_bytes(child) > (size_t{2} << 30)) {
+      stopped = "over 2 GB of memory";
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
   ::kill(child, SIGKILL);
   ::waitpid(child, &status, 0);
-  return "still running after " + std::to_string(seconds) + " s";
+  return stopped;
 }
 
 }  // namespace
@@ -59,7 +74,7 @@ TEST(FuzzRegressions, HostileInputsEndInErrors) {
     EXPECT_EQ(replay(read_all(entry.path()), dir.path("case")), "") << entry.path();
     ++replayed;
   }
-  EXPECT_GE(replayed, 3);
+  EXPECT_GE(replayed, 10);
 }
 
 // Undefined behaviour that a build without UBSan does not show: an index beyond int is refused
