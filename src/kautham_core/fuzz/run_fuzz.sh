@@ -287,8 +287,12 @@ DICT
 cd "$work"  # read_problem_text looks beside the current directory
 mode=()
 [ "$jobs" -gt 0 ] && mode=(-fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
-UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 \
+# Coin's SoDB::init, run once per process, keeps a field instance that LeakSanitizer reports at
+# exit; libFuzzer then writes the empty input as crash-da39a3ee... (not a finding).
+printf 'leak:SoSFTime::createInstance\n' > "$work/lsan.supp"
+status=0
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$work/lsan.supp" \
 "$work/fuzz_readers" "$work/corpus" -dict="$work/readers.dict" "${mode[@]}" -max_total_time="$seconds" -max_len=32768 -timeout=10 \
-  -rss_limit_mb=2048 -close_fd_mask=1 -artifact_prefix="$here/regressions/" -print_final_stats=1 </dev/null
-# Fork mode leaves an empty crash- file behind, which replays without a finding.
+  -rss_limit_mb=2048 -close_fd_mask=1 -artifact_prefix="$here/regressions/" -print_final_stats=1 </dev/null || status=$?
 find "$here/regressions" -name "crash-*" -empty -delete
+exit "$status"
