@@ -9,12 +9,16 @@
 #include <Inventor/nodes/SoShape.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <tinyxml2.h>
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <mutex>
+#include <regex>
 
 #include "error.h"
 #include "xml_input.h"
@@ -46,7 +50,10 @@ void add_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& trans
 
 TriangleMesh load_with_assimp(const std::string& path) {
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  // ValidateDataStructure: a malformed file (an OFF header promising more faces than it has) is
+  // refused instead of failing one of assimp's assertions, which aborts.
+  const aiScene* scene = importer.ReadFile(
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) throw Error(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
   // assimp folds a COLLADA file's <unit> and <up_axis> into the root node's transform; Kautham
   // takes the vertices as written (only the URDF's scale applies), so that transform is left out.
@@ -84,16 +91,63 @@ TriangleMesh load_with_coin(const std::string& path) {
   return mesh;
 }
 
-using MeshLoader = TriangleMesh (*)(const std::string&);
-const std::map<std::string, MeshLoader> kLoadersByExtension = {
-    {".iv", load_with_coin}, {".wrl", load_with_coin}, {".vrml", load_with_coin}};
+// What assimp and Coin are known to mishandle is refused before they read a file: they trust it.
+void check_nothing(const std::string&) {}
+
+// A non-number among COLLADA's index or value lists makes assimp allocate gigabytes.
+void check_collada_arrays(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed COLLADA: ") + doc.ErrorName());
+  std::function<void(const tinyxml2::XMLElement*)> visit = [&](const tinyxml2::XMLElement* e) {
+    const std::string tag = e->Name();
+    if (tag == "p" || tag == "float_array" || tag == "int_array" || tag == "vcount" || tag == "v" || tag == "h") parse_numbers(text_of(e), path, where(e));
+    for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) visit(c);
+  };
+  if (doc.RootElement()) visit(doc.RootElement());
+}
+
+// assimp 5.2 reads a PLY header without end_header for ever.
+void check_ply_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string head(64 * 1024, '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  if (head.find("end_header") == std::string::npos) throw Error(path, "", "a PLY file needs an end_header line in its first 64 KiB");
+}
+
+// Open Inventor and VRML nodes can name other files (File, Inline, textures): Coin would read
+// them, devices included. Such meshes are refused.
+void check_inventor_references(const std::string& path) {
+  static const std::regex names_a_file(R"(\b(File|Inline|SoFile|filename|url)\b)");
+  if (std::regex_search(read_text_file(path), names_a_file))
+    throw Error(path, "", "the mesh names other files (File, Inline, filename or url): such meshes are not read");
+}
+
+struct MeshFormat {
+  TriangleMesh (*load)(const std::string&);
+  void (*check)(const std::string&);
+};
+const std::map<std::string, MeshFormat> kFormatsByExtension = {
+    {".iv", {load_with_coin, check_inventor_references}}, {".wrl", {load_with_coin, check_inventor_references}},
+    {".vrml", {load_with_coin, check_inventor_references}}, {".dae", {load_with_assimp, check_collada_arrays}},
+    {".stl", {load_with_assimp, check_nothing}}, {".obj", {load_with_assimp, check_nothing}},
+    {".ply", {load_with_assimp, check_ply_header}}, {".off", {load_with_assimp, check_nothing}},
+    {".3ds", {load_with_assimp, check_nothing}}, {".gltf", {load_with_assimp, check_nothing}},
+    {".glb", {load_with_assimp, check_nothing}}, {".fbx", {load_with_assimp, check_nothing}}};
 
 }  // namespace
 
 TriangleMesh load_mesh(const std::string& path) {
   require_regular_file(path);
-  auto it = kLoadersByExtension.find(lower_extension(path));
-  TriangleMesh mesh = (it == kLoadersByExtension.end() ? load_with_assimp : it->second)(path);
+  auto it = kFormatsByExtension.find(lower_extension(path));
+  if (it == kFormatsByExtension.end()) {
+    std::string known;
+    for (const auto& format : kFormatsByExtension) known += (known.empty() ? "" : " ") + format.first;
+    throw Error(path, "", "mesh format not read (the formats read: " + known + ")");
+  }
+  it->second.check(path);
+  TriangleMesh mesh = it->second.load(path);
   if (mesh.triangles.empty()) throw Error(path, "", "the mesh has no triangles");
   return mesh;
 }

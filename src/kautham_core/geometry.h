@@ -1,6 +1,7 @@
 // Shapes to FCL collision geometry: URDF primitives, and meshes loaded once per (file, scale).
 // Mesh loaders are chosen by file extension: Coin3D for Open Inventor / VRML (.iv .wrl .vrml),
-// assimp for the rest (.dae .stl .obj .ply ...). A loader is one function and one table entry.
+// assimp for .dae .stl .obj .ply .off .3ds .gltf .glb .fbx; other extensions are refused. A format is
+// one table entry: its loader and a check of what that loader mishandles.
 #pragma once
 #include <fcl/fcl.h>
 

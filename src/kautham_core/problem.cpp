@@ -11,6 +11,15 @@
 namespace kautham {
 namespace fs = std::filesystem;
 
+namespace {
+// Whether something is at the path; a name the system refuses (a component over 255 bytes, say)
+// is not there.
+bool exists(const std::string& path) {
+  std::error_code error;
+  return fs::exists(path, error) && !error;
+}
+}  // namespace
+
 std::string resolve_file(const std::string& name, const std::vector<std::string>& dirs, const std::string& referrer) {
   std::string stripped = name;
   const std::string package = "package://";
@@ -20,7 +29,7 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
     stripped = stripped.substr(7);
   }
   if (fs::path(stripped).is_absolute()) {
-    if (fs::exists(stripped)) {
+    if (exists(stripped)) {
       require_regular_file(stripped);
       return stripped;
     }
@@ -31,9 +40,11 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
     for (const std::string& dir : dirs)
       for (const std::string& c : candidates) {
         const fs::path p = fs::path(dir) / c;
-        if (fs::exists(p)) {
+        if (exists(p.string())) {
           require_regular_file(p.string());
-          return fs::weakly_canonical(p).string();
+          std::error_code error;
+          const fs::path canonical = fs::weakly_canonical(p, error);
+          return (error ? p : canonical).string();
         }
       }
   }
@@ -182,11 +193,13 @@ ProblemSpec read_document(const tinyxml2::XMLDocument& doc, const std::string& p
 
 ProblemSpec read_problem(const std::string& path, const std::vector<std::string>& caller_dirs) {
   tinyxml2::XMLDocument doc;
-  if (!fs::exists(path)) throw Error(path, "", "cannot open problem file");
+  if (!exists(path)) throw Error(excerpt(path, 200), "", "cannot open problem file");
   require_regular_file(path);
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
-  return read_document(doc, path, fs::absolute(path).parent_path(), caller_dirs);
+  std::error_code error;
+  const fs::path absolute = fs::absolute(path, error);
+  return read_document(doc, path, (error ? fs::path(path) : absolute).parent_path(), caller_dirs);
 }
 
 ProblemSpec read_problem_text(const std::string& xml, const std::vector<std::string>& caller_dirs) {

@@ -73,7 +73,10 @@ std::vector<LinkElements> links_as_written(const std::string& text, const std::s
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
   std::vector<LinkElements> links;
+  // urdfdom reads the first <robot> element: so do we, and nothing else may stand beside it.
   const tinyxml2::XMLElement* robot = doc.RootElement();
+  if (!robot || std::string(robot->Name()) != "robot" || robot->NextSiblingElement())
+    throw Error(path, "", "expected one root element <robot>");
   for (const tinyxml2::XMLElement* l = robot ? robot->FirstChildElement("link") : nullptr; l; l = l->NextSiblingElement("link")) {
     if (!l->Attribute("name")) continue;
     LinkElements link{l->Attribute("name"), l->GetLineNum()};
@@ -173,6 +176,7 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
   for (size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
   for (const std::string& n : names) {
     urdf::LinkConstSharedPtr l = urdf->getLink(n);
+    if (!l) throw Error(path, "<link name=\"" + excerpt(n) + "\">", "urdfdom did not read this link");
     Link link;
     link.name = n;
     const std::string where = path + ": <link name=\"" + n + "\">";
@@ -216,6 +220,8 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
       if (model.links[c].parent == i) visit(static_cast<int>(c));
   };
   visit(0);
+  // Links no chain of joints joins to the root (urdfdom accepts a cycle of joints beside it).
+  if (model.order.size() != model.links.size()) throw Error(path, "", "the joints do not join every link to the root link (a cycle of joints?)");
   return model;
 }
 

@@ -2,7 +2,9 @@
 
 #include <tinyxml2.h>
 
+#include <cmath>
 #include <cstdio>
+#include <limits>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -12,6 +14,16 @@
 #include "xml_input.h"
 
 namespace kautham {
+
+namespace {
+// A robot or link index: a whole number in [0, INT_MAX]; 0 when absent.
+int index_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& path) {
+  const double v = number_attribute(e, name, path, false, 0);
+  if (!(v >= 0 && v <= std::numeric_limits<int>::max() && v == std::floor(v)))
+    throw Error(path, where(e), std::string("attribute '") + name + "' must be a whole number from 0, found " + excerpt(e->Attribute(name)));
+  return static_cast<int>(v);
+}
+}  // namespace
 
 TaskFile read_task_file(const std::string& path) {
   require_regular_file(path);
@@ -39,8 +51,8 @@ TaskFile read_task_file(const std::string& path) {
       if (tag == "Transfer") {
         if (!e->Attribute("object")) throw Error(path, where(e), "missing attribute 'object'");
         s.object = e->Attribute("object");
-        s.robot = static_cast<int>(number_attribute(e, "robot", path, false, 0));
-        s.link = static_cast<int>(number_attribute(e, "link", path, false, 0));
+        s.robot = index_attribute(e, "robot", path);
+        s.link = index_attribute(e, "link", path);
       }
       for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         if (std::string(c->Name()) != "Conf") throw Error(path, where(c), "expected <Conf>");
