@@ -31,7 +31,7 @@ for f in xml_input pose problem robot_model controls geometry parametrisation ro
   objects+=("$o")
 done
 clang++ "${flags[@]}" -DKAUTHAM_FUZZ_CAMPAIGN -fsanitize=fuzzer fuzz_readers.cpp "${objects[@]}" -o "$work/fuzz_readers" \
-  -lompl -lfcl -lccd -loctomap -loctomath -lassimp -lurdfdom_model -lurdfdom_world -ltinyxml2 -ltinyxml -lconsole_bridge -lCoin \
+  -lompl -lfcl -lccd -loctomap -loctomath -lassimp -lurdfdom_model -lurdfdom_world -ltinyxml2 -lconsole_bridge -lCoin \
   -lboost_serialization -lboost_filesystem -lboost_system -lpthread
 
 # join OUT PROBLEM [NAME=FILE ...]: one input of the split format.
