@@ -14,6 +14,7 @@ from typing import Dict, List, Optional, Tuple
 from lxml import etree
 
 from flextamp.errors import ConfigError
+from flextamp.feedback import FeedbackRule, read_rules
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
@@ -74,6 +75,7 @@ class Config:
     robots: List[RobotState]
     actions: List[Action]
     warnings: List[str] = field(default_factory=list)
+    feedback: List[FeedbackRule] = field(default_factory=list)   # <Feedback>: failures -> facts
 
     def object_named(self, pddl_name: str) -> Optional[ObjectState]:
         return next((o for o in self.objects if o.name.upper() == pddl_name.upper()), None)
@@ -291,4 +293,5 @@ def read_config(path: str) -> Config:
     for a in actions:
         a.control_file = control_file(base, a.control_file)
     return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
-                  graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings)
+                  graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings,
+                  read_rules(root.find("Feedback"), path))

@@ -1,5 +1,7 @@
 """The client's errors, one per cause, each mapped to an exit status by tamp_client.py."""
 import re
+from dataclasses import dataclass
+from typing import Optional
 
 # PlanPDDL reports a file it could not read as "file:line:column: ...".
 PARSE_ERROR = re.compile(r"^(?P<file>[^\n]+?):\d+:\d+: ")
@@ -21,13 +23,41 @@ class ServerLost(Exception):
     """A server did not answer or stopped answering (exit 4)."""
 
 
-class StepFailure(Exception):
-    """A plan step found no feasible motion: every candidate tried and why (exit 1)."""
+@dataclass(frozen=True)
+class Collision:
+    """What CheckCollision found: its message ("redcan (attached) collides with counterA") and the
+    obstacle it names (collidedObs; "" when a robot collides with itself or another robot)."""
+    text: str
+    obstacle: str
 
-    def __init__(self, index, step, tried):
-        self.index, self.step, self.tried = index, step, tried
-        lines = [f"step {index + 1} ({step}) failed; tried:"] + [f"  - {name}: {why}" for name, why in tried]
-        super().__init__("\n".join(lines) if tried else f"step {index + 1} ({step}) failed: no candidate to try")
+    def __str__(self):
+        return self.text
+
+
+@dataclass(frozen=True)
+class Attempt:
+    """One candidate of a step and why it failed; a collision names the Kautham obstacle hit."""
+    candidate: str
+    why: str
+    obstacle: Optional[str] = None
+
+    def __str__(self):
+        return f"{self.candidate}: {self.why}"
+
+
+class StepFailure(Exception):
+    """A plan step found no feasible motion: every candidate tried and why (exit 1). `tried`
+    holds Attempts (or (candidate, why) pairs); `history`, what was tried before (earlier
+    plans and branches), is printed after them."""
+
+    def __init__(self, index, step, tried, history=()):
+        self.index, self.step, self.history = index, step, list(history)
+        self.tried = [t if isinstance(t, Attempt) else Attempt(*t) for t in tried]
+        lines = [f"step {index + 1} ({step}) failed; tried:"] + [f"  - {t}" for t in self.tried]
+        text = "\n".join(lines) if tried else f"step {index + 1} ({step}) failed: no candidate to try"
+        if self.history:
+            text += "\nbefore that:\n" + "\n".join(f"  {line}" for line in self.history)
+        super().__init__(text)
 
 
 def planning_failure(message, domain, problem):

@@ -8,7 +8,7 @@ each with one warning.
 import rospy
 
 from flextamp import srv
-from flextamp.errors import MotionError, ServerLost
+from flextamp.errors import Collision, MotionError, ServerLost
 
 SERVICES = {
     "OpenProblem": srv.OpenProblem, "SetRobControlsNoQuery": srv.SetRobControlsNoQuery, "SetQuery": srv.SetQuery,
@@ -18,6 +18,8 @@ SERVICES = {
     "GetLastPlanComputationTime": srv.GetLastPlanComputationTime, "GetObstaclesNames": srv.GetObstaclesNames,
     "GetRobotPos": srv.RobPos,
 }
+
+
 OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose}
 
 
@@ -64,9 +66,9 @@ class MotionServer:
         self._call("SetRobotsConfig", controls=controls)
 
     def collision(self, controls):
-        """None when free, else what collides."""
+        """None when free, else the Collision."""
         r = self._call("CheckCollision", config=controls)
-        return None if r.collisionFree else r.msg
+        return None if r.collisionFree else Collision(r.msg, r.collidedObs)
 
     def path(self, start, goal):
         """Rows of full configurations from start to goal (controls); raises why there is none."""

@@ -1,8 +1,16 @@
-"""Algorithm 1 of the paper: task plan, then the motions of each step through the motion server.
+"""Algorithm 1 of the paper, with geometric failures fed back to the task level.
 
 Every plan step is bound to its action element and handler, and every handler validated, before
-any motion is planned, so configuration errors surface first. A step fails with every candidate
-it tried and why; nothing is written then.
+any motion is planned, so configuration errors surface first. The steps are then planned by a
+depth-first search over their choices (each handler's `choices()`: grasps, placements, pose-region
+samples, IK solutions): when a step has no feasible choice left, the search undoes the steps back
+to the latest one with another choice (paths, attachments, object poses, what is held) and goes on
+from there. When no choice saves the plan, or the budget of steps tried for one plan is spent, the
+failure met deepest becomes knowledge: the facts the configuration's <Feedback> rules draw from it,
+else (no rule, or nothing new) the exclusion of its ground action, and the task planner is asked
+again from the state that failure's prefix reached (flextamp.pddl.replanning_task). The steps of
+that prefix are kept: the task file is one continuous sequence. With feedback off, the first step
+that fails ends the run, as in the paper.
 """
 import random
 import time
@@ -11,11 +19,31 @@ from typing import Callable, List, Optional
 
 from flextamp import actions
 from flextamp.actions import Step, StepReport
-from flextamp.binding import bind, unbound_tags
+from flextamp.binding import bind, role_order, unbound_tags
 from flextamp.config import Config
-from flextamp.errors import ConfigError, MotionError, TaskPlanningError
-from flextamp.pddl import action_parameters
+from flextamp.errors import ConfigError, MotionError, StepFailure, TaskPlanningError
+from flextamp.feedback import check_rules, learned_facts
+from flextamp.pddl import action_parameters, ground_fact, predicates, replanning_task, without_prefix
+from flextamp.scene import Scene
 from flextamp.taskfile import Segment
+
+
+@dataclass
+class Budget:
+    steps_per_plan: int = 60     # step attempts (a choice planned) for one task plan, then replan
+    replans: int = 8
+    seconds: float = 60.0        # the whole search, from the first motion
+
+
+@dataclass
+class PlanRecord:
+    """One task plan tried, for the report."""
+    plan: List[str]
+    kept: int                    # steps kept from the plan before
+    learned: List[str]           # what the replan that made it was told ("(OCCUPIED COUNTERB)", "exclude PICK ...")
+    planning_time: float
+    outcome: str = "not planned"
+    attempts: List[dict] = field(default_factory=list)   # of the failure that ended it
 
 
 @dataclass
@@ -27,17 +55,45 @@ class TampResult:
     task_planning_time: float = 0.0
 
 
-class TampRunner:
-    """The state the action handlers share: the configuration, the motion server, what each robot
-    holds, the random numbers of sampling, and the paths planned so far."""
+@dataclass
+class _State:
+    """What undoing back to a point restores."""
+    scene: object
+    holding: dict
+    segments: int
 
-    def __init__(self, config: Config, motion, task_planner: Callable[[str, str], Optional[List[str]]], seed=0,
-                 log=print, handlers=None):
-        self.config, self.motion, self.task_planner, self.log = config, motion, task_planner, log
+
+@dataclass
+class _Frame:
+    choices: object              # the step's choices() generator
+    before: _State
+
+
+@dataclass
+class _Failure:
+    error: StepFailure
+    before: _State               # the state the failed step started from
+    segments: List[Segment]      # the prefix's paths
+    reports: List[StepReport]
+
+
+class TampRunner:
+    """The state the action handlers share: the configuration, the motion server (a Scene, which
+    can be put back), what each robot holds, the random numbers of sampling, and the paths planned
+    so far. The counts and the plans tried are kept for the summary and the report."""
+
+    def __init__(self, config: Config, motion, task_planner: Callable, seed=0, log=print, handlers=None,
+                 feedback=True, budget=None):
+        self.config, self.motion, self.task_planner, self.log = config, Scene(motion), task_planner, log
         self.handlers = actions.HANDLERS if handlers is None else handlers
+        self.feedback, self.budget = feedback, budget or Budget()
         self.random = random.Random(seed)
         self.holding = {}      # robot index -> actions.manipulation.Held
         self.segments: List[Segment] = []
+        self.reports: List[StepReport] = []
+        self.plans: List[PlanRecord] = []
+        self.backtracks = self.replans = self.steps_tried = 0
+        self.history: List[str] = []    # every failure met, one line each
         self._obstacles = None
 
     def obstacle(self, ref, where):
@@ -78,33 +134,177 @@ class TampRunner:
                 raise ConfigError(f"{where}: {e}")
         return objects
 
-    def bind_plan(self, plan):
-        """One handler per plan step, every one validated: before any motion is planned."""
+    def bind_plan(self, plan, validated=0):
+        """One handler per plan step, every one from `validated` on validated: before any motion is
+        planned for them."""
         domain = action_parameters(self.config.domain)
         steps = []
         for i, text in enumerate(plan):
             action, handler = bind(self.config, text, self.handlers, domain)
             steps.append(handler(self, Step(i, text, text.upper().split()[1:]), action))
-        for a in unbound_tags(self.config, self.handlers):
-            self.log(f"warning: {a.where(self.config.file)}: no action type '{a.kind}' is registered; the plan does not use it")
-        for s in steps:
+        if not validated:
+            for a in unbound_tags(self.config, self.handlers):
+                self.log(f"warning: {a.where(self.config.file)}: no action type '{a.kind}' is registered; the plan does not use it")
+        for s in steps[validated:]:
             s.validate()
         return steps
 
-    def run(self) -> TampResult:
-        self.apply_initial_state()
+    def _task_plan(self, problem, domain, exclude=(), kept=0, learned=()):
         start = time.monotonic()
-        plan = self.task_planner(self.config.problem, self.config.domain)
-        task_time = time.monotonic() - start
+        plan = self.task_planner(problem, domain, exclude) if exclude else self.task_planner(problem, domain)
+        elapsed = time.monotonic() - start
+        self.task_planning_time += elapsed
         if plan is None:
             raise TaskPlanningError(f"the task planner found no plan for {self.config.problem} (see the ff_node log)")
-        self.log(f"task plan ({len(plan)} steps, {task_time:.3f} s): " + ", ".join(plan))
+        try:
+            plan = list(self.plans[-1].plan[:kept]) + without_prefix(plan, kept) if kept else plan
+        except ValueError as e:
+            raise TaskPlanningError(f"the task planner's plan for the replanning task: {e}")
+        self.plans.append(PlanRecord(plan, kept, list(learned), elapsed))
+        label = f"task plan {len(self.plans)}" if len(self.plans) > 1 else "task plan"
+        kept_text = f", keeping the first {kept}" if kept else ""
+        self.log(f"{label} ({len(plan)} steps, {elapsed:.3f} s{kept_text}): " + ", ".join(plan))
+        return plan
+
+    def run(self) -> TampResult:
+        self.task_planning_time = 0.0
+        self.apply_initial_state()
+        if self.config.feedback:
+            check_rules(self.config.feedback, self.config.file, self.handlers, action_parameters(self.config.domain),
+                        predicates(self.config.domain))
+        plan = self._task_plan(self.config.problem, self.config.domain)
         steps = self.bind_plan(plan)
-        result = TampResult(plan, self.apply_initial_state(), self.segments, task_planning_time=task_time)
+        objects = self.apply_initial_state()
         self.holding.clear()
-        for s in steps:
-            report = s.plan()
-            result.reports.append(report)
-            self.log(f"[{s.step.index + 1}/{len(plan)}] {s.step.text}: {report.choice} "
-                     f"({report.planning_time:.3f} s, {report.path_states} states)")
-        return result
+        self.deadline = time.monotonic() + self.budget.seconds
+        facts, excluded, kept = [], [], 0     # facts: (prefix length, atom text)
+        while True:
+            failure = self._search(steps, kept)
+            if failure is None:
+                self.plans[-1].outcome = "solved"
+                return TampResult(plan, objects, self.segments, self.reports, task_planning_time=self.task_planning_time)
+            e = failure.error
+            self.plans[-1].outcome = f"failed at step {e.index + 1} ({e.step})"
+            self.plans[-1].attempts = [vars(a) for a in e.tried]
+            if not self.feedback:
+                raise e
+            if self.replans >= self.budget.replans or time.monotonic() > self.deadline:
+                raise self._final(e, f"budget spent ({self.replans} replans, {self.steps_tried} steps tried, "
+                                     f"limits {self.budget.replans} replans, {self.budget.seconds:g} s)")
+            kept = e.index
+            self._restore(failure.before)
+            self.segments[:] = failure.segments
+            self.reports[:] = failure.reports
+            learned = self._learn(steps[kept], e, facts, excluded)
+            if learned is None:
+                raise self._final(e, "nothing new to learn from it (its ground action is excluded already)")
+            self.replans += 1
+            self.log(f"replan {self.replans}: step {kept + 1} ({e.step}) failed ({_summary(e)}); learned "
+                     f"{', '.join(learned)}; planning again from the state after step {kept}")
+            plan = self._replan(plan[:kept], facts, excluded, learned, e)
+            snapshot = self.motion.snapshot()
+            steps = steps[:kept] + self.bind_plan(plan, validated=kept)[kept:]
+            self.motion.restore(snapshot)
+
+    def _learn(self, step, failure, facts, excluded):
+        """What the failure teaches (appended to facts or excluded), or None when nothing new."""
+        kept = failure.index
+        pddl_objects = {self.obstacle(o.kautham, o.name): o.name.upper() for o in self.config.objects}
+        parameters = action_parameters(self.config.domain).get(step.action.kind, [])
+        roles = dict(zip(role_order(step.roles, parameters, step.where), step.step.arguments)) if step.roles else {}
+        new = [f for f in learned_facts(self.config.feedback, failure, roles, pddl_objects) if (kept, f) not in facts]
+        if new:
+            facts += [(kept, f) for f in new]
+            return new
+        if failure.step.upper() in excluded:
+            return None
+        excluded.append(failure.step.upper())
+        return [f"exclude {failure.step.upper()}"]
+
+    def _replan(self, prefix, facts, excluded, learned, failure):
+        with open(self.config.domain, errors="replace") as f:
+            domain = f.read()
+        with open(self.config.problem, errors="replace") as f:
+            problem = f.read()
+        native = getattr(self.task_planner, "excludes", False)
+        try:
+            domain, problem = replanning_task(domain, problem, prefix, [(k, ground_fact(f)) for k, f in facts],
+                                              [] if native else excluded)
+        except ValueError as e:
+            raise TaskPlanningError(f"cannot write the replanning task from {self.config.domain} and {self.config.problem}: {e}")
+        try:
+            return self._task_plan(problem, domain, excluded if native else (), len(prefix), learned)
+        except TaskPlanningError as e:
+            raise TaskPlanningError(f"{e}\nafter replanning {self.replans} time(s); what failed:\n"
+                                    + "\n".join(f"  {line}" for line in self.history)) from None
+
+    def _final(self, failure, why):
+        return StepFailure(failure.index, failure.step, failure.tried, [f"gave up: {why}; every failure:"] + self.history)
+
+    def _state(self):
+        return _State(self.motion.snapshot(), dict(self.holding), len(self.segments))
+
+    def _restore(self, state):
+        self.motion.restore(state.scene)
+        self.holding.clear()
+        self.holding.update(state.holding)
+        del self.segments[state.segments:]
+
+    def _search(self, steps, first) -> Optional[_Failure]:
+        """Plans steps[first:] by depth-first search over their choices: None when every step is
+        planned, else the failure met deepest, with the state, paths and reports of its prefix."""
+        frames: List[_Frame] = []
+        deepest: Optional[_Failure] = None
+        tried_here = 0
+        i, backing_from = first, None
+        while i < len(steps):
+            step = steps[i]
+            if len(frames) == i - first:
+                frames.append(_Frame(step.choices(), self._state()))
+            tried_here += 1
+            self.steps_tried += 1
+            try:
+                report = next(frames[-1].choices)
+            except StopIteration:
+                failure = StepFailure(step.step.index, step.step.text, [])
+            except StepFailure as e:
+                failure = e
+            else:
+                del self.reports[i:]
+                self.reports.append(report)
+                if backing_from is not None:
+                    self.backtracks += 1
+                    self.log(f"backtrack {self.backtracks}: step {backing_from.index + 1} ({backing_from.step}) failed "
+                             f"({_summary(backing_from)}); step {i + 1} ({step.step.text}) takes another choice")
+                    backing_from = None
+                self.log(f"[{i + 1}/{len(steps)}] {step.step.text}: {report.choice} "
+                         f"({report.planning_time:.3f} s, {report.path_states} states)")
+                i += 1
+                continue
+            if deepest is None or failure.index > deepest.error.index:
+                deepest = _Failure(failure, frames[-1].before, list(self.segments[:frames[-1].before.segments]),
+                                   list(self.reports[:i]))
+            if failure.tried:
+                self.history.append(f"plan {len(self.plans)}, step {failure.index + 1} ({failure.step}): "
+                                    + "; ".join(str(a) for a in failure.tried))
+            frames.pop()
+            spent = tried_here >= self.budget.steps_per_plan or time.monotonic() > self.deadline
+            if not self.feedback or not frames or spent:
+                if spent and frames:
+                    self.log(f"search budget spent on plan {len(self.plans)} ({tried_here} steps tried)")
+                for f in frames:
+                    f.choices.close()
+                return deepest
+            i -= 1
+            self._restore(frames[-1].before)
+            backing_from = backing_from or failure
+        return None
+
+
+def _summary(failure):
+    """A failure in a few words: its candidates' reasons, without repeats."""
+    reasons = list(dict.fromkeys(a.why for a in failure.tried))
+    if not reasons:
+        return "no choice"
+    text = "; ".join(reasons[:2]) + ("; ..." if len(reasons) > 2 else "")
+    return f"{len(failure.tried)} candidate(s): {text}"

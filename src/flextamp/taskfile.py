@@ -35,8 +35,7 @@ def check_destination(path):
 
 
 def write_task(path, kautham_problem, objects, segments):
-    """objects: (kautham name, pose x y z ax ay az angle) pairs. Written to a temporary file in the
-    same folder, then renamed: a reader never sees half a file."""
+    """objects: (kautham name, pose x y z ax ay az angle) pairs; written whole."""
     check_destination(path)
     root = etree.Element("Task", name=os.path.basename(kautham_problem))
     initial = etree.SubElement(root, "Initialstate")
@@ -47,11 +46,16 @@ def write_task(path, kautham_problem, objects, segments):
         element = etree.SubElement(root, s.kind, **attributes)
         for row in s.rows:
             etree.SubElement(element, "Conf").text = _numbers(row)
+    write_whole(path, etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8"))
+
+
+def write_whole(path, data: bytes):
+    """Written to a temporary file in the same folder, then renamed: a reader never sees half a file."""
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".task-", suffix=".xml", dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=".flextamp-", suffix=os.path.splitext(path)[1], dir=folder)
     try:
         with os.fdopen(fd, "wb") as f:
-            f.write(etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8"))
+            f.write(data)
         os.replace(tmp, path)
     except BaseException:
         os.unlink(tmp)

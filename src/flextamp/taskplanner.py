@@ -1,5 +1,13 @@
 """The task planning server seen from the client: ff_node's PlanPDDL (which says why it failed),
-else the original /FFPlan (which only says that it failed)."""
+else the original /FFPlan (which only says that it failed).
+
+domain and problem are file names, or PDDL text (replanning): PlanPDDL takes either; /FFPlan is
+given the text in temporary files. `excludes` says whether the planner itself can be told the
+ground actions to leave out (PlanPDDL's `exclude`); when not, the client rewrites the task instead
+(flextamp.pddl.replanning_task)."""
+import os
+import tempfile
+
 import rospy
 
 from flextamp import srv
@@ -15,17 +23,40 @@ class TaskPlanner:
             self._rich = None
             rospy.wait_for_service("/FFPlan", timeout=timeout)
             self._plain = rospy.ServiceProxy("/FFPlan", srv.Plan, persistent=True)
+        self.excludes = self._rich is not None and hasattr(srv.PlanPDDLRequest(), "exclude")
 
-    def __call__(self, problem, domain):
+    def __call__(self, problem, domain, exclude=()):
+        if exclude and not self.excludes:
+            raise ValueError("this task planner cannot exclude ground actions: rewrite the task")
         try:
             if self._rich is None:
-                response = self._plain(problem=problem, domain=domain)
-                if not response.response:
-                    raise TaskPlanningError(f"the task planner found no plan for {problem} (see the ff_node log)")
-                return list(response.plan)
-            response = self._rich(domain=domain, problem=problem, time_limit=0, search="")
+                return self._plain_plan(problem, domain)
+            request = dict(domain=domain, problem=problem, time_limit=0, search="")
+            if self.excludes:
+                request["exclude"] = list(exclude)
+            response = self._rich(**request)
         except rospy.ServiceException as e:
             raise ServerLost(f"the task planner stopped answering ({e})")
+        status = getattr(response, "status", "solved" if response.success else "")
         if not response.success:
-            raise planning_failure(response.message, domain, problem)
+            failure = planning_failure(response.message, domain, problem)
+            if status and isinstance(failure, TaskPlanningError):
+                failure = TaskPlanningError(f"{failure} [{status}]")
+            raise failure
+        return list(response.plan)
+
+    def _plain_plan(self, problem, domain):
+        with tempfile.TemporaryDirectory(prefix="flextamp-pddl-") as folder:
+            files = []
+            for name, text in (("domain.pddl", domain), ("problem.pddl", problem)):
+                if "(define" in text:
+                    path = os.path.join(folder, name)
+                    with open(path, "w") as f:
+                        f.write(text)
+                    text = path
+                files.append(text)
+            response = self._plain(problem=files[1], domain=files[0])
+        if not response.response:
+            raise TaskPlanningError(f"the task planner found no plan for {problem if '(define' not in problem else 'the replanning task'} "
+                                    "(see the ff_node log)")
         return list(response.plan)

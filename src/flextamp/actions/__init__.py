@@ -3,7 +3,8 @@
 A handler is one class: `roles` (the attribute names bound by name to the PDDL parameters; empty:
 the attributes in document order), `validate()` (run for every step of the plan before any motion
 is planned; raise ConfigError with `self.where`) and `plan()` (append the step's paths to
-`self.run.segments`, return a StepReport; raise StepFailure with what was tried). One call
+`self.run.segments`, return a StepReport; raise StepFailure with what was tried), or instead
+`choices()`, a generator of every feasible choice for the search to backtrack over. One call
 registers it:
 
     from flextamp.actions import ActionHandler, StepReport, register
@@ -21,7 +22,7 @@ import importlib
 import importlib.util
 import os
 from dataclasses import dataclass
-from typing import Dict, List, Optional
+from typing import Dict, Iterator, List, Optional
 
 from flextamp.config import Action
 from flextamp.errors import ConfigError, MotionError
@@ -99,6 +100,14 @@ class ActionHandler:
 
     def plan(self) -> StepReport:
         raise NotImplementedError(f"{type(self).__name__}.plan")
+
+    def choices(self) -> Iterator[StepReport]:
+        """The step's feasible choices, one at a time: each appends its paths and changes the scene
+        as plan() does, and when the search comes back for another (after undoing this one: the
+        scene, `self.run.holding` and `self.run.segments` as before the step) the next is planned.
+        Ends, or raises StepFailure with what was tried, when there is none left. By default the
+        one choice of plan(); Pick and Place offer every feasible grasp and placement."""
+        yield self.plan()
 
 
 def _register_builtin():

@@ -1,10 +1,11 @@
 """What Pick and Place share: region -> target -> region with an attach or a detach between, tried
-over candidate configurations in order; inverse kinematics of gripper poses."""
+over candidate configurations in order, each feasible one a choice the search may come back to;
+inverse kinematics of gripper poses."""
 from dataclasses import dataclass
 from typing import Iterable, Optional, Tuple
 
 from flextamp.actions import ActionHandler
-from flextamp.errors import ConfigError, MotionError, StepFailure
+from flextamp.errors import Attempt, ConfigError, MotionError, StepFailure
 from flextamp.poses import compose
 from flextamp.taskfile import Segment
 
@@ -40,27 +41,36 @@ class Manipulation(ActionHandler):
             except MotionError as e:
                 yield name, None, f"IK found no solution ({e})"
 
-    def first_feasible(self, candidates, what, first_kind, carried, change, undo):
-        """(index, name, planning time, states) of the first candidate configuration that is free and
-        is reached and left by paths, whose segments are appended; else StepFailure with each and why.
-        A failure undoes the change (attach or detach), so the next candidate starts alike."""
-        tried = []
-        for k, (name, target, why) in enumerate(candidates):
+    def feasible(self, candidates, what, first_kind, carried, change, undo):
+        """Yields (name, planning time, states) for each candidate configuration, in order, that is
+        free and is reached and left by paths, whose segments are appended; then raises StepFailure
+        with every candidate and why. Before each candidate the robot is put at the region under
+        the action's control file, so a search that undid the step in between resumes alike; a
+        failure undoes the change (attach or detach)."""
+        motion, a = self.run.motion, self.action
+        tried, candidates = [], iter(candidates)
+        while True:
+            motion.use_controls(a.control_file)
+            motion.place_robots(a.region_controls)
+            try:
+                name, target, why = next(candidates)
+            except StopIteration:
+                raise StepFailure(self.step.index, self.step.text, tried) from None
             if target is None:
-                tried.append((name, why))
+                tried.append(Attempt(name, why))
                 continue
-            collision = self.run.motion.collision(target)
+            collision = motion.collision(target)
             if collision:
-                tried.append((name, f"{what} configuration in collision: {collision}"))
+                tried.append(Attempt(name, f"{what} configuration in collision: {collision}", collision.obstacle or None))
                 continue
             try:
                 segments, t = self._two_paths(target, first_kind, carried, change, undo)
             except MotionError as e:
-                tried.append((name, str(e)))
+                tried.append(Attempt(name, str(e)))
                 continue
             self.run.segments.extend(segments)
-            return k, name, t, sum(len(s.rows) for s in segments)
-        raise StepFailure(self.step.index, self.step.text, tried)
+            yield name, t, sum(len(s.rows) for s in segments)
+            tried.append(Attempt(name, "feasible, but the steps after it failed"))
 
     def _two_paths(self, target, first_kind, carried, change, undo):
         motion, region, robot = self.run.motion, self.action.region_controls, self.action.robot

@@ -73,16 +73,14 @@ class Pick(Manipulation):
         else:
             yield from self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
 
-    def plan(self):
+    def choices(self):
         a, motion = self.action, self.run.motion
-        motion.use_controls(a.control_file)
-        motion.place_robots(a.region_controls)
-        k, name, t, states = self.first_feasible(self.candidates(), "grasp", "Transit", (self.obj, a.link),
-                                                 lambda: motion.attach(a.robot, a.link, self.obj),
-                                                 lambda: motion.detach(self.obj))
-        transform = dict(a.grasp_transforms).get(name) if a.grasps else a.grasp_transforms[k][1]
-        self.run.holding[a.robot] = Held(self.obj, a.link, transform, name)
-        return StepReport(f"grasp '{name}'", t, states)
+        transforms = dict(a.grasp_transforms)   # the grasp's transform, when it has one
+        for name, t, states in self.feasible(self.candidates(), "grasp", "Transit", (self.obj, a.link),
+                                             lambda: motion.attach(a.robot, a.link, self.obj),
+                                             lambda: motion.detach(self.obj)):
+            self.run.holding[a.robot] = Held(self.obj, a.link, transforms.get(name), name)
+            yield StepReport(f"grasp '{name}'", t, states)
 
 
 register("pick", Pick)

@@ -44,18 +44,16 @@ class Place(Manipulation):
                    for name, target in gripper_targets(compose(base, pose), transforms)]
         return self.ik_candidates(held.link, targets)
 
-    def plan(self):
+    def choices(self):
         a, motion = self.action, self.run.motion
         held = self.run.holding.get(a.robot)
         if held is None:
             raise StepFailure(self.step.index, self.step.text, [("precondition", f"robot {a.robot} holds nothing")])
-        motion.use_controls(a.control_file)
-        motion.place_robots(a.region_controls)
-        _, name, t, states = self.first_feasible(self.candidates(held), "placement", "Transfer", (held.obj, held.link),
-                                                 lambda: motion.detach(held.obj),
-                                                 lambda: motion.attach(a.robot, held.link, held.obj))
-        del self.run.holding[a.robot]
-        return StepReport(f"placement '{name}'", t, states)
+        for name, t, states in self.feasible(self.candidates(held), "placement", "Transfer", (held.obj, held.link),
+                                             lambda: motion.detach(held.obj),
+                                             lambda: motion.attach(a.robot, held.link, held.obj)):
+            del self.run.holding[a.robot]
+            yield StepReport(f"placement '{name}'", t, states)
 
 
 register("place", Place)

@@ -1,6 +1,6 @@
 """A small stand-in for the motion server, for the client's pure logic: it records the requests
 and answers from tables the test sets."""
-from flextamp.errors import MotionError
+from flextamp.errors import Collision, MotionError
 
 
 class FakeMotion:
@@ -14,6 +14,10 @@ class FakeMotion:
         self.current = None
         self.calls = []              # (request, arguments)
         self.refusals = {}           # request -> the reason the server gives
+        self.collisions = {}         # controls tuple -> (message, obstacle) of CheckCollision
+        self.no_path = set()         # (start, goal) tuples GetPath finds no path for
+        self.attached = {}           # obstacle -> (robot, link)
+        self.placed = None           # the controls last set
 
     def _count(self, controls):
         if self.current is None or len(controls) != self.controls[self.current]:
@@ -30,13 +34,17 @@ class FakeMotion:
 
     def place_robots(self, controls):
         self._count(controls)
+        self.placed = tuple(controls)
 
     def collision(self, controls):
         self._count(controls)
-        return None
+        hit = self.collisions.get(tuple(controls))
+        return Collision(*hit) if hit else None
 
     def path(self, start, goal):
         self.calls.append(("path", tuple(start), tuple(goal)))
+        if (tuple(start), tuple(goal)) in self.no_path:
+            raise MotionError("GetPath: no path found in 10 s")
         return [list(start), list(goal)], 0.01
 
     def set_object_pose(self, name, pose):
@@ -66,9 +74,11 @@ class FakeMotion:
 
     def attach(self, robot, link, name):
         self.calls.append(("attach", robot, link, name))
+        self.attached[name] = (robot, link)
 
     def detach(self, name):
         self.calls.append(("detach", name))
+        del self.attached[name]
 
     def ik(self, robot, link, pose, seed):
         self.calls.append(("ik", link, tuple(round(v, 6) for v in pose)))

@@ -26,7 +26,7 @@ PICK = """<Pick robot="TIAGO" object="REDCAN" region="COUNTERA">
 
 
 def write(tmp_path, pick="", extra="", robot_controls="0.5 0.5 0", kthname="redcan"):
-    for name, text in (("d.pddl", DOMAIN), ("p.pddl", "(define (problem p))"), ("k.xml", "<Problem/>")):
+    for name, text in (("d.pddl", DOMAIN), ("p.pddl", "(define (problem p) (:domain kitchen) (:init) (:goal (and)))"), ("k.xml", "<Problem/>")):
         (tmp_path / name).write_text(text)
     (tmp_path / "c.xml").write_text(f"""<?xml version="1.0"?>
 <Config>

@@ -1,0 +1,255 @@
+"""Geometric failures fed back to the task level, on a fake motion server and a fake task planner:
+backtracking over grasps and placements with the scene undone, replanning with <Feedback> facts
+or with the failed ground action excluded, the executed prefix kept, the paper's stop at the first
+failure, the budget, and the rewritten PDDL."""
+import shutil
+from pathlib import Path
+
+import pytest
+
+from fake_motion import FakeMotion
+from flextamp.config import read_config
+from flextamp.errors import ConfigError, StepFailure, TaskPlanningError
+from flextamp.pddl import parse, replanning_task, without_prefix
+from flextamp.runner import Budget, TampRunner
+from flextamp.scene import Scene
+
+DEMO = Path(__file__).resolve().parents[3] / "demo" / "tiago_kitchen" / "pddl"
+PLAN = ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB", "PLACE TIAGO REDCAN COUNTERB"]
+REGION, LATERAL, TOP = (0.1, 0.2), (0.3, 0.4), (0.5, 0.6)            # Pick at counter A (arm.cntr)
+PLACE_LATERAL, PLACE_TOP = (0.7, 0.8), (0.9, 1.0)                     # Place at counter B
+GREEN_TOP, GREEN_AWAY = (0.11, 0.12), (0.13, 0.14)
+
+
+def manipulation(tag, obj, kautham, region, grasps):
+    confs = "".join(f'<Graspconf grasp="{n}">{" ".join(map(str, c))}</Graspconf>' for n, c in grasps)
+    link = "<Link>15</Link>" if tag == "Pick" else ""
+    return (f'<{tag} robot="TIAGO" object="{obj}" region="{region}"><Obj>{kautham}</Obj><Rob>0</Rob>{link}'
+            f'<Cont>arm.cntr</Cont><Regioncontrols>0.1 0.2</Regioncontrols>{confs}</{tag}>')
+
+
+def write(tmp_path, feedback=""):
+    shutil.copy(DEMO / "domain.pddl", tmp_path / "d.pddl")
+    shutil.copy(DEMO / "redcan_a_to_b.pddl", tmp_path / "p.pddl")
+    (tmp_path / "k.xml").write_text("<Problem/>")
+    actions = [manipulation("Pick", "REDCAN", "redcan", "COUNTERA", [("lateral", LATERAL), ("top", TOP)]),
+               manipulation("Pick", "GREENCAN", "greencan", "COUNTERA", [("top", GREEN_TOP)]),
+               manipulation("Place", "GREENCAN", "greencan", "COUNTERA", [("top", GREEN_AWAY)]),
+               manipulation("Place", "REDCAN", "redcan", "COUNTERB", [("lateral", PLACE_LATERAL), ("top", PLACE_TOP)]),
+               '<Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB"><Rob>0</Rob><Cont>base.cntr</Cont>'
+               '<Conf>0.5 0.5 0</Conf><Conf>0.6 0.6 0.2</Conf></Move>']
+    (tmp_path / "c.xml").write_text(f"""<?xml version="1.0"?>
+<Config>
+  <Problemfiles><pddldomain name="d.pddl"/><pddlproblem name="p.pddl"/><kautham name="k.xml"/></Problemfiles>
+  <States><Initial>
+    <Object name="REDCAN" kthname="redcan">0.8 0 0.9 0 0 1 0</Object>
+    <Object name="GREENCAN" kthname="greencan">0.7 0 0.9 0 0 1 0</Object>
+    <Robot name="TIAGO" controlfile="base.cntr">0.5 0.5 0</Robot>
+  </Initial></States>
+  <Actions>{"".join(actions)}</Actions>
+  {feedback}
+</Config>
+""")
+    return read_config(str(tmp_path / "c.xml"))
+
+
+OBSTRUCTS = '<Feedback><Collision action="pick" fact="(obstructs ?obstacle ?object)"/></Feedback>'
+OCCUPIED = '<Feedback><Collision action="place" fact="(occupied ?region)"/></Feedback>'
+
+
+class Planner:
+    """Answers the given plans in turn (None: no plan), recording each request."""
+
+    def __init__(self, *plans, excludes=False):
+        self.plans, self.requests, self.excludes = list(plans), [], excludes
+
+    def __call__(self, problem, domain, exclude=()):
+        self.requests.append((problem, domain, list(exclude)))
+        return self.plans.pop(0) if self.plans else None
+
+
+class Blocked(FakeMotion):
+    """The green can stands in front of the red one: both red grasps hit it until it has been
+    picked; the other collisions are the table's."""
+
+    def collision(self, controls):
+        if tuple(controls) in (LATERAL, TOP) and "greencan" not in self.moved:
+            return super().collision(controls) or Blocked.hit
+        return super().collision(controls)
+
+    def attach(self, robot, link, name):
+        super().attach(robot, link, name)
+        self.moved.add(name)
+
+    moved = set()
+    hit = None
+
+
+def blocked():
+    from flextamp.errors import Collision
+    motion = Blocked(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.moved = set()
+    Blocked.hit = Collision("tiago/arm_4_link collides with greencan", "greencan")
+    return motion
+
+
+def runner(config, motion, planner, **options):
+    lines = []
+    return TampRunner(config, motion, planner, log=lines.append, **options), lines
+
+
+def assert_continuous(segments):
+    for a, b in zip(segments, segments[1:]):
+        assert a.rows[-1][:2] == b.rows[0][:2] or len(a.rows[-1]) != len(b.rows[0]), (a, b)
+
+
+def test_a_place_that_fails_with_the_lateral_grasp_sends_the_search_back_to_the_top_grasp(tmp_path):
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = ("redcan (attached) collides with glassB", "glassB")
+    run, lines = runner(write(tmp_path), motion, Planner(PLAN))
+    result = run.run()
+    assert [r.choice for r in result.reports] == ["grasp 'top'", "carrying redcan", "placement 'top'"]
+    assert (run.backtracks, run.replans) == (1, 0)
+    assert [s.kind for s in result.segments] == ["Transit", "Transfer", "Transfer", "Transfer", "Transit"]
+    assert result.segments[0].rows[-1] == list(TOP) and result.segments[3].rows[-1] == list(PLACE_TOP)
+    # the lateral grasp's attachment was undone before the top grasp attached the can again
+    attaches = [c for c in motion.calls if c[0] in ("attach", "detach")]
+    assert attaches[:3] == [("attach", 0, 15, "redcan"), ("detach", "redcan"), ("attach", 0, 15, "redcan")]
+    assert motion.attached == {}
+    assert any(line.startswith("backtrack 1: step 3 (PLACE TIAGO REDCAN COUNTERB) failed") and
+               "step 1 (PICK TIAGO REDCAN COUNTERA) takes another choice" in line for line in lines)
+
+
+def test_without_feedback_the_first_failing_step_ends_the_run(tmp_path):
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = ("redcan (attached) collides with glassB", "glassB")
+    planner = Planner(PLAN)
+    run, _ = runner(write(tmp_path, OCCUPIED), motion, planner, feedback=False)
+    with pytest.raises(StepFailure, match=r"step 3 \(PLACE TIAGO REDCAN COUNTERB\) failed; tried:\n  - lateral: placement "
+                                          r"configuration in collision: redcan \(attached\) collides with glassB"):
+        run.run()
+    assert len(planner.requests) == 1 and run.backtracks == 0
+
+
+def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first(tmp_path):
+    new_plan = ["PICK TIAGO GREENCAN COUNTERA", "PLACE TIAGO GREENCAN COUNTERA"] + PLAN
+    planner = Planner(PLAN, new_plan)
+    run, lines = runner(write(tmp_path, OBSTRUCTS), blocked(), planner)
+    result = run.run()
+    problem, domain, exclude = planner.requests[1]
+    assert "(obstructs greencan redcan)" in problem.split("(:init")[1] and not exclude
+    assert "flextamp-excluded" not in domain
+    assert result.plan == new_plan and run.replans == 1
+    assert [r.choice for r in result.reports][:3] == ["grasp 'top'", "placement 'top'", "grasp 'lateral'"]
+    assert any(line.startswith("replan 1: step 1 (PICK TIAGO REDCAN COUNTERA) failed") and "learned (OBSTRUCTS GREENCAN REDCAN)" in line
+               for line in lines)
+    assert [p.outcome for p in run.plans] == ["failed at step 1 (PICK TIAGO REDCAN COUNTERA)", "solved"]
+    assert run.plans[1].learned == ["(OBSTRUCTS GREENCAN REDCAN)"]
+
+
+def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
+    planner = Planner(PLAN)
+    run, _ = runner(write(tmp_path), blocked(), planner)
+    with pytest.raises(TaskPlanningError, match=r"after replanning 1 time\(s\); what failed:\n  plan 1, step 1 \(PICK"):
+        run.run()
+    problem, domain, _ = planner.requests[1]
+    assert "(not (flextamp-excluded-pick ?rob ?obs ?from))" in domain
+    assert "(flextamp-excluded-pick tiago redcan countera)" in problem
+    assert run.plans[0].attempts[0]["obstacle"] == "greencan"
+
+
+def test_a_planner_that_excludes_is_told_the_ground_action(tmp_path):
+    planner = Planner(PLAN, excludes=True)
+    run, _ = runner(write(tmp_path), blocked(), planner)
+    with pytest.raises(TaskPlanningError):
+        run.run()
+    problem, domain, exclude = planner.requests[1]
+    assert exclude == ["PICK TIAGO REDCAN COUNTERA"] and "flextamp-excluded" not in domain + problem
+
+
+def test_a_failure_after_the_prefix_keeps_the_prefix_and_its_choices(tmp_path):
+    """Both placements at B hit the glass with either grasp: the deepest failure's prefix (the
+    lateral grasp, the move) is kept, the occupied fact is asserted after it."""
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    for c in (PLACE_LATERAL, PLACE_TOP):
+        motion.collisions[c] = ("redcan (attached) collides with glassB", "glassB")
+    config = write(tmp_path, OCCUPIED)
+    config.objects[1].kautham = "glassB"     # the glass stands for GREENCAN here: a PDDL object
+
+    class ClearsTheGlass(Planner):
+        def __call__(self, problem, domain, exclude=()):
+            if self.requests:
+                motion.collisions.clear()
+            return super().__call__(problem, domain, exclude)
+
+    planner = ClearsTheGlass(PLAN, ["FLEXTAMP-PREFIX-0", "FLEXTAMP-PREFIX-1", "PLACE TIAGO REDCAN COUNTERB"])
+    run, _ = runner(config, motion, planner)
+    result = run.run()
+    _, domain, _ = planner.requests[1]
+    copy = parse(domain)[-1]
+    assert copy[1] == "flextamp-prefix-1" and ["occupied", "counterb"] in copy[-1]
+    assert result.plan == PLAN and run.replans == 1 and run.backtracks == 1   # to the top grasp, which failed alike
+    assert [r.choice for r in result.reports] == ["grasp 'lateral'", "carrying redcan", "placement 'lateral'"]
+    assert len(result.segments) == 5 and result.segments[0].rows[-1] == list(LATERAL)
+    assert_continuous(result.segments)
+
+
+def test_the_budget_of_replans_ends_the_run_with_every_failure(tmp_path):
+    run, _ = runner(write(tmp_path, OBSTRUCTS), blocked(), Planner(PLAN), budget=Budget(replans=0))
+    with pytest.raises(StepFailure, match=r"gave up: budget spent \(0 replans.*\n  plan 1, step 1 \(PICK TIAGO REDCAN COUNTERA\): "
+                                          r"lateral: grasp configuration in collision"):
+        run.run()
+
+
+@pytest.mark.parametrize("rule, message", [
+    ('<Collision action="pick" fact="(blocks ?obstacle ?object)"/>', r"declares no predicate 'blocks'"),
+    ('<Collision action="pick" fact="(obstructs ?object)"/>', r"'obstructs' takes 2 arguments in the domain, the fact gives 1"),
+    ('<Collision action="pick" fact="(occupied ?place)"/>', r"\?place is not given by a pick step"),
+    ('<Collision action="grab" fact="(occupied ?region)"/>', r"the domain has no action 'grab'"),
+    ('<Collision action="pick" fact="occupied ?region)"/>', r"c.xml:\d+: <Collision .*unbalanced"),
+])
+def test_a_bad_feedback_rule_is_a_configuration_error_at_its_line(tmp_path, rule, message):
+    with pytest.raises(ConfigError, match=message):
+        config = write(tmp_path, f"<Feedback>{rule}</Feedback>")
+        runner(config, FakeMotion(), Planner(PLAN))[0].run()
+
+
+def test_the_replanning_task_forces_the_prefix_and_asserts_facts_where_they_were_learned():
+    domain = (DEMO / "domain.pddl").read_text()
+    problem = (DEMO / "redcan_a_to_b.pddl").read_text()
+    d, p = replanning_task(domain, problem, PLAN[:2], [(0, ["obstructs", "greencan", "redcan"]), (2, ["occupied", "counterb"])],
+                           ["PLACE TIAGO REDCAN COUNTERB"])
+    d, p = parse(d), parse(p)
+    copies = {a[1]: a for a in d if isinstance(a, list) and a[0] == ":action"}
+    pick = copies["flextamp-prefix-0"]
+    assert pick[5][:2] == ["and", ["flextamp-stage-0"]] and ["in", "redcan", "countera"] in pick[5][2]
+    assert ["occupied", "counterb"] in copies["flextamp-prefix-1"][7]
+    assert ["flextamp-stage-2"] in copies["pick"][5] and ["flextamp-stage-2"] in copies["move"][5]
+    assert ["not", ["flextamp-excluded-place", "?rob", "?obs", "?from"]] in copies["place"][5]
+    init = next(s for s in p if s[0] == ":init")
+    assert ["obstructs", "greencan", "redcan"] in init and ["flextamp-stage-0"] in init
+    assert ["flextamp-excluded-place", "tiago", "redcan", "counterb"] in init
+    assert next(s for s in p if s[0] == ":goal")[1][:2] == ["and", ["flextamp-stage-2"]]
+    # a quantifier's own variable is not replaced
+    assert ["forall", ["?blocker", "-", "obstacle"], ["not", ["obstructs", "?blocker", "redcan"]]] in pick[5][2]
+    assert without_prefix(["FLEXTAMP-PREFIX-0", "FLEXTAMP-PREFIX-1", "PLACE X"], 2) == ["PLACE X"]
+    with pytest.raises(ValueError, match="does not start with the executed prefix"):
+        without_prefix(["PICK A", "FLEXTAMP-PREFIX-0"], 1)
+
+
+def test_the_scene_puts_back_attachments_where_they_were_made():
+    motion = FakeMotion()
+    scene = Scene(motion)
+    scene.use_controls("arm.cntr")
+    scene.place_robots([0.3, 0.4])
+    scene.attach(0, 15, "redcan")
+    scene.place_robots([0.1, 0.2])
+    before = scene.snapshot()
+    scene.detach("redcan")
+    motion.poses["redcan"] = [0, 0, 0, 0, 0, 1, 0]
+    motion.calls.clear()
+    scene.restore(before)
+    assert motion.attached == {"redcan": (0, 15)}
+    assert motion.poses["redcan"] == [0.8, 0.0, 0.9, 0, 0, 1, 0]   # where it was when attached
+    assert motion.placed == (0.1, 0.2) and motion.current == "arm.cntr"
+    assert [c for c in motion.calls if c[0] == "attach"] == [("attach", 0, 15, "redcan")]
