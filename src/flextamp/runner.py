@@ -199,8 +199,9 @@ class TampRunner:
             if learned is None:
                 raise self._final(e, "nothing new to learn from it (its ground action is excluded already)")
             self.replans += 1
+            origin = f"the state after step {kept}" if kept else "the initial state"
             self.log(f"replan {self.replans}: step {kept + 1} ({e.step}) failed ({_summary(e)}); learned "
-                     f"{', '.join(learned)}; planning again from the state after step {kept}")
+                     f"{', '.join(learned)}; planning again from {origin}")
             plan = self._replan(plan[:kept], facts, excluded, learned, e)
             snapshot = self.motion.snapshot()
             steps = steps[:kept] + self.bind_plan(plan, validated=kept)[kept:]
@@ -235,6 +236,7 @@ class TampRunner:
         try:
             return self._task_plan(problem, domain, excluded if native else (), len(prefix), learned)
         except TaskPlanningError as e:
+            self.plans.append(PlanRecord([], len(prefix), list(learned), 0.0, f"no plan: {e}"))
             raise TaskPlanningError(f"{e}\nafter replanning {self.replans} time(s); what failed:\n"
                                     + "\n".join(f"  {line}" for line in self.history)) from None
 

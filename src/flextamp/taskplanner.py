@@ -39,7 +39,10 @@ class TaskPlanner:
             raise ServerLost(f"the task planner stopped answering ({e})")
         status = getattr(response, "status", "solved" if response.success else "")
         if not response.success:
-            failure = planning_failure(response.message, domain, problem)
+            if "(define" in problem:
+                failure = TaskPlanningError(f"the task planner found no plan for the replanning task: {response.message}")
+            else:
+                failure = planning_failure(response.message, domain, problem)
             if status and isinstance(failure, TaskPlanningError):
                 failure = TaskPlanningError(f"{failure} [{status}]")
             raise failure

@@ -1,11 +1,13 @@
 #!/usr/bin/python3
 """rostest of the TAMP client on every kitchen instance and on its copies in each published style,
-with an independent check of each task file through the motion server; an action type of this
-test's own (Inspect); the client's errors on bad configurations and its exit status when a server
-dies mid-run.
+with an independent check of each task file through the motion server; the instances that need
+backtracking and replanning (5-7, their shifted variants, both modes and without <Feedback>); an
+action type of this test's own (Inspect); the client's errors on bad configurations and its exit
+status when a server dies mid-run.
 
 Imported by `tamp_client.py --actions test_tamp_demo.py`, this module registers Inspect."""
 import glob
+import json
 import os
 import re
 import shutil
@@ -28,6 +30,7 @@ from flextamp.taskfile import Segment, read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
 CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")))
+PAPER_KIND = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/[1-4]_*.xml")))  # with published copies
 PUBLISHED = os.path.join(PKG, "test/data/published/demos/tamp_configs")
 INSPECT_CONFIG = os.path.join(PKG, "test/data/configs/inspect_redcan.xml")
 CLIENT = [find_node("flextamp", "tamp_client.py")[0]]  # the first found: install space before the sources
@@ -203,19 +206,27 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertTrue(x0 <= x <= x1 and y0 <= y <= y1, f"{obj} ends at ({x:.3f}, {y:.3f}), not on {place}")
             self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
 
-    def instance(self, number):
+    def instance(self, number, backtracks=0, replans=0):
+        """Planned from the nodes as they are, its task file replayed; the counts of backtracks and
+        replans as stated, in the summary and in the JSON report beside the task file."""
         config = next(c for c in CONFIGS if os.path.basename(c).startswith(f"{number}_"))
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "task.xml")
             result = run_client(config, out)
             self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
-            self.assertIn("summary:", result.stdout)
+            self.assertIn(f"; {backtracks} backtracks, {replans} replans, ", result.stdout)
             self.check_task_file(config, out)
+            with open(os.path.join(tmp, "task.json")) as f:
+                report = json.load(f)
+            self.assertTrue(report["solved"])
+            self.assertEqual((report["backtracks"], report["replans"], len(report["plans"])), (backtracks, replans, replans + 1))
+            self.assertEqual([p["outcome"] for p in report["plans"]][-1], "solved")
+            return result.stdout, report
 
     def published_copies(self, style):
         """Each copy plans the same steps with the same choices as its original, and its task file
         passes the same checks."""
-        for original in CONFIGS:
+        for original in PAPER_KIND:
             copy = os.path.join(PUBLISHED, style, os.path.basename(original))
             with tempfile.TemporaryDirectory() as tmp:
                 runs = [run_client(c, os.path.join(tmp, f"{k}.xml")) for k, c in enumerate((original, copy))]
@@ -320,6 +331,62 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
 
     def test_instance_4_redcan_by_ik(self):
         self.instance(4)
+
+    # Geometric feedback: each instance and its variant with the objects shifted along the counters.
+    def test_instance_5_redcan_blocked(self):
+        out, report = self.instance(5, replans=1)
+        self.assertRegex(out, r"replan 1: step 1 \(PICK TIAGO REDCAN COUNTERA\) failed \(2 candidate\(s\): grasp configuration "
+                              r"in collision: tiago/\w+ collides with greencan.*learned \(OBSTRUCTS GREENCAN REDCAN\)")
+        self.assertEqual(report["plans"][1]["plan"][:2], ["PICK TIAGO GREENCAN COUNTERA", "PLACE TIAGO GREENCAN COUNTERA"])
+
+    def test_instance_5b_redcan_blocked_shifted(self):
+        self.instance("5b", replans=1)
+
+    def test_instance_6_goal_occupied(self):
+        out, report = self.instance(6, backtracks=1, replans=1)
+        self.assertIn("learned (OCCUPIED COUNTERB); planning again from the state after step 2", out)
+        self.assertEqual(report["plans"][1]["kept"], 2)
+        self.assertIn("PICK TIAGO GLASSB COUNTERB", report["plans"][1]["plan"])
+
+    def test_instance_6b_goal_occupied_shifted(self):
+        self.instance("6b", backtracks=1, replans=1)
+
+    def test_instance_7_backtrack_grasp(self):
+        out, _ = self.instance(7, backtracks=1)
+        self.assertRegex(out, r"backtrack 1: step 3 \(PLACE TIAGO REDCAN COUNTERB\) failed .*collides with glassB\); "
+                              r"step 1 \(PICK TIAGO REDCAN COUNTERA\) takes another choice")
+        self.assertIn("PLACE TIAGO REDCAN COUNTERB: placement 'top'", out)
+
+    def test_instance_7b_backtrack_grasp_shifted(self):
+        self.instance("7b", backtracks=1)
+
+    def test_no_feedback_stops_at_the_first_failure_as_the_paper(self):
+        config = next(c for c in CONFIGS if os.path.basename(c).startswith("5_"))
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(config, out, "--no-feedback")
+            self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
+            self.assertIn("step 1 (PICK TIAGO REDCAN COUNTERA) failed; tried:\n  - lateral: grasp configuration in collision", result.stderr)
+            self.assertFalse(os.path.isfile(out))
+            self.assertNotIn("replan", result.stdout + result.stderr)
+            with open(os.path.join(tmp, "task.json")) as f:
+                self.assertEqual([p["outcome"] for p in json.load(f)["plans"]], ["failed at step 1 (PICK TIAGO REDCAN COUNTERA)"])
+
+    def test_without_feedback_rules_a_failed_ground_action_is_excluded(self):
+        """Instance 5 without <Feedback>: the blocked pick is excluded, and no plan is left (the
+        domain cannot move the green can away without the obstruction fact); instance 7 without
+        it still backtracks (test_instance_7)."""
+        config = next(c for c in CONFIGS if os.path.basename(c).startswith("5_"))
+        with tempfile.TemporaryDirectory() as tmp:
+            bare = os.path.join(tmp, "no_feedback.xml")
+            with open(config) as f:
+                text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
+            with open(bare, "w") as f:
+                f.write(re.sub(r"<Feedback>.*</Feedback>", "", text, flags=re.S))
+            result = run_client(bare, os.path.join(tmp, "task.xml"))
+            self.assertEqual(result.returncode, 3, result.stdout + result.stderr)
+            self.assertIn("learned exclude PICK TIAGO REDCAN COUNTERA", result.stdout)
+            self.assertIn("what failed:\n  plan 1, step 1 (PICK TIAGO REDCAN COUNTERA): lateral: grasp configuration in collision", result.stderr)
 
 
 def cpu_seconds(pid):

@@ -30,6 +30,7 @@ class Manipulation(ActionHandler):
     def base_frame(self):
         """World pose (x y z qx qy qz qw) of the robot's base at the region configuration: the frame
         of the configuration's <Pose> and <Poseregion>, as in the original client."""
+        self.run.motion.use_controls(self.action.control_file)
         self.run.motion.place_robots(self.action.region_controls)
         return self.run.motion.robot_pose(self.action.robot)
 

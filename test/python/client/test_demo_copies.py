@@ -19,6 +19,7 @@ spec = importlib.util.spec_from_file_location("make_copies", os.path.join(PUBLIS
 make_copies = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(make_copies)
 OBSTACLES = make_copies.obstacle_names(make_copies.SCENE / "tiago_kitchen_base.xml")
+PAPER_KIND = "[1-4]_*.xml"   # instances 1-4, which the paper's client plans too; 5-7 need feedback, ours
 COPIES = sorted(glob.glob(os.path.join(PUBLISHED, "demos", "tamp_configs", "*", "*.xml")))
 
 
@@ -41,7 +42,7 @@ def task(path):
 
 
 def test_every_style_of_every_demo_configuration_is_there():
-    originals = sorted(os.path.basename(p) for p in glob.glob(os.path.join(ROOT, "demo", "tiago_kitchen", "configs", "*.xml")))
+    originals = sorted(os.path.basename(p) for p in glob.glob(os.path.join(ROOT, "demo", "tiago_kitchen", "configs", PAPER_KIND)))
     assert [os.path.relpath(p, os.path.join(PUBLISHED, "demos", "tamp_configs")) for p in COPIES] == \
         [f"{style}/{name}" for style in ("ros1", "ros2") for name in originals]
 
