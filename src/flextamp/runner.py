@@ -237,8 +237,7 @@ class TampRunner:
             return self._task_plan(problem, domain, excluded if native else (), len(prefix), learned)
         except TaskPlanningError as e:
             self.plans.append(PlanRecord([], len(prefix), list(learned), 0.0, f"no plan: {e}"))
-            raise TaskPlanningError(f"{e}\nafter replanning {self.replans} time(s); what failed:\n"
-                                    + "\n".join(f"  {line}" for line in self.history)) from None
+            raise self._final(failure, f"no task plan once it learned {', '.join(learned)} ({e})") from None
 
     def _final(self, failure, why):
         return StepFailure(failure.index, failure.step, failure.tried, [f"gave up: {why}; every failure:"] + self.history)
@@ -304,9 +303,9 @@ class TampRunner:
 
 
 def _summary(failure):
-    """A failure in a few words: its candidates' reasons, without repeats."""
-    reasons = list(dict.fromkeys(a.why for a in failure.tried))
-    if not reasons:
+    """A failure in one line: how many candidates, the first two and why."""
+    tried = failure.tried
+    if not tried:
         return "no choice"
-    text = "; ".join(reasons[:2]) + ("; ..." if len(reasons) > 2 else "")
-    return f"{len(failure.tried)} candidate(s): {text}"
+    text = "; ".join(str(a) for a in tried[:2]) + ("; ..." if len(tried) > 2 else "")
+    return f"{len(tried)} candidate{'s' if len(tried) > 1 else ''}: {text}"

@@ -8,7 +8,7 @@ detached, the free obstacles where they were, each attachment made again where i
 the object keeps its place in the hand), then the robot back to the configuration of the snapshot.
 """
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, Optional, Tuple
 
 
 @dataclass(frozen=True)

@@ -335,8 +335,8 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
     # Geometric feedback: each instance and its variant with the objects shifted along the counters.
     def test_instance_5_redcan_blocked(self):
         out, report = self.instance(5, replans=1)
-        self.assertRegex(out, r"replan 1: step 1 \(PICK TIAGO REDCAN COUNTERA\) failed \(2 candidate\(s\): grasp configuration "
-                              r"in collision: tiago/\w+ collides with greencan.*learned \(OBSTRUCTS GREENCAN REDCAN\)")
+        self.assertRegex(out, r"replan 1: step 1 \(PICK TIAGO REDCAN COUNTERA\) failed \(2 candidates: lateral: grasp configuration "
+                              r"in collision: tiago/\w+ collides with greencan; top: .*learned \(OBSTRUCTS GREENCAN REDCAN\)")
         self.assertEqual(report["plans"][1]["plan"][:2], ["PICK TIAGO GREENCAN COUNTERA", "PLACE TIAGO GREENCAN COUNTERA"])
 
     def test_instance_5b_redcan_blocked_shifted(self):
@@ -374,8 +374,8 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
 
     def test_without_feedback_rules_a_failed_ground_action_is_excluded(self):
         """Instance 5 without <Feedback>: the blocked pick is excluded, and no plan is left (the
-        domain cannot move the green can away without the obstruction fact); instance 7 without
-        it still backtracks (test_instance_7)."""
+        domain cannot know that moving the green can helps without the obstruction fact): exit 1
+        with every failure; instance 7, without <Feedback>, still backtracks (test_instance_7)."""
         config = next(c for c in CONFIGS if os.path.basename(c).startswith("5_"))
         with tempfile.TemporaryDirectory() as tmp:
             bare = os.path.join(tmp, "no_feedback.xml")
@@ -384,9 +384,10 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             with open(bare, "w") as f:
                 f.write(re.sub(r"<Feedback>.*</Feedback>", "", text, flags=re.S))
             result = run_client(bare, os.path.join(tmp, "task.xml"))
-            self.assertEqual(result.returncode, 3, result.stdout + result.stderr)
+            self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
             self.assertIn("learned exclude PICK TIAGO REDCAN COUNTERA", result.stdout)
-            self.assertIn("what failed:\n  plan 1, step 1 (PICK TIAGO REDCAN COUNTERA): lateral: grasp configuration in collision", result.stderr)
+            self.assertIn("gave up: no task plan once it learned exclude PICK TIAGO REDCAN COUNTERA", result.stderr)
+            self.assertIn("every failure:\n  plan 1, step 1 (PICK TIAGO REDCAN COUNTERA): lateral: grasp configuration in collision", result.stderr)
 
 
 def cpu_seconds(pid):

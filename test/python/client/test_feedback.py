@@ -9,7 +9,7 @@ import pytest
 
 from fake_motion import FakeMotion
 from flextamp.config import read_config
-from flextamp.errors import ConfigError, StepFailure, TaskPlanningError
+from flextamp.errors import ConfigError, StepFailure
 from flextamp.pddl import parse, replanning_task, without_prefix
 from flextamp.runner import Budget, TampRunner
 from flextamp.scene import Scene
@@ -150,7 +150,8 @@ def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first
 def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
     planner = Planner(PLAN)
     run, _ = runner(write(tmp_path), blocked(), planner)
-    with pytest.raises(TaskPlanningError, match=r"after replanning 1 time\(s\); what failed:\n  plan 1, step 1 \(PICK"):
+    with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PICK TIAGO REDCAN COUNTERA .*"
+                                          r"every failure:\n  plan 1, step 1 \(PICK"):
         run.run()
     problem, domain, _ = planner.requests[1]
     assert "(not (flextamp-excluded-pick ?rob ?obs ?from))" in domain
@@ -161,7 +162,7 @@ def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
 def test_a_planner_that_excludes_is_told_the_ground_action(tmp_path):
     planner = Planner(PLAN, excludes=True)
     run, _ = runner(write(tmp_path), blocked(), planner)
-    with pytest.raises(TaskPlanningError):
+    with pytest.raises(StepFailure):
         run.run()
     problem, domain, exclude = planner.requests[1]
     assert exclude == ["PICK TIAGO REDCAN COUNTERA"] and "flextamp-excluded" not in domain + problem
