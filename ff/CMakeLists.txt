@@ -1,13 +1,16 @@
 # The task planner: a library (no ROS), the `ff` command and the `ff_node` ROS node.
 add_library(flextamp_ff STATIC
   src/sexpr.cpp src/parser.cpp src/grounding.cpp src/state.cpp src/heuristic.cpp src/search.cpp
-  src/planner.cpp src/plan_improvement.cpp src/validator.cpp)
+  src/planner.cpp src/plan_improvement.cpp src/validator.cpp src/limits.cpp src/normal_form.cpp)
 target_include_directories(flextamp_ff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set_target_properties(flextamp_ff PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(ff_command ff_main.cpp)
 set_target_properties(ff_command PROPERTIES OUTPUT_NAME ff)
 target_link_libraries(ff_command flextamp_ff)
+# Linked statically: on a task of a few milliseconds, loading and relocating libstdc++ was a
+# quarter of the run (see docs/benchmarks.md, small tasks).
+target_link_options(ff_command PRIVATE -static)
 
 add_executable(ff_node ff_node.cpp)
 target_include_directories(ff_node PRIVATE ${catkin_INCLUDE_DIRS})
@@ -16,6 +19,7 @@ add_dependencies(ff_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(ff_validate ff_validate_main.cpp)
 target_link_libraries(ff_validate flextamp_ff)
+target_link_options(ff_validate PRIVATE -static)
 
 install(TARGETS flextamp_ff ff_command ff_validate ff_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -23,8 +27,11 @@ install(TARGETS flextamp_ff ff_command ff_validate ff_node
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(ff_tests test/test_parser.cpp test/test_grounding.cpp test/test_search.cpp test/test_planner.cpp)
+  catkin_add_gtest(ff_tests test/test_parser.cpp test/test_grounding.cpp test/test_search.cpp test/test_planner.cpp
+                   test/test_command.cpp)
   target_include_directories(ff_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-  target_compile_definitions(ff_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(ff_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             FF_COMMAND="$<TARGET_FILE:ff_command>")
+  add_dependencies(ff_tests ff_command)
   target_link_libraries(ff_tests flextamp_ff gtest_main)
 endif()

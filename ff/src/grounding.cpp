@@ -3,12 +3,15 @@
 // normal form with statics evaluated, DNF split, relaxed reachability, negation compilation,
 // backward relevance, renumbering.
 #include <algorithm>
+#include <sstream>
 #include <cctype>
 #include <map>
 #include <unordered_map>
 #include <unordered_set>
 
+#include "ff/limits.h"
 #include "ff/task.h"
+#include "normal_form.h"
 
 namespace ff {
 namespace {
@@ -16,6 +19,7 @@ namespace {
 using pddl::Formula;
 using pddl::FormulaKind;
 using pddl::Term;
+using namespace grounding;
 
 struct IntVectorHash {
   size_t operator()(const std::vector<int>& v) const {
@@ -24,94 +28,6 @@ struct IntVectorHash {
     return h;
   }
 };
-
-struct Literal {
-  int atom;
-  bool positive;
-  bool operator<(const Literal& o) const { return atom != o.atom ? atom < o.atom : positive < o.positive; }
-  bool operator==(const Literal& o) const { return atom == o.atom && positive == o.positive; }
-};
-using Conjunction = std::vector<Literal>;  // sorted, no duplicates, no complementary pair
-
-// Ground formula in negation normal form.
-struct NNF {
-  enum Kind { True, False, Lit, And, Or } kind = True;
-  Literal literal{};
-  std::vector<NNF> children;
-};
-
-NNF make_junction(NNF::Kind kind, std::vector<NNF> children) {
-  const NNF::Kind absorbing = kind == NNF::And ? NNF::False : NNF::True;
-  const NNF::Kind neutral = kind == NNF::And ? NNF::True : NNF::False;
-  NNF result;
-  result.kind = kind;
-  for (NNF& c : children) {
-    if (c.kind == absorbing) { NNF a; a.kind = absorbing; return a; }
-    if (c.kind == neutral) continue;
-    if (c.kind == kind) for (NNF& g : c.children) result.children.push_back(std::move(g));
-    else result.children.push_back(std::move(c));
-  }
-  if (result.children.empty()) { NNF n; n.kind = neutral; return n; }
-  if (result.children.size() == 1) return std::move(result.children[0]);
-  return result;
-}
-
-bool conjoin_into(Conjunction& into, const Conjunction& with) {
-  Conjunction merged;
-  std::merge(into.begin(), into.end(), with.begin(), with.end(), std::back_inserter(merged));
-  merged.erase(std::unique(merged.begin(), merged.end()), merged.end());
-  for (size_t i = 1; i < merged.size(); ++i)
-    if (merged[i].atom == merged[i - 1].atom) return false;  // p and not p
-  into = std::move(merged);
-  return true;
-}
-
-// DNF is exponential in the worst case; past this many disjuncts the task is refused with an error
-// naming the formula, rather than left to exhaust time and memory.
-constexpr size_t kMaxDisjuncts = 100000;
-
-std::vector<Conjunction> to_dnf(const NNF& f, const Location& where) {
-  switch (f.kind) {
-    case NNF::True: return {Conjunction{}};
-    case NNF::False: return {};
-    case NNF::Lit: return {Conjunction{f.literal}};
-    case NNF::Or: {
-      std::vector<Conjunction> result;
-      for (const NNF& c : f.children)
-        for (Conjunction& d : to_dnf(c, where)) result.push_back(std::move(d));
-      if (result.size() > kMaxDisjuncts)
-        throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) + " disjuncts in disjunctive normal form");
-      return result;
-    }
-    case NNF::And: {
-      // The literal children make one conjunction at once; the others multiply it out.
-      Conjunction literals;
-      for (const NNF& c : f.children)
-        if (c.kind == NNF::Lit) literals.push_back(c.literal);
-      std::sort(literals.begin(), literals.end());
-      literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
-      for (size_t i = 1; i < literals.size(); ++i)
-        if (literals[i].atom == literals[i - 1].atom) return {};  // p and not p
-      std::vector<Conjunction> result{std::move(literals)};
-      for (const NNF& c : f.children) {
-        if (c.kind == NNF::Lit) continue;
-        std::vector<Conjunction> next;
-        for (const Conjunction& d : to_dnf(c, where))
-          for (const Conjunction& r : result) {
-            Conjunction merged = r;
-            if (conjoin_into(merged, d)) next.push_back(std::move(merged));
-            if (next.size() > kMaxDisjuncts)
-              throw Error(where, "formula expands to more than " + std::to_string(kMaxDisjuncts) +
-                                     " disjuncts in disjunctive normal form; simplify its quantifiers and disjunctions");
-          }
-        result = std::move(next);
-        if (result.empty()) break;
-      }
-      return result;
-    }
-  }
-  return {};
-}
 
 // A ground action before reachability analysis: literals over atom ids.
 struct Candidate {
@@ -127,15 +43,26 @@ struct Candidate {
 
 class Grounder {
  public:
-  explicit Grounder(const pddl::Task& task) : task_(task) {
+  Grounder(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded)
+      : task_(task), budget_(budget), transient_{budget}, static_true_(task.init), excluded_(normalised(excluded)) {
     fluent_.assign(task.predicates.size(), false);
+    for (const auto& a : task.actions) {
+      literal_precondition_.push_back(is_conjunction_of_literals(a.precondition));
+      unconditional_effects_.push_back(std::all_of(a.effects.begin(), a.effects.end(), [](const pddl::Effect& e) {
+        return e.condition.kind == FormulaKind::True;
+      }));
+    }
     reached_by_predicate_.assign(task.predicates.size(), 0);
     for (const auto& a : task.actions)
       for (const auto& e : a.effects) fluent_[e.predicate] = true;
-    for (const auto& atom : task.init) {
+    static_true_.reserve(task.init.size());
+    charge(task.init.size() * 2 * sizeof(int));
+    for (size_t i = 0; i < task.init.size(); ++i) {
+      const pddl::Atom& atom = task.init[i];
       if (fluent_[atom.predicate]) init_atoms_.push_back(atom_id(atom.predicate, atom.args));
       else {
-        static_true_.emplace(key(atom.predicate, atom.args), 1);
+        charge(atom.args.size() * sizeof(int));  // its static-index entries
+        static_true_.insert(static_cast<int>(i));
         for (size_t p = 0; p < atom.args.size(); ++p) static_index_[index_key(atom.predicate, p, atom.args)].push_back(atom.args[p]);
       }
     }
@@ -214,6 +141,7 @@ class Grounder {
   int atom_id(const std::vector<int>& atom_key) {
     auto it = atom_ids_.find(atom_key);
     if (it != atom_ids_.end()) return it->second;
+    charge(sizeof(pddl::Atom) + 96 + 2 * atom_key.size() * sizeof(int));  // the atom, its hash-map node and key
     atoms_.push_back({atom_key[0], std::vector<int>(atom_key.begin() + 1, atom_key.end())});
     return atom_ids_.emplace(atom_key, static_cast<int>(atoms_.size()) - 1).first->second;
   }
@@ -237,6 +165,7 @@ class Grounder {
   }
 
   NNF instantiate(const Formula& f, std::vector<int>& binding, const std::vector<pddl::Variable>& vars, bool negated) {
+    transient_.charge(sizeof(NNF));
     NNF result;
     switch (f.kind) {
       case FormulaKind::True:
@@ -251,7 +180,7 @@ class Grounder {
       case FormulaKind::Atom: {
         const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
         if (!fluent_[f.predicate]) {
-          bool holds = static_true_.count(atom_key) > 0;
+          bool holds = static_true_.contains(atom_key);
           result.kind = (holds != negated) ? NNF::True : NNF::False;
         } else {
           result.kind = NNF::Lit;
@@ -323,7 +252,7 @@ class Grounder {
         auto it = atom_ids_.find(atom_key);
         holds = it != atom_ids_.end() && it->second < static_cast<int>(reached_.size()) && reached_[it->second];
       } else {
-        holds = static_true_.count(atom_key) > 0;
+        holds = static_true_.contains(atom_key);
       }
     }
     return holds != c.negated;
@@ -362,12 +291,17 @@ class Grounder {
     if (i == a.num_parameters) {
       index_scratch_.assign({s});
       index_scratch_.insert(index_scratch_.end(), binding.begin(), binding.begin() + a.num_parameters);
-      if (seen_bindings_.insert(index_scratch_).second) instantiate_action(s, binding);
+      if (seen_bindings_.insert(index_scratch_).second) {
+        charge(64 + index_scratch_.size() * sizeof(int));  // the hash-set node and key
+        instantiate_action(s, binding);
+        transient_.release();
+      }
       return;
     }
     const std::vector<int>& typed = objects_of(a.variables[i]);
     const std::vector<int>* domain = candidates_for(a, i, binding, checks_at[i + 1]);
     for (int o : *domain) {
+      tick();
       if (domain != &typed && !task_.object_has_type(o, a.variables[i].types)) continue;
       binding[i] = o;
       bool ok = true;
@@ -378,15 +312,82 @@ class Grounder {
     binding[i] = -1;
   }
 
+  // A precondition that is a conjunction of literals (STRIPS, most IPC domains) needs no NNF tree
+  // and no DNF: its literals are collected directly. Same atoms, created in the same order.
+  static bool is_conjunction_of_literals(const Formula& f) {
+    switch (f.kind) {
+      case FormulaKind::True:
+      case FormulaKind::Atom:
+      case FormulaKind::Equal: return true;
+      case FormulaKind::Not: return f.children[0].kind == FormulaKind::Atom || f.children[0].kind == FormulaKind::Equal;
+      case FormulaKind::And: return std::all_of(f.children.begin(), f.children.end(), is_conjunction_of_literals);
+      default: return false;
+    }
+  }
+
+  // Appends the fluent literals of a conjunction of literals; false when a static one fails.
+  bool collect_literals(const Formula& f, const std::vector<int>& binding, bool negated, Conjunction& out) {
+    switch (f.kind) {
+      case FormulaKind::Equal:
+        return (resolve(f.args[0], binding) == resolve(f.args[1], binding)) != negated;
+      case FormulaKind::Atom: {
+        const std::vector<int>& atom_key = scratch_key(f.predicate, f.args, binding);
+        if (!fluent_[f.predicate]) return (static_true_.contains(atom_key)) != negated;
+        out.push_back({atom_id(atom_key), !negated});
+        return true;
+      }
+      case FormulaKind::Not: return collect_literals(f.children[0], binding, !negated, out);
+      case FormulaKind::And: {
+        bool holds = true;  // every child is visited, so atoms are numbered as by instantiate()
+        for (const Formula& c : f.children) holds = collect_literals(c, binding, negated, out) && holds;
+        return holds;
+      }
+      default: return true;
+    }
+  }
+
+  std::vector<Conjunction> precondition_dnf(int s, std::vector<int>& binding) {
+    const pddl::Action& a = task_.actions[s];
+    if (!literal_precondition_[s]) return to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where, transient_);
+    Conjunction literals;
+    if (!collect_literals(a.precondition, binding, false, literals)) return {};
+    std::sort(literals.begin(), literals.end());
+    literals.erase(std::unique(literals.begin(), literals.end()), literals.end());
+    for (size_t i = 1; i < literals.size(); ++i)
+      if (literals[i].atom == literals[i - 1].atom) return {};  // p and not p
+    return {std::move(literals)};
+  }
+
+  static void sort_unique(std::vector<int>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  }
+
   void instantiate_action(int s, std::vector<int>& binding) {
     const pddl::Action& a = task_.actions[s];
-    std::vector<Conjunction> pres = to_dnf(instantiate(a.precondition, binding, a.variables, false), a.precondition.where);
+    std::vector<Conjunction> pres = precondition_dnf(s, binding);
     if (pres.empty()) return;
+    std::vector<int> args(binding.begin(), binding.begin() + a.num_parameters);
+    if (unconditional_effects_[s]) {  // one effect, no conditions to group by
+      Candidate::Effect effect;
+      for (const pddl::Effect& e : a.effects)
+        expand(e.forall, 0, binding, a.variables, [&] {
+          (e.is_delete ? effect.del : effect.add).push_back(atom_id(scratch_key(e.predicate, e.args, binding)));
+        });
+      sort_unique(effect.add);
+      sort_unique(effect.del);
+      for (Conjunction& pre : pres) {
+        candidates_.push_back({s, args, std::move(pre), {}});
+        if (!effect.add.empty() || !effect.del.empty()) candidates_.back().effects.push_back(effect);
+        charge_candidate(candidates_.back());
+      }
+      return;
+    }
     // Effects grouped by condition; each condition disjunct becomes its own conditional effect.
     std::map<Conjunction, Candidate::Effect> by_condition;
     for (const pddl::Effect& e : a.effects) {
       expand(e.forall, 0, binding, a.variables, [&] {
-        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where);
+        std::vector<Conjunction> conditions = to_dnf(instantiate(e.condition, binding, a.variables, false), e.where, transient_);
         if (conditions.empty()) return;
         int atom = atom_id(scratch_key(e.predicate, e.args, binding));
         for (Conjunction& c : conditions) {
@@ -395,7 +396,6 @@ class Grounder {
         }
       });
     }
-    std::vector<int> args(binding.begin(), binding.begin() + a.num_parameters);
     for (Conjunction& pre : pres) {
       Candidate c{s, args, pre, {}};
       std::map<Conjunction, Candidate::Effect> effects;
@@ -414,19 +414,34 @@ class Grounder {
         target.del.insert(target.del.end(), effect.del.begin(), effect.del.end());
       }
       for (auto& [condition, effect] : effects) {
-        std::sort(effect.add.begin(), effect.add.end());
-        effect.add.erase(std::unique(effect.add.begin(), effect.add.end()), effect.add.end());
-        std::sort(effect.del.begin(), effect.del.end());
-        effect.del.erase(std::unique(effect.del.begin(), effect.del.end()), effect.del.end());
+        sort_unique(effect.add);
+        sort_unique(effect.del);
         c.effects.push_back(std::move(effect));  // std::map order puts the empty condition first
       }
       candidates_.push_back(std::move(c));
+      charge_candidate(candidates_.back());
     }
+  }
+
+  void charge(size_t bytes) {
+    if (budget_) budget_->charge(bytes, "grounding");
+  }
+  void tick() {
+    if (budget_) budget_->tick("grounding");
+  }
+
+  // A candidate and, later, its ground action and the reachability counters: about three times
+  // its lists.
+  void charge_candidate(const Candidate& c) {
+    size_t ints = c.args.size() + 2 * c.pre.size();
+    for (const Candidate::Effect& e : c.effects) ints += 2 * e.condition.size() + e.add.size() + e.del.size();
+    charge(3 * (sizeof(Candidate) + sizeof(GroundAction) + c.effects.size() * 96 + ints * sizeof(int)));
   }
 
   void ground_goal() {
     std::vector<int> binding(task_.goal_variables.size(), -1);
-    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false), task_.goal.where);
+    goal_dnf_ = to_dnf(instantiate(task_.goal, binding, task_.goal_variables, false), task_.goal.where, transient_);
+    transient_.release();
     // Each disjunct of a disjunctive goal becomes an artificial action achieving one goal fact.
     if (goal_dnf_.size() > 1) {
       goal_atom_ = atom_id(-1, {});
@@ -475,6 +490,7 @@ class Grounder {
   void add_new_candidates() {
     grow_atom_tables();
     for (int i = static_cast<int>(reachable_.size()); i < static_cast<int>(candidates_.size()); ++i) {
+      tick();
       reachable_.push_back(0);
       fired_.emplace_back(candidates_[i].effects.size(), 0);
       effect_missing_.emplace_back(candidates_[i].effects.size(), 0);
@@ -489,6 +505,7 @@ class Grounder {
       const int atom = queue_.back();
       queue_.pop_back();
       for (size_t w = 0; w < waiting_[atom].size(); ++w) {
+        tick();
         const auto [candidate, effect] = waiting_[atom][w];
         if (effect < 0) {
           if (--pre_missing_[candidate] == 0) make_reachable(candidate);
@@ -517,6 +534,18 @@ class Grounder {
     std::string name = "(" + task_.predicates[a.predicate].name;
     for (int o : a.args) name += " " + task_.objects[o].name;
     return upper(name + ")");
+  }
+
+  // "pick  tiago RedCan" -> "PICK TIAGO REDCAN": ground action names as they are printed.
+  static std::vector<std::string> normalised(const std::vector<std::string>& names) {
+    std::vector<std::string> out;
+    for (const std::string& name : names) {
+      std::istringstream words(name);
+      std::string word, joined;
+      while (words >> word) joined += (joined.empty() ? "" : " ") + upper(word);
+      if (!joined.empty()) out.push_back(joined);
+    }
+    return out;
   }
 
   static std::string upper(std::string s) {
@@ -567,7 +596,9 @@ class Grounder {
     if (g.goal_status != GroundTask::GoalStatus::Normal) return g;
 
     std::vector<GroundAction> actions;
+    actions.reserve(candidates_.size());
     for (size_t i = 0; i < candidates_.size(); ++i) {
+      tick();
       if (!reachable_[i]) continue;
       const Candidate& c = candidates_[i];
       GroundAction a;
@@ -585,6 +616,19 @@ class Grounder {
         a.effects.push_back(std::move(ge));
       }
       actions.push_back(std::move(a));
+    }
+    // PDDL applies adds after deletes: an atom an action both deletes and adds (drive ?from ?to
+    // with ?from = ?to) stays true. Such a delete is dropped whenever the add fires with it (its
+    // condition implies the add's), else the complementary fact below would hold next to the atom.
+    for (GroundAction& a : actions) {
+      for (GroundEffect& e : a.effects) std::sort(e.condition.begin(), e.condition.end());
+      for (GroundEffect& d : a.effects)
+        d.del.erase(std::remove_if(d.del.begin(), d.del.end(), [&](int f) {
+          return std::any_of(a.effects.begin(), a.effects.end(), [&](const GroundEffect& e) {
+            return std::find(e.add.begin(), e.add.end(), f) != e.add.end() &&
+                   std::includes(d.condition.begin(), d.condition.end(), e.condition.begin(), e.condition.end());
+          });
+        }), d.del.end());
     }
     // Complementary facts follow their atoms: adding p deletes (not p) and vice versa.
     // Facts created here (a complementary fact no condition needs) are pruned as irrelevant below.
@@ -604,26 +648,41 @@ class Grounder {
       if (pos_fact[atom] >= 0 && in_init[atom]) g.init.push_back(pos_fact[atom]);
       if (neg_fact[atom] >= 0 && !in_init[atom]) g.init.push_back(neg_fact[atom]);
     }
-    g.actions = std::move(actions);
-    prune_irrelevant(g);
-    for (GroundAction& a : g.actions) {
-      if (a.schema < 0) { a.name = "REACH-GOAL"; ++g.num_artificial; continue; }
+    for (GroundAction& a : actions) {
+      if (a.schema < 0) { a.name = "REACH-GOAL"; continue; }
       a.name = task_.actions[a.schema].name;
       for (int o : a.args) a.name += " " + task_.objects[o].name;
       a.name = upper(a.name);
     }
+    // Ground actions the caller excludes (a TAMP client's geometrically infeasible steps) are
+    // dropped before relevance, as if their schema had no such binding.
+    if (!excluded_.empty()) {
+      std::vector<char> used(excluded_.size(), 0);
+      actions.erase(std::remove_if(actions.begin(), actions.end(), [&](const GroundAction& a) {
+        auto it = std::find(excluded_.begin(), excluded_.end(), a.name);
+        if (a.schema < 0 || it == excluded_.end()) return false;
+        used[it - excluded_.begin()] = 1;
+        return true;
+      }), actions.end());
+      for (size_t i = 0; i < excluded_.size(); ++i)
+        if (!used[i]) g.warnings.push_back("no ground action '" + excluded_[i] + "' to exclude");
+    }
+    g.actions = std::move(actions);
+    prune_irrelevant(g);
+    for (const GroundAction& a : g.actions) g.num_artificial += a.schema < 0;
     return g;
   }
 
   // Backward relevance from the goal: keep facts some goal or kept action needs, and actions
   // that add one; then renumber the facts densely.
-  static void prune_irrelevant(GroundTask& g) {
+  void prune_irrelevant(GroundTask& g) {
     const int n = static_cast<int>(g.facts.size());
     std::vector<char> relevant(n, 0), kept(g.actions.size(), 0);
     for (int f : g.goal) relevant[f] = 1;
     for (bool changed = true; changed;) {
       changed = false;
       for (size_t i = 0; i < g.actions.size(); ++i) {
+        tick();
         if (kept[i]) continue;
         bool useful = false;
         for (const GroundEffect& e : g.actions[i].effects)
@@ -640,13 +699,13 @@ class Grounder {
     std::vector<std::string> facts;
     for (int f = 0; f < n; ++f)
       if (relevant[f]) { renumber[f] = static_cast<int>(facts.size()); facts.push_back(g.facts[f]); }
-    auto map_facts = [&](std::vector<int>& v) {
-      std::vector<int> out;
+    auto map_facts = [&](std::vector<int>& v) {  // in place: no allocation
+      size_t kept_facts = 0;
       for (int f : v)
-        if (renumber[f] >= 0) out.push_back(renumber[f]);
-      std::sort(out.begin(), out.end());
-      out.erase(std::unique(out.begin(), out.end()), out.end());
-      v = std::move(out);
+        if (renumber[f] >= 0) v[kept_facts++] = renumber[f];
+      v.resize(kept_facts);
+      std::sort(v.begin(), v.end());
+      v.erase(std::unique(v.begin(), v.end()), v.end());
     };
     std::vector<GroundAction> actions;
     for (size_t i = 0; i < g.actions.size(); ++i) {
@@ -670,8 +729,12 @@ class Grounder {
   }
 
   const pddl::Task& task_;
+  Budget* budget_;  // may be null
+  Transient transient_;
   std::vector<bool> fluent_;
-  std::unordered_map<std::vector<int>, int, IntVectorHash> static_true_;
+  std::vector<bool> literal_precondition_, unconditional_effects_;  // per schema: the fast paths of instantiate_action
+  StaticAtoms static_true_;
+  std::vector<std::string> excluded_;  // ground action names, normalised
   std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
   std::vector<pddl::Atom> atoms_;
@@ -694,6 +757,8 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const pddl::Task& task) { return Grounder(task).run(); }
+GroundTask ground(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded_actions) {
+  return Grounder(task, budget, excluded_actions).run();
+}
 
 }  // namespace ff

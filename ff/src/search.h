@@ -1,47 +1,60 @@
-// Search algorithms over the grounded task, all guided by h_FF.
+// Search algorithms over the grounded task, guided by an Evaluator (h_FF in the planner).
 #pragma once
 #include <chrono>
+#include <functional>
+#include <string>
 #include <vector>
 
+#include "ff/limits.h"
 #include "heuristic.h"
 
 namespace ff {
 
-class Deadline {
- public:
-  explicit Deadline(double seconds);  // <= 0: none
-  bool passed() const;
-
- private:
-  bool active_;
-  std::chrono::steady_clock::time_point at_;
-};
-
 struct SearchResult {
   enum class Status { Solved, GaveUp, Unsolvable, TimeLimit, MemoryLimit } status = Status::GaveUp;
   std::vector<int> plan;  // action indices
+  std::string why_gave_up;  // GaveUp: the reason, for the progress line
 };
+
+// Receives a progress line (no newline) when the best h improves; may be empty.
+using Progress = std::function<void(const std::string&)>;
 
 // Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
 // A goal A is ordered before B when, approximately, A cannot be reached once B holds without
 // destroying B. Each entry is the union of all goals up to that level.
-// The reachability tests run on h's relaxed actions.
-std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h);
+// The reachability tests run on h's relaxed actions: one per goal, each over all actions, so the
+// deadline is looked at before each (LimitReached when it has passed).
+std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
 
-// Enforced hill-climbing over helpful actions, with breadth-first search out of plateaus and
+// Enforced hill-climbing's order of the preferred (helpful) actions of an evaluation: which
+// improving successor it finds first. Reads the evaluation's relaxed-plan fields.
+class HelpfulActionOrder {
+ public:
+  explicit HelpfulActionOrder(const GroundTask& task);
+  // Orders e.preferred for goal; previous_action (-1: none) is the action that led to the state.
+  void order(const std::vector<int>& goal, int previous_action, Evaluation& e);
+
+ private:
+  const GroundTask& task_;
+  int stamp_ = 0;
+  std::vector<int> needed_stamp_, goal_stamp_, first_step_stamp_;  // per fact, fact, action
+};
+
+// Enforced hill-climbing over preferred actions in HelpfulActionOrder, with breadth-first search out of plateaus and
 // added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search
 // exhausts its space or evaluates more than kMaxPlateauEvaluations states (FF would search the
 // plateau to its end; in Blocksworld that takes minutes where best-first search takes
 // milliseconds): the caller then falls back to a complete search.
 constexpr long kMaxPlateauEvaluations = 2000;
-SearchResult enforced_hill_climbing(const GroundTask& task, RelaxedPlanHeuristic& h,
-                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline);
+SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
+                                    const std::vector<std::vector<int>>& agenda, const Deadline& deadline,
+                                    const Progress& progress = {});
 
 // Complete best-first search ordered by g + 10 h (FF's weighted A* uses 5), with lazy evaluation and two
-// open lists (all successors, successors by helpful actions), the helpful one boosted after each
+// open lists (all successors, successors by preferred actions), the preferred one boosted after each
 // progress in h.
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
-SearchResult weighted_best_first(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline,
-                               size_t memory_limit_bytes = 0);
+SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
+                               size_t memory_limit_bytes = 0, const Progress& progress = {});
 
 }  // namespace ff

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <limits>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -54,6 +57,36 @@ TEST(Planner, SolvesStripsAndAdlTasksWithValidPlans) {
   }
 }
 
+TEST(Planner, HillClimbingDescendsOnCompiledAdlStepByStep) {
+  // Disjunctive, universal and negative preconditions over a long chain of goals: enforced
+  // hill-climbing must not give up; the goal distance falls at every reported step.
+  const std::string problem = test::corridor_adl_problem(20, 4);
+  std::vector<int> distances;
+  PlanOptions o;
+  o.progress = [&](const std::string& line) {
+    if (line.rfind("EHC: goal distance ", 0) == 0) distances.push_back(std::stoi(line.substr(19)));
+  };
+  PlanResult r = plan_and_validate(test::kCorridorAdlDomain, problem, o);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_EQ(r.search, "EHC");
+  ASSERT_GE(distances.size(), 20u);
+  for (size_t i = 1; i < distances.size(); ++i) EXPECT_LT(distances[i], distances[i - 1]);
+}
+
+TEST(Planner, AnAtomDeletedAndAddedByOneActionStaysTrueForItsComplement) {
+  // reset a a deletes and adds (p a): (p a) stays true, so (not (p a)) must not become true.
+  const std::string domain = R"((define (domain addel) (:requirements :adl) (:constants a b)
+    (:predicates (p ?x) (q) (r) (s ?x))
+    (:action reset :parameters (?x ?y) :precondition (and (s ?x) (s ?y)) :effect (and (not (p ?x)) (p ?y)))
+    (:action use :parameters () :precondition (and (not (p a)) (q)) :effect (r))
+    (:action start :parameters () :precondition () :effect (q))))";
+  PlanResult stuck = plan_and_validate(domain, "(define (problem x) (:domain addel) (:init (p a) (s a)) (:goal (r)))");
+  EXPECT_EQ(stuck.status, PlanStatus::Unsolvable);
+  PlanResult r = plan_and_validate(domain, "(define (problem x) (:domain addel) (:init (p a) (s a) (s b)) (:goal (r)))");
+  ASSERT_EQ(r.status, PlanStatus::Solved);
+  EXPECT_NE(std::find(r.plan.begin(), r.plan.end(), "RESET A B"), r.plan.end());
+}
+
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   EXPECT_EQ(trivial.status, PlanStatus::Solved);
@@ -68,6 +101,35 @@ TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   EXPECT_EQ(exhausted.search, "BFS");
 }
 
+TEST(Planner, ReportsProgressWhenTheGoalDistanceFallsAndWhenFallingBack) {
+  std::vector<std::string> lines;
+  PlanOptions o;
+  o.goal_agenda = false;
+  o.progress = [&](const std::string& line) { lines.push_back(line); };
+  PlanResult r = plan_text(test::kBlocksDomain, test::kSussman, o);
+  ASSERT_EQ(r.status, PlanStatus::Solved);
+  ASSERT_GE(lines.size(), 2u);
+  int previous = 1 << 30;
+  for (const std::string& line : lines) {
+    ASSERT_EQ(line.rfind("EHC: goal distance ", 0), 0u) << line;
+    const int distance = std::stoi(line.substr(19));
+    EXPECT_LT(distance, previous) << line;  // a line only when the best distance falls
+    previous = distance;
+  }
+  EXPECT_EQ(lines[0].substr(0, 21), "EHC: goal distance 5 ");  // h of the initial state, hand-checked
+  lines.clear();
+  std::string problem;
+  const std::string domain = toggles(3, problem);
+  plan_text(domain, problem, o);
+  bool fell_back = false, best_first = false;
+  for (const std::string& line : lines) {
+    fell_back = fell_back || line.find("enforced hill-climbing gave up") != std::string::npos;
+    best_first = best_first || (fell_back && line.rfind("BFS: best goal distance ", 0) == 0);
+  }
+  EXPECT_TRUE(fell_back);
+  EXPECT_TRUE(best_first);
+}
+
 TEST(Planner, StopsAtTheTimeLimit) {
   std::string problem;
   const std::string domain = toggles(40, problem);
@@ -78,6 +140,89 @@ TEST(Planner, StopsAtTheTimeLimit) {
   EXPECT_LT(r.parse_time + r.ground_time + r.search_time, 2.0);
 }
 
+// One action with 60 parameters over 8 objects: 8^60 bindings to enumerate.
+std::string wide_action_domain() {
+  std::string params, pre;
+  for (int i = 0; i < 60; ++i) {
+    params += " ?v" + std::to_string(i);
+    pre += " (o ?v" + std::to_string(i) + ")";
+  }
+  return "(define (domain wide) (:predicates (o ?x) (g)) (:action a :parameters (" + params + ") :precondition (and" + pre +
+         ") :effect (g)))";
+}
+const std::string kWideProblem = "(define (problem w) (:domain wide) (:objects o1 o2 o3 o4 o5 o6 o7 o8)"
+                                 " (:init (o o1) (o o2) (o o3) (o o4) (o o5) (o o6) (o o7) (o o8)) (:goal (g)))";
+
+// A forall over 5 variables and 60 objects in the goal: 60^5 atoms.
+std::string wide_goal_problem() {
+  std::string objects;
+  for (int i = 0; i < 60; ++i) objects += " x" + std::to_string(i);
+  return "(define (problem f) (:domain fan) (:objects" + objects +
+         ") (:init) (:goal (forall (?a ?b ?c ?d ?e) (r ?a ?b ?c ?d ?e))))";
+}
+const std::string kFanDomain = "(define (domain fan) (:requirements :adl) (:predicates (r ?a ?b ?c ?d ?e))"
+                               " (:action set :parameters (?a ?b ?c ?d ?e) :precondition () :effect (r ?a ?b ?c ?d ?e)))";
+
+double seconds_of(const PlanResult& r) { return r.parse_time + r.ground_time + r.search_time; }
+
+TEST(Planner, TimeLimitCoversGrounding) {
+  PlanOptions o;
+  o.time_limit = 1;
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult r = plan_text(wide_action_domain(), kWideProblem, o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, PlanStatus::TimeLimit);
+  EXPECT_EQ(r.message, "time limit of 1 s reached while grounding");
+  EXPECT_LT(elapsed, 4.0);  // the limit, then freeing what was built; unbounded before (30 s, 4 GB)
+}
+
+TEST(Planner, MemoryLimitCoversGrounding) {
+  PlanOptions o;
+  o.time_limit = 30;
+  o.memory_limit_mb = 64;
+  const auto start = std::chrono::steady_clock::now();
+  PlanResult r = plan_text(kFanDomain, wide_goal_problem(), o);
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_EQ(r.status, PlanStatus::MemoryLimit) << r.message;
+  EXPECT_EQ(r.message, "memory limit of 64 MiB reached while grounding");
+  EXPECT_LT(elapsed, 10.0);
+  // And the same task under a time limit alone stops at it.
+  PlanOptions t;
+  t.time_limit = 1;
+  t.memory_limit_mb = 0;
+  EXPECT_EQ(plan_text(kFanDomain, wide_goal_problem(), t).status, PlanStatus::TimeLimit);
+}
+
+TEST(Planner, MemoryLimitCoversParsing) {
+  std::string init;
+  for (int i = 0; i < 200000; ++i) init += " (p a)";
+  PlanOptions o;
+  o.memory_limit_mb = 8;
+  PlanResult r = plan_text("(define (domain d) (:predicates (p ?x)))",
+                           "(define (problem q) (:domain d) (:objects a) (:init" + init + ") (:goal (p a)))", o);
+  EXPECT_EQ(r.status, PlanStatus::MemoryLimit);
+  EXPECT_EQ(r.message, "memory limit of 8 MiB reached while parsing");
+}
+
+TEST(Planner, HugeLimitsMeanNoLimit) {
+  for (double limit : {1e10, 3e9, 9e9, 1e300, std::numeric_limits<double>::infinity()}) {
+    PlanOptions o;
+    o.time_limit = limit;
+    o.memory_limit_mb = limit;
+    PlanResult r = plan_text(test::kBlocksDomain, test::kSussman, o);
+    EXPECT_EQ(r.status, PlanStatus::Solved) << limit << ": " << r.message;
+  }
+  PlanOptions nan;
+  nan.time_limit = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(plan_text(test::kBlocksDomain, test::kSussman, nan).status, PlanStatus::Solved);
+}
+
+TEST(Planner, ADirectoryIsNotAnEmptyFile) {
+  PlanResult r = plan_files(fs::temp_directory_path().string(), "/nonexistent/p.pddl");
+  EXPECT_EQ(r.status, PlanStatus::InputError);
+  EXPECT_NE(r.message.find("is a directory, not a PDDL file"), std::string::npos) << r.message;
+}
+
 TEST(Planner, InputErrorsComeBackAsMessages) {
   PlanResult r = plan_text(test::kBlocksDomain, "(define (problem p) (:domain blocks) (:objects a) (:init (ontable a)) (:goal (on a)))",
                            {}, "blocks.pddl", "bad.pddl");
@@ -85,7 +230,7 @@ TEST(Planner, InputErrorsComeBackAsMessages) {
   EXPECT_EQ(r.message, "bad.pddl:1:78: predicate 'on' takes 2 argument(s), given 1");
   PlanResult missing = plan_files("/nonexistent/d.pddl", "/nonexistent/p.pddl");
   EXPECT_EQ(missing.status, PlanStatus::InputError);
-  EXPECT_EQ(missing.message, "/nonexistent/d.pddl: cannot open file");
+  EXPECT_EQ(missing.message, "/nonexistent/d.pddl: cannot open file: No such file or directory");
 }
 
 TEST(Planner, IsReentrantAcrossProblems) {
@@ -135,4 +280,22 @@ TEST(BenchmarkSubset, QuickInstancesAreSolvedWithValidPlans) {
     ++checked;
   }
   EXPECT_EQ(checked, 379);
+}
+
+// A TAMP client excludes the ground actions it found geometrically infeasible: the plan goes
+// another way, or there is none.
+TEST(Planner, ExcludedGroundActionsAreNotUsed) {
+  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  EXPECT_EQ(plan_and_validate(domain, problem).plan, std::vector<std::string>{"DRIVE A B"});
+  PlanOptions o;
+  o.excluded_actions = {"drive  a B"};  // any case and spacing
+  const PlanResult around = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(around.plan, (std::vector<std::string>{"DRIVE A C", "DRIVE C B"}));
+  o.excluded_actions = {"DRIVE A B", "DRIVE C B", "FLY A B"};
+  const PlanResult none = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(none.status, PlanStatus::Unsolvable) << none.message;
+  EXPECT_NE(std::find(none.warnings.begin(), none.warnings.end(), "no ground action 'FLY A B' to exclude"), none.warnings.end());
 }

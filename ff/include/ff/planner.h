@@ -1,5 +1,6 @@
 // The task planner's library API: PDDL in, plan out. Re-entrant: no global state.
 #pragma once
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -10,11 +11,27 @@ enum class SearchMode {
   BestFirst,         // greedy best-first search only
 };
 
+// The searches by the names the command line (-s) and the node (search) take; the first is the default.
+struct SearchName {
+  const char* name;
+  SearchMode mode;
+  const char* description;
+};
+const std::vector<SearchName>& search_names();
+const SearchName* find_search(const std::string& name);  // nullptr when unknown
+std::string known_search_names();                          // "'ehc' or 'bfs'", for messages
+
 struct PlanOptions {
   double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
   SearchMode mode = SearchMode::EhcThenBestFirst;
   bool goal_agenda = true;
   double memory_limit_mb = 1536;  // for the best-first search's states and open lists; <= 0: none
+  // Called with a line (no newline) when a search's best goal distance improves and when enforced
+  // hill-climbing gives up for best-first search; empty: silent.
+  std::function<void(const std::string&)> progress;
+  // Ground actions the plan must not use ("PICK TIAGO REDCAN COUNTERA", any case): what a TAMP
+  // client found geometrically infeasible.
+  std::vector<std::string> excluded_actions;
 };
 
 enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError };
