@@ -36,13 +36,11 @@ def action_parameters(path) -> Dict[str, List[Tuple[str, str]]]:
 # its ground actions, flextamp-prefix-0 .. n-1, each enabled by a fresh stage fact, and every
 # action of the domain (and the goal) requires the last stage: a plan is the prefix, then the new
 # steps. A fact learned after k prefix steps is an add effect of copy k-1 (in the initial state
-# when k = 0), so the prefix's effects act on it as on any fact. An excluded ground action, when
-# the planner cannot be told (PlanPDDL without `exclude`), gets the precondition
-# (not (flextamp-excluded-<action> ?params)) and the problem the fact for its arguments. The
-# problem's objects become constants of the domain, for the copies to name them.
+# when k = 0), so the prefix's effects act on it as on any fact. The problem's objects become
+# constants of the domain, for the copies to name them. (Excluded ground actions are the
+# planner's: PlanPDDL's `exclude`.)
 PREFIX_ACTION = "flextamp-prefix-"
 _STAGE = "flextamp-stage-"
-_EXCLUDED = "flextamp-excluded-"
 
 
 def predicates(path) -> Dict[str, int]:
@@ -107,43 +105,27 @@ def _conjunction(*parts):
     return parts[0] if len(parts) == 1 else ["and"] + parts
 
 
-def replanning_task(domain_text, problem_text, prefix, facts, excluded):
+def replanning_task(domain_text, problem_text, prefix, facts):
     """(domain text, problem text) whose plans start with the prefix (ground steps, as the planner
-    prints them) and then avoid the excluded ground steps; facts: (number of prefix steps after
-    which it was learned, atom as ground_fact gives)."""
+    prints them); facts: (number of prefix steps after which it was learned, atom as ground_fact
+    gives)."""
     domain, problem = parse(domain_text), parse(problem_text)
     actions = {t[1].lower(): t for t in domain if isinstance(t, list) and len(t) > 1 and str(t[0]).lower() == ":action"}
     originals = {name: copy.deepcopy(_slots(action)) for name, action in actions.items()}
     n = len(prefix)
     stage = lambda k: [f"{_STAGE}{k}"]  # noqa: E731
-    excluded_by_action = {}
-    for step in excluded:
-        name, *arguments = step.lower().split()
-        excluded_by_action.setdefault(name, []).append(arguments)
     predicates = _section(domain, ":predicates")
     if predicates is None:
         predicates = [":predicates"]
         domain.insert(2, predicates)
     predicates += [stage(k) for k in range(n + 1)] if n else []
-    for name, action in actions.items():
+    for action in actions.values() if n else ():
         slots = _slots(action)
-        extra = [stage(n)] if n else []
-        if name in excluded_by_action:
-            parameters = slots.get(":parameters", [])
-            predicates.append([f"{_EXCLUDED}{name}"] + parameters)
-            extra.append(["not", [f"{_EXCLUDED}{name}"] + [p for p in parameters if p.startswith("?")]])
-        if extra:
-            precondition = _conjunction(*extra, slots.get(":precondition") or None)
-            if ":precondition" in slots:
-                action[action.index(slots[":precondition"], 2)] = precondition
-            else:
-                action += [":precondition", precondition]
-    if excluded_by_action:
-        requirements = _section(domain, ":requirements")
-        if requirements is None:
-            domain.insert(2, [":requirements", ":strips", ":negative-preconditions"])
-        elif ":negative-preconditions" not in [r.lower() for r in requirements]:
-            requirements.append(":negative-preconditions")
+        precondition = _conjunction(stage(n), slots.get(":precondition") or None)
+        if ":precondition" in slots:
+            action[action.index(slots[":precondition"], 2)] = precondition
+        else:
+            action += [":precondition", precondition]
     learned = {}
     for k, fact in facts:
         learned.setdefault(k, []).append(fact)
@@ -168,7 +150,6 @@ def replanning_task(domain_text, problem_text, prefix, facts, excluded):
         else:
             constants += objects[1:]
     init += ([stage(0)] if n else []) + learned.get(0, [])
-    init += [[f"{_EXCLUDED}{name}"] + arguments for name, rows in excluded_by_action.items() for arguments in rows]
     if n:
         goal[1:] = [_conjunction(stage(n), *goal[1:])]
     return dump(domain), dump(problem)

@@ -197,7 +197,9 @@ class TampRunner:
             self.reports[:] = failure.reports
             learned = self._learn(steps[kept], e, facts, excluded)
             if learned is None:
-                raise self._final(e, "nothing new to learn from it (its ground action is excluded already)")
+                raise self._final(e, "nothing new to learn from it: its ground action is excluded already"
+                                  if e.step.upper() in excluded else "no <Feedback> fact for it, and the task planner "
+                                  "cannot exclude ground actions (/FFPlan, or a PlanPDDL without `exclude`)")
             self.replans += 1
             origin = f"the state after step {kept}" if kept else "the initial state"
             self.log(f"replan {self.replans}: step {kept + 1} ({e.step}) failed ({_summary(e)}); learned "
@@ -217,7 +219,7 @@ class TampRunner:
         if new:
             facts += [(kept, f) for f in new]
             return new
-        if failure.step.upper() in excluded:
+        if failure.step.upper() in excluded or not getattr(self.task_planner, "excludes", False):
             return None
         excluded.append(failure.step.upper())
         return [f"exclude {failure.step.upper()}"]
@@ -227,14 +229,12 @@ class TampRunner:
             domain = f.read()
         with open(self.config.problem, errors="replace") as f:
             problem = f.read()
-        native = getattr(self.task_planner, "excludes", False)
         try:
-            domain, problem = replanning_task(domain, problem, prefix, [(k, ground_fact(f)) for k, f in facts],
-                                              [] if native else excluded)
+            domain, problem = replanning_task(domain, problem, prefix, [(k, ground_fact(f)) for k, f in facts])
         except ValueError as e:
             raise TaskPlanningError(f"cannot write the replanning task from {self.config.domain} and {self.config.problem}: {e}")
         try:
-            return self._task_plan(problem, domain, excluded if native else (), len(prefix), learned)
+            return self._task_plan(problem, domain, excluded, len(prefix), learned)
         except TaskPlanningError as e:
             self.plans.append(PlanRecord([], len(prefix), list(learned), 0.0, f"no plan: {e}"))
             raise self._final(failure, f"no task plan once it learned {', '.join(learned)} ({e})") from None

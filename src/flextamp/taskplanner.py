@@ -2,9 +2,8 @@
 else the original /FFPlan (which only says that it failed).
 
 domain and problem are file names, or PDDL text (replanning): PlanPDDL takes either; /FFPlan is
-given the text in temporary files. `excludes` says whether the planner itself can be told the
-ground actions to leave out (PlanPDDL's `exclude`); when not, the client rewrites the task instead
-(flextamp.pddl.replanning_task)."""
+given the text in temporary files. `excludes` says whether the planner can be told ground actions
+to leave out (PlanPDDL's `exclude`; /FFPlan cannot): replanning excludes a failed step only then."""
 import os
 import tempfile
 
@@ -27,7 +26,7 @@ class TaskPlanner:
 
     def __call__(self, problem, domain, exclude=()):
         if exclude and not self.excludes:
-            raise ValueError("this task planner cannot exclude ground actions: rewrite the task")
+            raise ValueError("this task planner cannot exclude ground actions (see `excludes`)")
         try:
             if self._rich is None:
                 return self._plain_plan(problem, domain)

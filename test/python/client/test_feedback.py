@@ -148,24 +148,23 @@ def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first
 
 
 def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
-    planner = Planner(PLAN)
+    planner = Planner(PLAN, excludes=True)
     run, _ = runner(write(tmp_path), blocked(), planner)
     with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PICK TIAGO REDCAN COUNTERA .*"
                                           r"every failure:\n  plan 1, step 1 \(PICK"):
         run.run()
-    problem, domain, _ = planner.requests[1]
-    assert "(not (flextamp-excluded-pick ?rob ?obs ?from))" in domain
-    assert "(flextamp-excluded-pick tiago redcan countera)" in problem
-    assert run.plans[0].attempts[0]["obstacle"] == "greencan"
-
-
-def test_a_planner_that_excludes_is_told_the_ground_action(tmp_path):
-    planner = Planner(PLAN, excludes=True)
-    run, _ = runner(write(tmp_path), blocked(), planner)
-    with pytest.raises(StepFailure):
-        run.run()
     problem, domain, exclude = planner.requests[1]
-    assert exclude == ["PICK TIAGO REDCAN COUNTERA"] and "flextamp-excluded" not in domain + problem
+    assert exclude == ["PICK TIAGO REDCAN COUNTERA"] and "flextamp" not in domain + problem   # nothing else to force
+    assert run.plans[0].attempts[0]["obstacle"] == "greencan"
+    assert run.plans[1].outcome.startswith("no plan") and run.plans[1].learned == ["exclude PICK TIAGO REDCAN COUNTERA"]
+
+
+def test_a_planner_that_cannot_exclude_ends_the_run_saying_so(tmp_path):
+    planner = Planner(PLAN)
+    run, _ = runner(write(tmp_path), blocked(), planner)
+    with pytest.raises(StepFailure, match=r"gave up: no <Feedback> fact for it, and the task planner cannot exclude"):
+        run.run()
+    assert len(planner.requests) == 1
 
 
 def test_a_failure_after_the_prefix_keeps_the_prefix_and_its_choices(tmp_path):
@@ -218,18 +217,17 @@ def test_a_bad_feedback_rule_is_a_configuration_error_at_its_line(tmp_path, rule
 def test_the_replanning_task_forces_the_prefix_and_asserts_facts_where_they_were_learned():
     domain = (DEMO / "domain.pddl").read_text()
     problem = (DEMO / "redcan_a_to_b.pddl").read_text()
-    d, p = replanning_task(domain, problem, PLAN[:2], [(0, ["obstructs", "greencan", "redcan"]), (2, ["occupied", "counterb"])],
-                           ["PLACE TIAGO REDCAN COUNTERB"])
+    d, p = replanning_task(domain, problem, PLAN[:2], [(0, ["obstructs", "greencan", "redcan"]), (2, ["occupied", "counterb"])])
     d, p = parse(d), parse(p)
     copies = {a[1]: a for a in d if isinstance(a, list) and a[0] == ":action"}
     pick = copies["flextamp-prefix-0"]
     assert pick[5][:2] == ["and", ["flextamp-stage-0"]] and ["in", "redcan", "countera"] in pick[5][2]
     assert ["occupied", "counterb"] in copies["flextamp-prefix-1"][7]
     assert ["flextamp-stage-2"] in copies["pick"][5] and ["flextamp-stage-2"] in copies["move"][5]
-    assert ["not", ["flextamp-excluded-place", "?rob", "?obs", "?from"]] in copies["place"][5]
+    constants = next(t for t in d if isinstance(t, list) and t[0] == ":constants")
+    assert constants[1:4] == ["tiago", "-", "robot"] and not [t for t in p if t[0] == ":objects"]
     init = next(s for s in p if s[0] == ":init")
     assert ["obstructs", "greencan", "redcan"] in init and ["flextamp-stage-0"] in init
-    assert ["flextamp-excluded-place", "tiago", "redcan", "counterb"] in init
     assert next(s for s in p if s[0] == ":goal")[1][:2] == ["and", ["flextamp-stage-2"]]
     # a quantifier's own variable is not replaced
     assert ["forall", ["?blocker", "-", "obstacle"], ["not", ["obstructs", "?blocker", "redcan"]]] in pick[5][2]
