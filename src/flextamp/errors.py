@@ -47,8 +47,8 @@ class Attempt:
 
 class StepFailure(Exception):
     """A plan step found no feasible motion: every candidate tried and why (exit 1). `tried`
-    holds Attempts (or (candidate, why) pairs); `history`, what was tried before (earlier
-    plans and branches), is printed after them."""
+    holds Attempts (or (candidate, why) pairs); `history`, lines on what was tried before
+    (earlier plans and branches), is printed after them."""
 
     def __init__(self, index, step, tried, history=()):
         self.index, self.step, self.history = index, step, list(history)
@@ -56,7 +56,7 @@ class StepFailure(Exception):
         lines = [f"step {index + 1} ({step}) failed; tried:"] + [f"  - {t}" for t in self.tried]
         text = "\n".join(lines) if tried else f"step {index + 1} ({step}) failed: no candidate to try"
         if self.history:
-            text += "\nbefore that:\n" + "\n".join(f"  {line}" for line in self.history)
+            text += "\n" + "\n".join(self.history)
         super().__init__(text)
 
 

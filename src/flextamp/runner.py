@@ -240,7 +240,8 @@ class TampRunner:
             raise self._final(failure, f"no task plan once it learned {', '.join(learned)} ({e})") from None
 
     def _final(self, failure, why):
-        return StepFailure(failure.index, failure.step, failure.tried, [f"gave up: {why}; every failure:"] + self.history)
+        return StepFailure(failure.index, failure.step, failure.tried,
+                           [f"gave up: {why}; every failure:"] + [f"  {line}" for line in self.history])
 
     def _state(self):
         return _State(self.motion.snapshot(), dict(self.holding), len(self.segments))
