@@ -195,7 +195,7 @@ def arrange(motion, positions):
 
 def write_feedback_instances(motion, out, shift, suffix):
     """Instances 5-7, the objects on counter A moved by shift along y, on counter B by -shift along x
-    (towards the middle of each counter, within reach)."""
+    (the other way, the lateral grasp at B is out of the arm's reach)."""
     def on_a(x, y):
         return (x, y + shift, 0.905)
 
