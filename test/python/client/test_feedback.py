@@ -252,3 +252,14 @@ def test_the_scene_puts_back_attachments_where_they_were_made():
     assert motion.poses["redcan"] == [0.8, 0.0, 0.9, 0, 0, 1, 0]   # where it was when attached
     assert motion.placed == (0.1, 0.2) and motion.current == "arm.cntr"
     assert [c for c in motion.calls if c[0] == "attach"] == [("attach", 0, 15, "redcan")]
+
+
+def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_deepest_failure(tmp_path):
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = ("redcan (attached) collides with glassB", "glassB")
+    planner = Planner(PLAN, excludes=True)
+    run, lines = runner(write(tmp_path), motion, planner, budget=Budget(steps_per_plan=3))
+    with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PLACE TIAGO REDCAN COUNTERB"):
+        run.run()
+    assert "search budget spent on plan 1 (3 steps tried)" in lines and run.backtracks == 0
+    assert planner.requests[1][2] == ["PLACE TIAGO REDCAN COUNTERB"]
