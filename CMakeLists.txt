@@ -8,7 +8,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS roscpp std_msgs geometry_msgs message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_generation)
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES fVector.msg robconf.msg)
@@ -16,7 +16,7 @@ file(GLOB FLEXTAMP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CU
 add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
-catkin_package(CATKIN_DEPENDS roscpp std_msgs geometry_msgs message_runtime)
+catkin_package(CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_runtime)
 include_directories(${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)
@@ -28,14 +28,15 @@ add_executable(kautham_bench src/console/kautham_bench.cpp)
 target_link_libraries(kautham_bench kautham_core)
 add_executable(kautham_snapshot src/console/kautham_snapshot.cpp)
 target_link_libraries(kautham_snapshot kautham_core)
-add_executable(kautham_node src/nodes/kautham_node.cpp)
+add_executable(kautham_node src/nodes/kautham_node.cpp src/nodes/scene_publisher.cpp)
 target_link_libraries(kautham_node kautham_core ${catkin_LIBRARIES})
 add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
+catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py
+  test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(DIRECTORY demo launch DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY demo launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
 
 # Runs a pytest folder as one catkin test whose junit result lands with the others.

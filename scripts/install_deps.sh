@@ -8,6 +8,8 @@ PACKAGES=(
   ros-core-dev catkin python3-rospy python3-rostest python3-rosunit python3-rosservice rosbash
   python3-roslaunch ros-message-generation ros-std-msgs ros-geometry-msgs
   python3-std-msgs python3-geometry-msgs
+  ros-sensor-msgs ros-visualization-msgs python3-sensor-msgs python3-visualization-msgs
+  ros-robot-state-publisher libtf2-ros-dev python3-tf2-ros rviz xvfb
   libompl-dev libfcl-dev libassimp-dev liburdfdom-dev liburdfdom-headers-dev liburdf-dev
   libcoin-dev libeigen3-dev libtinyxml2-dev libgtest-dev
   python3-lxml python3-pytest python3-numpy python3-pil

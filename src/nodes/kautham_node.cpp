@@ -3,12 +3,14 @@
 // or empty), logs the reason at ERROR and keeps it for ~GetLastError. The node never dies on a request.
 // Parameters: ~planner_time_limit (s; used when the problem sets no _Max Planning Time), ~seed
 // (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
-// ~ik_time (s, default 1).
+// ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10). What RViz
+// shows is published by ScenePublisher after every service that changes the scene or the robots.
 #include <ros/console.h>
 #include <ros/ros.h>
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <type_traits>
 
 #include "error.h"
@@ -56,6 +58,7 @@
 #include "flextamp/SetRobotsConfig.h"
 #include "flextamp/Solve.h"
 #include "pose.h"
+#include "scene_publisher.h"
 #include "session.h"
 
 namespace {
@@ -92,9 +95,15 @@ std::vector<double> doubles(const std::vector<float>& v, const std::string& what
 template <class Values>
 std::vector<float> floats(const Values& v) { return std::vector<float>(std::begin(v), std::end(v)); }
 
+// The services after which the scene markers, joint states and base tf are published again.
+const std::set<std::string> kChangesWhatRVizShows = {
+    "OpenProblem", "OpenProblemStream", "CloseProblem", "SetRobotsConfig", "SetObsControls", "SetObsControlsStream",
+    "SetInitObs", "SetObstaclesConfig", "SetFixedObsControls", "SetObstaclePos", "SetRobotPos", "AttachObstacle2RobotLink",
+    "DetachObstacle", "AddObstacle", "LoadObstacles", "RemoveObstacle", "VisualizeScene"};
+
 class KauthamNode {
  public:
-  explicit KauthamNode(ros::NodeHandle& private_nh) : nh_(private_nh) {
+  explicit KauthamNode(ros::NodeHandle& private_nh) : nh_(private_nh), publisher_(private_nh, session_) {
     std::string level;
     nh_.param<std::string>("log_level", level, "info");
     const std::map<std::string, ros::console::levels::Level> levels = {
@@ -112,8 +121,9 @@ class KauthamNode {
  private:
   template <class Srv, class Body>
   void serve(const std::string& name, Body body) {
+    const bool republish = kChangesWhatRVizShows.count(name) > 0;
     servers_.push_back(nh_.advertiseService<typename Srv::Request, typename Srv::Response>(
-        name, [this, name, body](typename Srv::Request& req, typename Srv::Response& res) {
+        name, [this, name, body, republish](typename Srv::Request& req, typename Srv::Response& res) {
           try {
             body(req, res);
           } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
@@ -122,6 +132,7 @@ class KauthamNode {
             ROS_ERROR("kautham_node: %s", last_error_.c_str());
           }
           for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());
+          if (republish) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
           return true;
         }));
   }
@@ -134,6 +145,7 @@ class KauthamNode {
 
   void opened() {
     apply_default_time_limit();
+    publisher_.opened();
     ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", session_.scene().spec().file.c_str(),
              session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
   }
@@ -280,16 +292,18 @@ class KauthamNode {
     });
     serve<AddObstacle>("AddObstacle", [this](AddObstacle::Request& req, AddObstacle::Response& res) {
       res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
+      publisher_.obstacle_added(static_cast<int>(res.response), req.obsname);
     });
     serve<LoadObstacles>("LoadObstacles", [this](LoadObstacles::Request& req, LoadObstacles::Response& res) {
       if (req.obstaclesnames.size() != req.obstaclesfiles.size() || req.obstacletransforms.size() != req.obstaclesfiles.size())
         throw kautham::Error("obstaclesfiles, obstaclesnames and obstacletransforms need one entry per obstacle");
       for (size_t i = 0; i < req.obstaclesfiles.size(); ++i) {
         const geometry_msgs::Transform& t = req.obstacletransforms[i].transform;
-        session_.add_obstacle(req.obstaclesfiles[i], 1,
+        const int added = session_.add_obstacle(req.obstaclesfiles[i], 1,
                               kautham::pose_from_quaternion({t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w},
                                                             "obstacletransforms"),
                               req.obstaclesnames[i]);
+        publisher_.obstacle_added(added, req.obstaclesfiles[i]);
       }
       res.response = true;
     });
@@ -344,7 +358,12 @@ class KauthamNode {
     refuse<AddRobot>("AddRobot");
     refuse<RemoveRobot>("RemoveRobot");
     refuse<LoadRobots>("LoadRobots");
-    refuse<VisualizeScene>("VisualizeScene", "RViz is not served yet: see the task file pictures (render_task.py)");
+    serve<VisualizeScene>("VisualizeScene", [this](VisualizeScene::Request& req, VisualizeScene::Response& res) {
+      session_.scene();  // a problem is open
+      if (req.guisliders) ROS_WARN("kautham_node: VisualizeScene: no sliders here; move the robots with SetRobotsConfig");
+      if (!req.rvizfile.empty()) ROS_INFO("kautham_node: rviz -d %s", flextamp_nodes::rviz_config(req.rvizfile).c_str());
+      res.response = true;
+    });
     serve<GetObstaclesNames>("GetObstaclesNames", [this](GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {
       for (int i = 0; i < session_.scene().num_obstacles(); ++i) res.obsnames.push_back(session_.scene().obstacle_name(i));
     });
@@ -379,6 +398,7 @@ class KauthamNode {
 
   ros::NodeHandle& nh_;
   kautham::Session session_;
+  flextamp_nodes::ScenePublisher publisher_;
   std::vector<ros::ServiceServer> servers_;
   std::string last_error_;
 };

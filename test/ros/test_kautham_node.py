@@ -257,7 +257,7 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertTrue(proxy["SetFixedObsControls"]().response, self.last_error())
         self.assertFalse(proxy["SetInitObs"](initObs=[0.5]).response)
         self.assertIn("obstacle controls has 1 values", self.last_error())
-        for name in ("AddRobot", "RemoveRobot", "LoadRobots", "VisualizeScene"):
+        for name in ("AddRobot", "RemoveRobot", "LoadRobots"):  # VisualizeScene: test_rviz.py
             request = served[name]._request_class()
             self.assertIn(proxy[name](request).response, (False, -1), name)
             self.assertIn(name + ": not supported: ", self.last_error())

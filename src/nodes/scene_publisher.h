@@ -1,0 +1,51 @@
+// The open problem as RViz shows it: the obstacles as a latched MarkerArray (~scene), and per
+// robot its URDF as robot_description, its joints as sensor_msgs/JointState and its base as a tf
+// from `world` to the URDF root (robot_state_publisher does the links). ROS-side translation only:
+// every number comes from the session.
+#pragma once
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "session.h"
+
+namespace flextamp_nodes {
+
+// VisualizeScene's rvizfile: a configuration there is used as it is; else ours (rviz/flextamp.rviz)
+// is written there. Returns the file, for `rviz -d`; throws kautham::Error when it cannot be written.
+std::string rviz_config(const std::string& file);
+
+class ScenePublisher {
+ public:
+  // Topics and parameters under private_nh (~scene) and per robot (see robot_namespace);
+  // joint states and base tf are also republished at ~publish_rate Hz, for viewers that join late.
+  ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session);
+
+  // After a problem opened: robot descriptions, obstacles' colours from their URDFs.
+  void opened();
+  // After AddObstacle / LoadObstacles: the colour of the new obstacle from its URDF (searched as the core does).
+  void obstacle_added(int obstacle, const std::string& urdf);
+  // After any change of the scene or of the configuration (and after CloseProblem: clears the
+  // markers). A failure is logged: what the session did stands.
+  void publish() noexcept;
+
+  // "" for a single robot (so /robot_description, /joint_states), else the robot's name.
+  std::string robot_namespace(int robot) const;
+
+ private:
+  void publish_scene();
+  void publish_robots();
+
+  const kautham::Session& session_;
+  ros::Publisher scene_;
+  std::vector<ros::Publisher> joint_states_;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Timer timer_;
+  std::map<std::string, std::array<float, 4>> colours_;  // obstacle name -> RGBA of its URDF material
+};
+
+}  // namespace flextamp_nodes
