@@ -1,0 +1,81 @@
+#!/usr/bin/python3
+"""Replays a task file in time through the motion server, so that RViz animates it: the server
+publishes the joint states, the base tf and the scene markers (the carried object where its link
+holds it) after every configuration it is given.
+
+usage: rosrun flextamp play_task.py PROBLEM.xml TASK.xml [--rate R] [--loop] [--until N]
+
+Needs a running kautham_node (launch/view_task.launch starts everything). The problem is opened,
+the task's initial state placed, then every configuration set in turn, R per second (default 50:
+the rows of a planned path are about 1 cm apart); a Transfer attaches its object to its link at
+its first configuration and detaches it after its last.
+--until N stops after the first N configurations and leaves the scene there (for pictures).
+Exit status: 0 played; 1 the server refused a step (the reason is printed); 2 bad arguments.
+"""
+import argparse
+import os
+import sys
+
+import rospy
+
+from flextamp.errors import MotionError, ServerLost
+from flextamp.motion import MotionServer
+from flextamp.taskfile import read_task
+
+
+def play(motion, objects, segments, rate, until=None):
+    """Sets every configuration of the task in turn, rate per second; returns how many were set."""
+    for name, pose in objects:
+        motion.set_object_pose(name, pose)
+    period, played = rospy.Rate(rate), 0
+    for segment in segments:
+        carrying = segment.kind == "Transfer" and segment.rows
+        for i, row in enumerate(segment.rows):
+            if until is not None and played >= until:
+                return played
+            motion.place_robots(row)
+            if carrying and i == 0:
+                motion.attach(segment.robot, segment.link, segment.obj)
+            played += 1
+            period.sleep()
+        if carrying:
+            motion.detach(segment.obj)
+    return played
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("problem")
+    parser.add_argument("task")
+    parser.add_argument("--rate", type=float, default=50.0, help="configurations per second (default 50; the rows of a planned path are about 1 cm apart)")
+    parser.add_argument("--loop", action="store_true", help="play again and again")
+    parser.add_argument("--until", type=int, metavar="N", help="stop after the first N configurations")
+    parser.add_argument("--server", default="/kautham_node", help="the motion server's namespace")
+    args = parser.parse_args(rospy.myargv()[1:])
+    if not args.rate > 0 or (args.until is not None and args.until < 0):
+        parser.error("--rate must be > 0 and --until >= 0")
+    try:
+        objects, segments = read_task(args.task)
+    except (OSError, SyntaxError, ValueError, AttributeError) as e:  # lxml's parse errors are SyntaxErrors; a missing element is an AttributeError
+        print(f"play_task: {args.task}: not a task file: {e}", file=sys.stderr)
+        return 2
+    rospy.init_node("play_task", anonymous=True)
+    try:
+        motion = MotionServer(args.server)
+        problem = os.path.abspath(args.problem)  # the server's working directory is not ours
+        motion.open(problem)
+        while True:
+            played = play(motion, objects, segments, args.rate, args.until)
+            print(f"play_task: {played} configurations of {args.task}", flush=True)
+            if not args.loop or rospy.is_shutdown():
+                return 0
+            motion.open(problem)  # back to the problem's own scene: nothing attached
+    except rospy.ROSInterruptException:  # shut down while playing
+        return 0
+    except (MotionError, ServerLost, rospy.ROSException) as e:  # ROSException: no server within 30 s
+        print(f"play_task: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
