@@ -34,7 +34,7 @@ add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scripts/play_task.py
-  test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py
+  test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py test/ros/test_rviz.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
@@ -53,4 +53,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/ff_node.test DEPENDENCIES ff_node ff_validate)
   add_rostest(test/kautham_node.test DEPENDENCIES kautham_node)
   add_rostest(test/tamp_demo.test DEPENDENCIES kautham_node ff_node)
+  add_rostest(test/rviz.test DEPENDENCIES kautham_node)
 endif()
