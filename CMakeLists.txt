@@ -33,7 +33,7 @@ target_link_libraries(kautham_node kautham_core ${catkin_LIBRARIES})
 add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
-catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scripts/play_task.py
+catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scripts/play_task.py scripts/rviz_snapshot.py
   test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py test/ros/test_rviz.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY demo launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -50,6 +50,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   flextamp_add_pytest(messages ${CMAKE_CURRENT_SOURCE_DIR}/test/python/messages)
   flextamp_add_pytest(client ${CMAKE_CURRENT_SOURCE_DIR}/test/python/client)
+  flextamp_add_pytest(rviz ${CMAKE_CURRENT_SOURCE_DIR}/test/python/rviz)  # the installed rviz_snapshot.py
   add_rostest(test/ff_node.test DEPENDENCIES ff_node ff_validate)
   add_rostest(test/kautham_node.test DEPENDENCIES kautham_node)
   add_rostest(test/tamp_demo.test DEPENDENCIES kautham_node ff_node)
