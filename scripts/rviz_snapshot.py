@@ -20,7 +20,9 @@ import sys
 import tempfile
 import time
 
+import rospkg
 import yaml
+from roslib.packages import find_node
 
 from flextamp.taskfile import read_task
 
@@ -71,7 +73,7 @@ def free_port():
 
 def stop(process):
     if process.poll() is None:
-        process.send_signal(signal.SIGINT)  # roslaunch brings its nodes down on SIGINT
+        process.send_signal(signal.SIGINT)  # roslaunch brings its nodes down on SIGINT; rospy ends
         try:
             process.wait(timeout=20)
         except subprocess.TimeoutExpired:
@@ -86,9 +88,9 @@ def main():
     parser.add_argument("out")
     parser.add_argument("--at", type=int, metavar="N", help="configurations to play first (default: to the end of the first Transfer)")
     parser.add_argument("--config", help="RViz configuration (default: the package's rviz/flextamp.rviz)")
-    parser.add_argument("--timeout", type=float, default=90, help="seconds to wait for RViz to settle")
+    parser.add_argument("--timeout", type=float, default=60, help="seconds for the replay, and again for RViz to settle (default 60)")
     args = parser.parse_args()
-    package = subprocess.run(["rospack", "find", "flextamp"], capture_output=True, text=True, check=True).stdout.strip()
+    package = rospkg.RosPack().get_path("flextamp")
     config = os.path.abspath(args.config or os.path.join(package, "rviz/flextamp.rviz"))
     _, segments = read_task(args.task)
     at = args.at
@@ -101,25 +103,33 @@ def main():
     except OSError as e:  # Xvfb not installed, or no display it could open
         print(f"rviz_snapshot: no X server: {e}", file=sys.stderr)
         return NO_X_SERVER
-    launch = None
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # so that the X server and the nodes are stopped
+    launch = player = None
     try:
         env = dict(os.environ, DISPLAY=display, ROS_MASTER_URI=f"http://localhost:{free_port()}", ROS_HOSTNAME="localhost")
         log = tempfile.TemporaryFile()
-        launch = subprocess.Popen(["roslaunch", "flextamp", "view_task.launch", "task:=", "rviz:=true", f"rviz_config:={config}"],
+        # By path: where the sources are on ROS_PACKAGE_PATH too (the tests), the name is ambiguous.
+        launch = subprocess.Popen(["roslaunch", os.path.join(package, "launch/view_task.launch"), "task:=", "rviz:=true", f"rviz_config:={config}"],
                                   env=env, stdout=log, stderr=subprocess.STDOUT)
-        player = subprocess.run(["rosrun", "flextamp", "play_task.py", args.problem, args.task, "--rate", "200", "--until", str(at)],
-                                capture_output=True, text=True, timeout=300, env=env)
-        if player.returncode != 0 or launch.poll() is not None:
+        player = subprocess.Popen([find_node("flextamp", "play_task.py")[0], args.problem, args.task, "--rate", "200", "--until", str(at)],
+                                  env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        deadline = time.monotonic() + args.timeout
+        while player.poll() is None and launch.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.5)
+        if player.poll() != 0 or launch.poll() is not None:
+            stop(player)
             log.seek(0)
-            print(f"rviz_snapshot: the replay failed: {player.stderr.strip()}\n{log.read().decode(errors='replace')[-2000:]}", file=sys.stderr)
+            why = player.stderr.read().strip() or (f"not done in {args.timeout:g} s" if launch.poll() is None else "roslaunch ended")
+            print(f"rviz_snapshot: the replay failed: {why}\n{log.read().decode(errors='replace')[-2000:]}", file=sys.stderr)
             return 1
         picture = settled_picture(display, args.timeout)
         picture.save(args.out)
         print(f"rviz_snapshot: {os.path.abspath(args.out)} ({picture.size[0]}x{picture.size[1]}, configuration {at} of {args.task})")
         return 0
     finally:
-        if launch:
-            stop(launch)
+        for process in (player, launch):
+            if process:
+                stop(process)
         xvfb.terminate()
         xvfb.wait()
 

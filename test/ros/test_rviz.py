@@ -14,6 +14,7 @@ import rospy
 import rostest
 import tf2_ros
 from lxml import etree
+from roslib.packages import find_node
 from sensor_msgs.msg import JointState
 from visualization_msgs.msg import Marker, MarkerArray
 
@@ -24,6 +25,7 @@ PKG = rospkg.RosPack().get_path("flextamp")
 DEMO = os.path.join(PKG, "demo/tiago_kitchen")
 BASE = os.path.join(DEMO, "tiago_kitchen_base.xml")
 TASK = os.path.join(PKG, "test/data/task/redcan_a_to_b.xml")  # tamp_client.py on configs/1_redcan_a_to_b.xml
+PLAYER = find_node("flextamp", "play_task.py")[0]  # the first found: install space before the sources
 WALL = os.path.join(PKG, "test/data/kautham/freeflyer/wall.urdf")  # four boxes, no material
 NS = "/kautham_node/"
 SERVICES = {"OpenProblem": srv.OpenProblem, "GetObstaclesNames": srv.GetObstaclesNames, "GetObstaclePos": srv.ObsPos,
@@ -186,7 +188,7 @@ class RVizTopicsTest(unittest.TestCase):
         moving = max(range(len(segments)), key=lambda i: math.dist(segments[i].rows[0][:2], segments[i].rows[-1][:2]))
         played = sum(len(s.rows) for s in segments[:moving]) + len(segments[moving].rows) // 2
         row = rows[played - 1]  # halfway from counter A to counter B, the can in the gripper
-        player = subprocess.run(["rosrun", "flextamp", "play_task.py", BASE, TASK, "--rate", "100", "--until", str(played)],
+        player = subprocess.run([PLAYER, BASE, TASK, "--rate", "100", "--until", str(played)],
                                 capture_output=True, text=True, timeout=120)
         self.assertEqual(player.returncode, 0, player.stderr)
         self.assertIn(f"{played} configurations", player.stdout)

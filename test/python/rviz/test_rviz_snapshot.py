@@ -8,10 +8,12 @@ import subprocess
 import pytest
 import rospkg
 from PIL import Image
+from roslib.packages import find_node
 
 PKG = rospkg.RosPack().get_path("flextamp")
 BASE = os.path.join(PKG, "demo/tiago_kitchen/tiago_kitchen_base.xml")
 TASK = os.path.join(PKG, "test/data/task/redcan_a_to_b.xml")
+SNAPSHOT = find_node("flextamp", "rviz_snapshot.py")[0]  # the first found: install space before the sources
 NO_X_SERVER = 3
 BACKGROUND = (48, 48, 48)  # rviz/flextamp.rviz
 
@@ -30,7 +32,7 @@ def scene_pixels(picture):
 
 def test_the_picture_shows_the_kitchen(tmp_path):
     out = str(tmp_path / "kitchen.png")
-    run = subprocess.run(["rosrun", "flextamp", "rviz_snapshot.py", BASE, TASK, out], capture_output=True, text=True, timeout=240)
+    run = subprocess.run([SNAPSHOT, BASE, TASK, out], capture_output=True, text=True, timeout=300)
     if run.returncode == NO_X_SERVER:
         pytest.skip(run.stderr.strip())
     assert run.returncode == 0, run.stderr + run.stdout
