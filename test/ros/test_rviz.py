@@ -31,7 +31,7 @@ NS = "/kautham_node/"
 SERVICES = {"OpenProblem": srv.OpenProblem, "GetObstaclesNames": srv.GetObstaclesNames, "GetObstaclePos": srv.ObsPos,
             "SetObstaclePos": srv.ObsPos, "SetRobotsConfig": srv.SetRobotsConfig, "GetLinkPose": srv.GetLinkPose,
             "AttachObstacle2RobotLink": srv.AttachObstacle2RobotLink, "DetachObstacle": srv.DetachObstacle,
-            "AddObstacle": srv.AddObstacle, "RemoveObstacle": srv.RemoveObstacle, "VisualizeScene": srv.VisualizeScene,
+            "AddObstacle": srv.AddObstacle, "RemoveObstacle": srv.RemoveObstacle, "VisualizeScene": srv.VisualizeScene, "CloseProblem": srv.CloseProblem,
             "GetLastError": srv.GetLastError}
 BASE_AT_COUNTER_A = [0.541667, 0.5, 0.0]
 TOOL_LINK = "arm_tool_link"
@@ -223,6 +223,12 @@ class RVizTopicsTest(unittest.TestCase):
             self.assertEqual(f.read(), "# the user's own\n")
         self.assertFalse(self.call["VisualizeScene"](guisliders=False, rvizfile="/nonexistent/folder/x.rviz").response)
         self.assertIn("cannot write", self.last_error())
+
+    def test_closing_the_problem_clears_the_scene(self):
+        self.markers_after("OpenProblem", problem=BASE, dir=[])
+        self.assertEqual(self.markers_after("CloseProblem"), {})
+        self.assertFalse(self.call["VisualizeScene"](guisliders=False, rvizfile="").response)
+        self.assertIn("no problem is open", self.last_error())
 
 
 if __name__ == "__main__":
