@@ -63,7 +63,7 @@ std::string robot_description(const kautham::BodySpec& robot, const std::vector<
     if (const char* file = mesh->Attribute("filename")) {
       try {
         mesh->SetAttribute("filename", ("file://" + kautham::resolve_file(file, dirs, robot.urdf)).c_str());
-      } catch (const kautham::Error& e) {  // the core found it (or has no use for it): RViz shows the rest
+      } catch (const kautham::Error& e) {  // a mesh the core never needed: RViz draws the rest
         ROS_WARN("kautham_node: robot_description: %s", e.what());
       }
     }

@@ -1,7 +1,7 @@
 // The open problem as RViz shows it: the obstacles as a latched MarkerArray (~scene), and per
 // robot its URDF as robot_description, its joints as sensor_msgs/JointState and its base as a tf
 // from `world` to the URDF root (robot_state_publisher does the links). ROS-side translation only:
-// every number comes from the session.
+// every pose and size comes from the session (colours, which it lacks, from the URDFs' materials).
 #pragma once
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
