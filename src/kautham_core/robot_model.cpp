@@ -84,6 +84,24 @@ std::vector<LinkElements> links_as_written(const std::string& text, const std::s
     for (const tinyxml2::XMLElement* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual")) link.visuals += v->FirstChildElement("geometry") != nullptr;
     links.push_back(link);
   }
+  // Joints must make a tree: urdfdom accepts a cycle (a link its own parent) and then leaks the
+  // model it built; such a file is refused before urdfdom reads it.
+  std::map<std::string, std::string> parent_of;
+  for (const tinyxml2::XMLElement* j = robot->FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* parent = j->FirstChildElement("parent");
+    const tinyxml2::XMLElement* child = j->FirstChildElement("child");
+    if (!parent || !child || !parent->Attribute("link") || !child->Attribute("link")) continue;  // urdfdom says what is missing
+    if (!parent_of.emplace(child->Attribute("link"), parent->Attribute("link")).second)
+      throw Error(path, "line " + std::to_string(j->GetLineNum()) + ", <joint>", "link '" + excerpt(child->Attribute("link")) + "' is the child of two joints");
+  }
+  for (const auto& [child, parent] : parent_of) {
+    std::string link = parent;
+    for (size_t steps = 0; parent_of.count(link); ++steps) {
+      if (link == child || steps > parent_of.size()) throw Error(path, "", "the joints make a cycle through link '" + excerpt(child) + "'");
+      link = parent_of.at(link);
+    }
+    if (link == child) throw Error(path, "", "the joints make a cycle through link '" + excerpt(child) + "'");
+  }
   return links;
 }
 
