@@ -97,48 +97,10 @@ void expect_only_errors(F&& f) {
   }
 }
 
-// Findings already reported (regressions/), which a campaign may step over to look for others
-// (KAUTHAM_FUZZ_SKIP_KNOWN=1). Remove a predicate when its finding is fixed. Only in the fuzzer
-// (run_fuzz.sh defines KAUTHAM_FUZZ_CAMPAIGN and links TinyXML 1); the regression test runs all.
-#ifdef KAUTHAM_FUZZ_CAMPAIGN
-inline std::string lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
-  return s;
-}
-inline bool ends_with(const std::string& s, const std::string& tail) {
-  return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
-}
-inline bool known_finding(const std::vector<Part>& parts) {
-  static const bool skip = [] {
-    const char* v = std::getenv("KAUTHAM_FUZZ_SKIP_KNOWN");
-    return v && *v && std::string(v) != "0";
-  }();
-  if (!skip) return false;
-  for (const Part& p : parts) {
-    const std::string head = lower(p.text.substr(0, 200)), name = lower(p.name);
-    // leak-0ea9d57c..., stl_ascii_error_leaks: assimp 5.2's ASCII STL reader leaks 2.4 KB on a
-    // malformed file (a line that is none of its keywords): inside assimp, bounded, left as it is.
-    if (ends_with(name, ".stl") || head.rfind("solid", 0) == 0) {
-      std::istringstream lines(p.text);
-      std::string word, line;
-      while (std::getline(lines, line)) {
-        std::istringstream words(line);
-        if (!(words >> word)) continue;
-        static const char* const keywords[] = {"solid", "facet", "outer", "vertex", "endloop", "endfacet", "endsolid"};
-        if (std::none_of(std::begin(keywords), std::end(keywords), [&](const char* k) { return word == k; })) return true;
-      }
-    }
-  }
-  return false;
-}
-#else
-inline bool known_finding(const std::vector<Part>&) { return false; }
-#endif
 
 // Runs every reader on the input; returns true when a Scene was built.
 inline bool run_readers(const std::string& input, const std::filesystem::path& dir) {
   const std::vector<Part> parts = split(input);
-  if (known_finding(parts)) return false;
   if (!write_parts(dir, parts)) return false;
   const std::vector<std::string> dirs{dir.string()};
   for (const Part& p : parts) {

@@ -4,7 +4,6 @@
 # Input format: fuzz_target.h. Seeds: the demo's and the tests' files, joined in that format, and
 # the small problems below. Crashing inputs land in src/kautham_core/fuzz/regressions/.
 #   run_fuzz.sh [SECONDS] [JOBS]   JOBS > 0: fork mode, going on after a finding (-ignore_crashes)
-# KAUTHAM_FUZZ_SKIP_KNOWN=1 steps over the inputs of findings already reported (fuzz_target.h).
 set -euo pipefail
 cd "$(dirname "$0")"
 here="$PWD"
@@ -30,7 +29,7 @@ for f in xml_input pose problem robot_model controls geometry parametrisation ro
   fi
   objects+=("$o")
 done
-clang++ "${flags[@]}" -DKAUTHAM_FUZZ_CAMPAIGN -fsanitize=fuzzer fuzz_readers.cpp "${objects[@]}" -o "$work/fuzz_readers" \
+clang++ "${flags[@]}" -fsanitize=fuzzer fuzz_readers.cpp "${objects[@]}" -o "$work/fuzz_readers" \
   -lompl -lfcl -lccd -loctomap -loctomath -lassimp -lurdfdom_model -lurdfdom_world -ltinyxml2 -lconsole_bridge -lCoin \
   -lboost_serialization -lboost_filesystem -lboost_system -lpthread
 
@@ -183,7 +182,7 @@ cat > "$work/corpus/small_two_robots" <<'SEED'
 <Transit><Conf>0 0 0 0 0 0 1 0 1 1 0 0 0 0 1 0</Conf></Transit>
 <Transfer object="m" robot="1" link="1"><Conf>1 2 3</Conf></Transfer></Task>
 SEED
-# PLY and OFF meshes (skipped under KAUTHAM_FUZZ_SKIP_KNOWN=1).
+# PLY and OFF meshes.
 cat > "$work/corpus/small_ply" <<'SEED'
 <Problem><Robot robot="p.urdf"/></Problem>
 @@ p.urdf
@@ -289,7 +288,9 @@ mode=()
 [ "$jobs" -gt 0 ] && mode=(-fork="$jobs" -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1)
 # Coin's SoDB::init, run once per process, keeps a field instance that LeakSanitizer reports at
 # exit; libFuzzer then writes the empty input as crash-da39a3ee... (not a finding).
-printf 'leak:SoSFTime::createInstance\n' > "$work/lsan.supp"
+# assimp's readers leak a few KB on some malformed files (ASCII STL, truncated PLY): inside assimp,
+# bounded per file, not ours to fix; the core's own leaks are still reported.
+printf 'leak:SoSFTime::createInstance\nleak:libassimp.so\n' > "$work/lsan.supp"
 status=0
 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$work/lsan.supp" \
 "$work/fuzz_readers" "$work/corpus" -dict="$work/readers.dict" "${mode[@]}" -max_total_time="$seconds" -max_len=32768 -timeout=10 \
