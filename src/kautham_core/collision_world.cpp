@@ -89,16 +89,12 @@ std::string CollisionReport::describe() const {
 CollisionWorld::CollisionWorld() : broadphase_(std::make_unique<fcl::DynamicAABBTreeCollisionManagerd>()) {}
 CollisionWorld::~CollisionWorld() = default;
 
-std::vector<CollisionWorld::Part> CollisionWorld::make_parts(const RobotModel& model, bool in_body_frame) {
-  std::vector<Eigen::Isometry3d> poses;
-  if (in_body_frame) {  // obstacles keep their joints at zero: parts in the obstacle frame
-    const std::vector<double> zeros(model.links.size(), 0.0);
-    model.forward(Eigen::Isometry3d::Identity(), zeros.data(), poses);
-  }
+// Parts in the link frame (robots: no frames given) or in the body frame (obstacles: each link's frame).
+std::vector<CollisionWorld::Part> CollisionWorld::make_parts(const RobotModel& model, const std::vector<Eigen::Isometry3d>& link_frames) {
   std::vector<Part> parts;
   for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
     for (const Shape& s : model.links[l].shapes)
-      parts.push_back({geometry_.geometry(s), s, in_body_frame ? poses[l] * s.origin : s.origin, l});
+      parts.push_back({geometry_.geometry(s), s, link_frames.empty() ? s.origin : link_frames[l] * s.origin, l});
   return parts;
 }
 
@@ -106,7 +102,7 @@ void CollisionWorld::add_robot(const std::string& name, RobotModel model) {
   Robot r;
   r.name = name;
   r.model = std::move(model);
-  r.parts = make_parts(r.model, false);
+  r.parts = make_parts(r.model, {});
   r.self_pairs = self_pairs(r);
   robots_.push_back(std::move(r));
   std::lock_guard<std::mutex> lock(scratch_mutex_);
@@ -120,7 +116,9 @@ int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, cons
   o.model = std::move(model);
   o.pose = pose;
   o.enabled = enabled;
-  o.parts = make_parts(o.model, true);
+  const std::vector<double> zeros(o.model.links.size(), 0.0);  // obstacles keep their joints at zero
+  o.model.forward(Eigen::Isometry3d::Identity(), zeros.data(), o.link_frames);
+  o.parts = make_parts(o.model, o.link_frames);
   for (const Part& p : o.parts) {
     o.objects.push_back(std::make_unique<fcl::CollisionObjectd>(p.geometry));
     o.radius = std::max(o.radius, p.offset.translation().norm() + bounding_radius(*p.geometry));
@@ -366,7 +364,11 @@ std::vector<PlacedShape> CollisionWorld::placed_shapes() const {
   for (size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle& o = obstacles_[i];
     const Eigen::Isometry3d pose = obstacle_pose(static_cast<int>(i));
-    for (const Part& p : o.parts) out.push_back({p.shape, pose * p.offset, o.name, false, o.carrier >= 0});
+    for (size_t l = 0; l < o.model.links.size(); ++l) {
+      const Link& link = o.model.links[l];
+      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
+        out.push_back({shape, pose * o.link_frames[l] * shape.origin, o.name, false, o.carrier >= 0});
+    }
   }
   return out;
 }

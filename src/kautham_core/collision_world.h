@@ -70,8 +70,8 @@ class CollisionWorld {
   // collide when closer than that (a distance query).
   CollisionReport check(const std::vector<RobotState>& states, double padding = 0) const;
   long checks_done() const { return checks_; }
-  // Visual geometry of the robots (collision geometry where a link has none) at the configuration
-  // set last, and every obstacle.
+  // Visual geometry (collision geometry where a link has none) of the robots at the configuration
+  // set last, and of every obstacle, carried ones where their link holds them.
   std::vector<PlacedShape> placed_shapes() const;
 
  private:
@@ -95,6 +95,7 @@ class CollisionWorld {
     bool enabled = true;
     std::vector<Part> parts;
     std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // placed at pose, in the broadphase
+    std::vector<Eigen::Isometry3d> link_frames;  // in the obstacle frame, its joints at zero
     double radius = 0;       // of all its geometry about its frame
     int carrier = -1, link = -1;
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // obstacle frame in the link frame
@@ -102,7 +103,7 @@ class CollisionWorld {
   };
   struct Scratch;  // the moving objects of one check
 
-  std::vector<Part> make_parts(const RobotModel& model, bool in_body_frame);
+  std::vector<Part> make_parts(const RobotModel& model, const std::vector<Eigen::Isometry3d>& link_frames);
   std::vector<std::pair<int, int>> self_pairs(const Robot& r) const;
   void place(Obstacle& o);
   void rebuild_broadphase();

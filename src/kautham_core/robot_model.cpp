@@ -199,7 +199,10 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
     link.name = n;
     const std::string where = path + ": <link name=\"" + n + "\">";
     for (const auto& v : l->visual_array)
-      if (v && v->geometry) link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
+      if (v && v->geometry) {
+        link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
+        if (v->material) link.visuals.back().colour = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
+      }
     if (!l->collision_array.empty()) {
       for (const auto& c : l->collision_array)
         if (c && c->geometry) link.shapes.push_back(to_shape(*c->geometry, c->origin, scale, dirs, where));

@@ -13,6 +13,7 @@ struct Shape {
   std::string mesh;                                 // resolved path
   Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  // in the link frame
+  Eigen::Vector4f colour{0.5f, 0.5f, 0.5f, 1.0f};  // RGBA: a visual's URDF material, else grey
 };
 
 enum class JointType { Fixed, Revolute, Prismatic };

@@ -292,18 +292,16 @@ class KauthamNode {
     });
     serve<AddObstacle>("AddObstacle", [this](AddObstacle::Request& req, AddObstacle::Response& res) {
       res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
-      publisher_.obstacle_added(static_cast<int>(res.response), req.obsname);
     });
     serve<LoadObstacles>("LoadObstacles", [this](LoadObstacles::Request& req, LoadObstacles::Response& res) {
       if (req.obstaclesnames.size() != req.obstaclesfiles.size() || req.obstacletransforms.size() != req.obstaclesfiles.size())
         throw kautham::Error("obstaclesfiles, obstaclesnames and obstacletransforms need one entry per obstacle");
       for (size_t i = 0; i < req.obstaclesfiles.size(); ++i) {
         const geometry_msgs::Transform& t = req.obstacletransforms[i].transform;
-        const int added = session_.add_obstacle(req.obstaclesfiles[i], 1,
+        session_.add_obstacle(req.obstaclesfiles[i], 1,
                               kautham::pose_from_quaternion({t.translation.x, t.translation.y, t.translation.z, t.rotation.x, t.rotation.y, t.rotation.z, t.rotation.w},
                                                             "obstacletransforms"),
                               req.obstaclesnames[i]);
-        publisher_.obstacle_added(added, req.obstaclesfiles[i]);
       }
       res.response = true;
     });

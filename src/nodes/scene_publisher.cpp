@@ -4,7 +4,6 @@
 #include <ros/package.h>
 #include <sensor_msgs/JointState.h>
 #include <tinyxml2.h>
-#include <urdf_parser/urdf_parser.h>
 #include <visualization_msgs/MarkerArray.h>
 
 #include <filesystem>
@@ -14,8 +13,6 @@
 
 namespace flextamp_nodes {
 namespace {
-
-constexpr std::array<float, 4> kDefaultColour{0.5f, 0.5f, 0.5f, 1.0f};  // an obstacle whose URDF gives none
 
 geometry_msgs::Pose pose_msg(const Eigen::Isometry3d& pose) {
   geometry_msgs::Pose p;
@@ -28,19 +25,6 @@ geometry_msgs::Pose pose_msg(const Eigen::Isometry3d& pose) {
   p.orientation.z = q.z();
   p.orientation.w = q.w();
   return p;
-}
-
-// The colour RViz should draw an obstacle in: its root link's material, else any link's.
-std::array<float, 4> urdf_colour(const std::string& urdf) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdf);
-  if (!model) return kDefaultColour;
-  std::vector<urdf::LinkConstSharedPtr> links{model->getRoot()};
-  for (const auto& [name, link] : model->links_) links.push_back(link);
-  for (const urdf::LinkConstSharedPtr& link : links)
-    if (link)
-      for (const urdf::VisualSharedPtr& v : link->visual_array)
-        if (v && v->material) return {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
-  return kDefaultColour;
 }
 
 void mesh_elements(tinyxml2::XMLElement* e, std::vector<tinyxml2::XMLElement*>& out) {
@@ -72,7 +56,7 @@ std::string robot_description(const kautham::BodySpec& robot, const std::vector<
   return printer.CStr();
 }
 
-visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id, const std::array<float, 4>& colour) {
+visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id) {
   using visualization_msgs::Marker;
   Marker m;
   m.header.frame_id = "world";
@@ -80,10 +64,10 @@ visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id,
   m.id = id;
   m.action = Marker::ADD;
   m.pose = pose_msg(placed.pose);
-  m.color.r = colour[0];
-  m.color.g = colour[1];
-  m.color.b = colour[2];
-  m.color.a = colour[3];
+  m.color.r = placed.shape.colour[0];
+  m.color.g = placed.shape.colour[1];
+  m.color.b = placed.shape.colour[2];
+  m.color.a = placed.shape.colour[3];
   const Eigen::Vector3d& size = placed.shape.size;
   switch (placed.shape.kind) {
     case kautham::Shape::Kind::Box:
@@ -145,14 +129,6 @@ void ScenePublisher::opened() {
     joint_states_.push_back(root.advertise<sensor_msgs::JointState>(ns + "/joint_states", 1));
     root.setParam(ns + "/robot_description", robot_description(spec, scene.spec().search_dirs));
   }
-  // The problem's obstacles are the scene's first ones, in the problem file's order.
-  colours_.clear();
-  for (size_t o = 0; o < scene.spec().obstacles.size(); ++o) obstacle_added(static_cast<int>(o), scene.spec().obstacles[o].urdf);
-}
-
-void ScenePublisher::obstacle_added(int obstacle, const std::string& urdf) {
-  const kautham::Scene& scene = session_.scene();
-  colours_[scene.obstacle_name(obstacle)] = urdf_colour(kautham::resolve_file(urdf, scene.spec().search_dirs, "obstacle"));
 }
 
 void ScenePublisher::publish() noexcept {
@@ -175,8 +151,7 @@ void ScenePublisher::publish_scene() {
     std::map<std::string, int> shapes_of;  // marker ids count within each obstacle's namespace
     for (const kautham::PlacedShape& placed : session_.scene().placed_shapes()) {
       if (placed.robot) continue;  // robots are drawn from robot_description
-      const auto colour = colours_.find(placed.owner);
-      markers.markers.push_back(marker_of(placed, shapes_of[placed.owner]++, colour == colours_.end() ? kDefaultColour : colour->second));
+      markers.markers.push_back(marker_of(placed, shapes_of[placed.owner]++));
     }
   }
   scene_.publish(markers);

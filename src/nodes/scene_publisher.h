@@ -1,13 +1,11 @@
 // The open problem as RViz shows it: the obstacles as a latched MarkerArray (~scene), and per
 // robot its URDF as robot_description, its joints as sensor_msgs/JointState and its base as a tf
 // from `world` to the URDF root (robot_state_publisher does the links). ROS-side translation only:
-// every pose and size comes from the session (colours, which it lacks, from the URDFs' materials).
+// every pose, size and colour comes from the session.
 #pragma once
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
-#include <array>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -25,10 +23,8 @@ class ScenePublisher {
   // joint states and base tf are also republished at ~publish_rate Hz, for viewers that join late.
   ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session);
 
-  // After a problem opened: robot descriptions, obstacles' colours from their URDFs.
+  // After a problem opened: the robots' descriptions.
   void opened();
-  // After AddObstacle / LoadObstacles: the colour of the new obstacle from its URDF (searched as the core does).
-  void obstacle_added(int obstacle, const std::string& urdf);
   // After any change of the scene or of the configuration (and after CloseProblem: clears the
   // markers). A failure is logged: what the session did stands.
   void publish() noexcept;
@@ -45,7 +41,6 @@ class ScenePublisher {
   std::vector<ros::Publisher> joint_states_;
   tf2_ros::TransformBroadcaster tf_;
   ros::Timer timer_;
-  std::map<std::string, std::array<float, 4>> colours_;  // obstacle name -> RGBA of its URDF material
 };
 
 }  // namespace flextamp_nodes
