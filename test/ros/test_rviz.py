@@ -19,6 +19,7 @@ from sensor_msgs.msg import JointState
 from visualization_msgs.msg import Marker, MarkerArray
 
 from flextamp import srv
+from flextamp.poses import quaternion_from_axis_angle, quaternion_multiply, rotate
 from flextamp.taskfile import read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
@@ -36,25 +37,6 @@ SERVICES = {"OpenProblem": srv.OpenProblem, "GetObstaclesNames": srv.GetObstacle
 BASE_AT_COUNTER_A = [0.541667, 0.5, 0.0]
 TOOL_LINK = "arm_tool_link"
 TOOL_LINK_INDEX = 14
-
-
-def quaternion_of_axis_angle(ax, ay, az, angle):
-    n = math.sqrt(ax * ax + ay * ay + az * az)
-    if n == 0:
-        return np.array([0.0, 0.0, 0.0, 1.0])
-    s = math.sin(angle / 2) / n
-    return np.array([ax * s, ay * s, az * s, math.cos(angle / 2)])
-
-
-def quaternion_product(a, b):
-    ax, ay, az, aw = a
-    bx, by, bz, bw = b
-    return np.array([aw * bx + ax * bw + ay * bz - az * by, aw * by - ax * bz + ay * bw + az * bx,
-                     aw * bz + ax * by - ay * bx + az * bw, aw * bw - ax * bx - ay * by - az * bz])
-
-
-def rotate(q, v):
-    return quaternion_product(quaternion_product(q, [*v, 0.0]), [-q[0], -q[1], -q[2], q[3]])[:3]
 
 
 def collision_origins(urdf):
@@ -125,9 +107,9 @@ class RVizTopicsTest(unittest.TestCase):
     def assert_marker_at(self, marker, obstacle, origin):
         """The marker at the obstacle's pose (GetObstaclePos) composed with the shape's origin in the URDF."""
         x, y, z, ax, ay, az, angle = self.call["GetObstaclePos"](obsname=obstacle, setPos=[]).getPos
-        q = quaternion_of_axis_angle(ax, ay, az, angle)
+        q = quaternion_from_axis_angle(ax, ay, az, angle)
         position = np.array([x, y, z]) + rotate(q, origin[0])
-        orientation = quaternion_product(q, origin[1])
+        orientation = quaternion_multiply(q, origin[1])
         p, o = marker.pose.position, marker.pose.orientation
         np.testing.assert_allclose([p.x, p.y, p.z], position, atol=1e-5, err_msg=obstacle)
         got = np.array([o.x, o.y, o.z, o.w])
