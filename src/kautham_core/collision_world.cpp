@@ -40,34 +40,19 @@ bool closer_than(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b,
   return fcl::distance(&a, &b, request, result) < margin;  // negative when they collide
 }
 
-bool collide(const Moving& a, const Moving& b) {
-  const double margin = a.margin + b.margin;
-  fcl::AABBd box = a.object->getAABB();
-  if (margin > 0) box.expand(fcl::Vector3d::Constant(margin));
-  if (!box.overlap(b.object->getAABB())) return false;
-  if (margin > 0) return closer_than(*a.object, *b.object, margin);
+bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  if (!a.getAABB().overlap(b.getAABB())) return false;
   fcl::CollisionRequestd request;
   fcl::CollisionResultd result;
-  return fcl::collide(a.object.get(), b.object.get(), request, result) > 0;
+  return fcl::collide(&a, &b, request, result) > 0;
 }
 
-struct ProximityHit {
-  const fcl::CollisionObjectd* query = nullptr;
-  double margin = 0;
-  const fcl::CollisionObjectd* other = nullptr;
-};
-
-bool stop_within_margin(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& distance) {
-  auto* hit = static_cast<ProximityHit*>(data);
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  const double d = fcl::distance(a, b, request, result);
-  if (d < hit->margin) {
-    hit->other = a == hit->query ? b : a;
-    return true;
-  }
-  distance = std::min(distance, d);
-  return false;
+bool collide(const Moving& a, const Moving& b) {
+  const double margin = a.margin + b.margin;
+  if (margin == 0) return intersect(*a.object, *b.object);
+  fcl::AABBd box = a.object->getAABB();
+  box.expand(fcl::Vector3d::Constant(margin));
+  return box.overlap(b.object->getAABB()) && closer_than(*a.object, *b.object, margin);
 }
 
 }  // namespace
@@ -79,6 +64,9 @@ struct CollisionWorld::Scratch {
   std::vector<std::vector<Eigen::Isometry3d>> poses;  // per robot, per link
   std::vector<Objects> robot_objects;                 // per robot, per part
   std::vector<Objects> carried_objects;               // per obstacle, per part; empty when not carried
+  // The obstacles that stand still, their primitives grown by the padding (nullptr for a mesh):
+  // a robot mesh, which cannot be grown itself, is checked against these instead.
+  std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> grown_obstacles;
 };
 
 std::string CollisionReport::describe() const {
@@ -151,6 +139,8 @@ void CollisionWorld::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& po
   o.pose = pose;
   place(o);
   broadphase_->update();
+  std::lock_guard<std::mutex> lock(scratch_mutex_);
+  idle_scratch_.clear();  // their grown obstacles stood at the old pose
 }
 
 Eigen::Isometry3d CollisionWorld::obstacle_pose(int obstacle) const {
@@ -266,8 +256,18 @@ std::unique_ptr<CollisionWorld::Scratch> CollisionWorld::take_scratch(double pad
   }
   for (const Obstacle& o : obstacles_) {
     s->carried_objects.emplace_back();
+    s->grown_obstacles.emplace_back();
     if (o.carrier >= 0)
       for (const Part& p : o.parts) s->carried_objects.back().push_back(moving(p));
+    else if (padding > 0)
+      for (const Part& p : o.parts) {
+        std::unique_ptr<fcl::CollisionObjectd> grown;
+        if (auto geometry = primitive_geometry(p.shape, padding)) {
+          grown = std::make_unique<fcl::CollisionObjectd>(geometry);
+          set_transform(*grown, o.pose * p.offset);
+        }
+        s->grown_obstacles.back().push_back(std::move(grown));
+      }
   }
   return s;
 }
@@ -293,12 +293,19 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, dou
     for (size_t k = 0; k < o.parts.size(); ++k) set_transform(*s->carried_objects[i][k].object, pose * o.parts[k].offset);
   }
   auto against_world = [&](const Moving& part) -> const fcl::CollisionObjectd* {
-    if (part.margin > 0) {
-      ProximityHit hit;
-      hit.query = part.object.get();
-      hit.margin = part.margin;
-      broadphase_->distance(part.object.get(), &hit, stop_within_margin);
-      return hit.other;
+    if (part.margin > 0) {  // a mesh: against the grown obstacles, or measured against a mesh obstacle
+      fcl::AABBd reach = part.object->getAABB();
+      reach.expand(fcl::Vector3d::Constant(part.margin));
+      for (size_t i = 0; i < obstacles_.size(); ++i) {
+        const Obstacle& o = obstacles_[i];
+        if (!o.enabled || o.carrier >= 0) continue;
+        for (size_t k = 0; k < o.objects.size(); ++k) {
+          if (!reach.overlap(o.objects[k]->getAABB())) continue;
+          const fcl::CollisionObjectd* grown = s->grown_obstacles[i][k].get();
+          if (grown ? intersect(*part.object, *grown) : closer_than(*part.object, *o.objects[k], part.margin)) return o.objects[k].get();
+        }
+      }
+      return nullptr;
     }
     BroadphaseHit hit;
     hit.query = part.object.get();
