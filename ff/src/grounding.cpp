@@ -632,7 +632,17 @@ class Grounder {
     }
     // Complementary facts follow their atoms: adding p deletes (not p) and vice versa.
     // Facts created here (a complementary fact no condition needs) are pruned as irrelevant below.
-    for (GroundAction& a : actions)
+    for (GroundAction& a : actions) {
+      std::vector<int> added, deleted, both;
+      for (const GroundEffect& e : a.effects) {
+        added.insert(added.end(), e.add.begin(), e.add.end());
+        deleted.insert(deleted.end(), e.del.begin(), e.del.end());
+      }
+      sort_unique(added);
+      sort_unique(deleted);
+      std::set_intersection(added.begin(), added.end(), deleted.begin(), deleted.end(), std::back_inserter(both));
+      for (int f : both)
+        if (neg_fact[atom_of_positive_fact[f]] >= 0) a.complements.push_back({f, neg_fact[atom_of_positive_fact[f]]});
       for (GroundEffect& e : a.effects) {
         std::vector<int> add = e.add, del = e.del;
         for (int f : add) {
@@ -644,6 +654,7 @@ class Grounder {
           if (neg_fact[atom] >= 0) e.add.push_back(neg_fact[atom]);
         }
       }
+    }
     for (size_t atom = 0; atom < atoms_.size(); ++atom) {
       if (pos_fact[atom] >= 0 && in_init[atom]) g.init.push_back(pos_fact[atom]);
       if (neg_fact[atom] >= 0 && !in_init[atom]) g.init.push_back(neg_fact[atom]);
@@ -674,25 +685,33 @@ class Grounder {
   }
 
   // Backward relevance from the goal: keep facts some goal or kept action needs, and actions
-  // that add one; then renumber the facts densely.
+  // that add one or delete a fact a kept action's effect condition tests (turning an effect off
+  // helps); then renumber the facts densely.
   void prune_irrelevant(GroundTask& g) {
     const int n = static_cast<int>(g.facts.size());
-    std::vector<char> relevant(n, 0), kept(g.actions.size(), 0);
+    std::vector<char> relevant(n, 0), tested(n, 0), kept(g.actions.size(), 0);
     for (int f : g.goal) relevant[f] = 1;
     for (bool changed = true; changed;) {
       changed = false;
       for (size_t i = 0; i < g.actions.size(); ++i) {
         tick();
-        if (kept[i]) continue;
+        if (kept[i]) {
+          // A complement this action sets from its fact needs the fact.
+          for (const auto& [fact, complement] : g.actions[i].complements)
+            if (relevant[complement] && !relevant[fact]) relevant[fact] = changed = true;
+          continue;
+        }
         bool useful = false;
-        for (const GroundEffect& e : g.actions[i].effects)
+        for (const GroundEffect& e : g.actions[i].effects) {
           for (int f : e.add) useful = useful || relevant[f];
+          for (int f : e.del) useful = useful || tested[f];
+        }
         if (!useful) continue;
         kept[i] = 1;
         changed = true;
         for (int f : g.actions[i].pre) relevant[f] = 1;
         for (const GroundEffect& e : g.actions[i].effects)
-          for (int f : e.condition) relevant[f] = 1;
+          for (int f : e.condition) relevant[f] = tested[f] = 1;
       }
     }
     std::vector<int> renumber(n, -1);
@@ -720,6 +739,10 @@ class Grounder {
         if (!e.add.empty() || !e.del.empty()) effects.push_back(std::move(e));
       }
       a.effects = std::move(effects);
+      std::vector<std::pair<int, int>> complements;
+      for (const auto& [fact, complement] : a.complements)
+        if (renumber[complement] >= 0) complements.push_back({renumber[fact], renumber[complement]});
+      a.complements = std::move(complements);
       actions.push_back(std::move(a));
     }
     map_facts(g.init);

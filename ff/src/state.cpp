@@ -25,6 +25,10 @@ void apply_action(const GroundAction& a, const Word* s, Word* out, int words) {
   for (const GroundEffect& e : a.effects)
     if (holds_all(s, e.condition))
       for (int f : e.add) set_fact(out, f);
+  for (const auto& [fact, complement] : a.complements) {
+    if (has_fact(out, fact)) clear_fact(out, complement);
+    else set_fact(out, complement);
+  }
 }
 
 StateRegistry::StateRegistry(int num_facts) : words_(state_words(num_facts)), table_(1024, -1) {}

@@ -28,7 +28,8 @@ std::vector<Word> initial_state(const GroundTask& task, int words);
 // Per fact: the actions adding it (deletes = false) or deleting it (true) in any effect, in order.
 std::vector<std::vector<int>> actions_by_fact(const GroundTask& task, bool deletes);
 
-// Successor: effects whose conditions hold in s fire; deletes are applied before adds.
+// Successor: effects whose conditions hold in s fire; deletes are applied before adds, then the
+// action's complements are set from their facts.
 void apply_action(const GroundAction& a, const Word* s, Word* out, int words);
 
 class StateRegistry {

@@ -87,6 +87,29 @@ TEST(Planner, AnAtomDeletedAndAddedByOneActionStaysTrueForItsComplement) {
   EXPECT_NE(std::find(r.plan.begin(), r.plan.end(), "RESET A B"), r.plan.end());
 }
 
+TEST(Planner, AnAtomAddedAndDeletedUnderOtherConditionsKeepsItsComplementTheNegationOfIt) {
+  // flip adds (p) when (c1) and deletes it when (c2): with both, (p) is added last and holds, so
+  // (not (p)) must not. use needs (not (p)) after prep needed (p): c1 must be unset before the
+  // flip that clears (p). Complements as plain adds and deletes gave a 5-step invalid plan; unset-c1,
+  // which only deletes, must be kept as relevant: it turns flip's (p) effect off.
+  const std::string domain = R"((define (domain flip) (:requirements :adl)
+    (:predicates (p) (c1) (c2) (ready) (done))
+    (:action set-c1 :parameters () :precondition () :effect (c1))
+    (:action unset-c1 :parameters () :precondition () :effect (not (c1)))
+    (:action set-c2 :parameters () :precondition () :effect (c2))
+    (:action flip :parameters () :precondition () :effect (and (when (c1) (p)) (when (c2) (not (p)))))
+    (:action prep :parameters () :precondition (p) :effect (ready))
+    (:action use :parameters () :precondition (and (not (p)) (ready)) :effect (done))))";
+  const std::string problem = "(define (problem x) (:domain flip) (:init) (:goal (done)))";
+  for (SearchMode mode : {SearchMode::EhcThenBestFirst, SearchMode::BestFirst}) {
+    PlanOptions o;
+    o.mode = mode;
+    PlanResult r = plan_and_validate(domain, problem, o);
+    ASSERT_EQ(r.status, PlanStatus::Solved);
+    EXPECT_NE(std::find(r.plan.begin(), r.plan.end(), "UNSET-C1"), r.plan.end());
+  }
+}
+
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   EXPECT_EQ(trivial.status, PlanStatus::Solved);

@@ -1,6 +1,7 @@
 // Grounded task: propositional STRIPS with conditional effects, the data model of the search.
 #pragma once
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "ff/limits.h"
@@ -19,6 +20,10 @@ struct GroundAction {
   std::vector<int> args;       // object indices
   std::vector<int> pre;        // facts
   std::vector<GroundEffect> effects;  // the unconditional one first (when it exists)
+  // (fact, its complementary fact) for each atom one effect adds and another deletes under other
+  // conditions: which of the two wins depends on the state, so the complement is set after the
+  // effects as the negation of the fact (adds after deletes would leave both true).
+  std::vector<std::pair<int, int>> complements;
 };
 
 struct GroundTask {
