@@ -1,7 +1,8 @@
 # The task planner: a library (no ROS), the `ff` command and the `ff_node` ROS node.
 add_library(flextamp_ff STATIC
   src/sexpr.cpp src/parser.cpp src/grounding.cpp src/state.cpp src/heuristic.cpp src/search.cpp
-  src/planner.cpp src/plan_improvement.cpp src/validator.cpp src/limits.cpp src/normal_form.cpp)
+  src/planner.cpp src/plan_improvement.cpp src/validator.cpp src/limits.cpp src/normal_form.cpp
+  src/mutex.cpp)
 target_include_directories(flextamp_ff PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 set_target_properties(flextamp_ff PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -5,6 +5,8 @@
 #include <queue>
 #include <tuple>
 
+#include "mutex.h"
+
 namespace ff {
 
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline) {
@@ -12,38 +14,73 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   const int n = static_cast<int>(goals.size());
   if (n <= 1) return {goals};
   const size_t num_facts = task.facts.size();
-  const std::vector<std::vector<int>> achievers = actions_by_fact(task, false), deleters = actions_by_fact(task, true);
-  auto sorted_deletes = [&](int a) {
-    std::vector<int> dels;
-    for (const GroundEffect& e : task.actions[a].effects) dels.insert(dels.end(), e.del.begin(), e.del.end());
-    std::sort(dels.begin(), dels.end());
-    return dels;
+  const MutexPairs mutexes(task, deadline);
+  // The ways to achieve each goal: (action, effect adding it).
+  std::vector<std::vector<std::pair<int, int>>> achievers(n);
+  for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
+    for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k)
+      for (int i = 0; i < n; ++i) {
+        const std::vector<int>& add = task.actions[a].effects[k].add;
+        if (std::find(add.begin(), add.end(), goals[i]) != add.end()) achievers[i].push_back({a, k});
+      }
+  // Facts an achiever needs (its precondition and its effect's condition) and surely deletes.
+  auto needs = [&](std::pair<int, int> way) {
+    std::vector<int> facts = task.actions[way.first].pre;
+    const std::vector<int>& condition = task.actions[way.first].effects[way.second].condition;
+    facts.insert(facts.end(), condition.begin(), condition.end());
+    return facts;
   };
-  std::vector<char> reached(num_facts), excluded(task.actions.size(), 0);
-  // before[a][b]: goal a must be achieved before goal b.
-  std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
+  auto deletes = [&](std::pair<int, int> way, int f) {
+    const GroundAction& a = task.actions[way.first];
+    for (int k = 0; k < static_cast<int>(a.effects.size()); ++k)
+      if (k == way.second || a.effects[k].condition.empty())
+        if (std::find(a.effects[k].del.begin(), a.effects[k].del.end(), f) != a.effects[k].del.end()) return true;
+    return false;
+  };
+  // False set of goal b: the facts false in every state where b was just achieved: mutex with b,
+  // or, for every achiever, deleted by it or mutex with what it needs, and not added by it.
+  std::vector<std::vector<char>> false_after(n, std::vector<char>(num_facts, 0));
   for (int b = 0; b < n; ++b) {
     if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
-    const int fb = goals[b];
-    // False set of b: facts every achiever of b deletes.
-    std::vector<int> false_set;
-    for (size_t i = 0; i < achievers[fb].size(); ++i) {
-      std::vector<int> dels = sorted_deletes(achievers[fb][i]);
-      if (i == 0) { false_set = std::move(dels); continue; }
-      std::vector<int> common;
-      std::set_intersection(false_set.begin(), false_set.end(), dels.begin(), dels.end(), std::back_inserter(common));
-      false_set = std::move(common);
-      if (false_set.empty()) break;
+    std::vector<char>& false_set = false_after[b];
+    for (size_t i = 0; i < achievers[b].size(); ++i) {
+      const std::pair<int, int> way = achievers[b][i];
+      std::vector<char> after(num_facts, 0);
+      for (int f : needs(way))
+        for (int q : mutexes.mutex_with(f)) after[q] = 1;
+      const GroundAction& action = task.actions[way.first];
+      for (int k = 0; k < static_cast<int>(action.effects.size()); ++k)
+        if (k == way.second || action.effects[k].condition.empty())
+          for (int f : action.effects[k].del) after[f] = 1;
+      for (const GroundEffect& e : action.effects)
+        for (int f : e.add) after[f] = 0;
+      if (i == 0) false_set = std::move(after);
+      else
+        for (size_t f = 0; f < num_facts; ++f) false_set[f] = false_set[f] && after[f];
     }
-    std::fill(reached.begin(), reached.end(), 0);
-    for (int f : task.init) reached[f] = 1;
-    for (int f : false_set) reached[f] = 0;
-    reached[fb] = 1;
-    for (int a : deleters[fb]) excluded[a] = 1;
+    for (int q : mutexes.mutex_with(goals[b])) false_set[q] = 1;
+  }
+  // before[a][b]: goal a must be achieved before goal b: once b holds, every achiever of a deletes
+  // b or needs a fact of b's false set that no action keeping b reaches again (relaxed, from every
+  // fact outside the false set).
+  const std::vector<std::vector<int>> deleters = actions_by_fact(task, true);
+  std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
+  std::vector<char> reached(num_facts), excluded(task.actions.size(), 0);
+  for (int b = 0; b < n; ++b) {
+    if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
+    for (size_t f = 0; f < num_facts; ++f) reached[f] = !false_after[b][f];
+    for (int a : deleters[goals[b]]) excluded[a] = 1;
     h.extend_reachable(reached, excluded);
-    for (int a : deleters[fb]) excluded[a] = 0;
-    for (int a = 0; a < n; ++a)
-      if (a != b && !reached[goals[a]]) before[a][b] = 1;
+    for (int a : deleters[goals[b]]) excluded[a] = 0;
+    for (int a = 0; a < n; ++a) {
+      if (a == b || achievers[a].empty()) continue;
+      before[a][b] = std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
+        if (deletes(way, goals[b])) return true;
+        for (int f : needs(way))
+          if (!reached[f]) return true;
+        return false;
+      });
+    }
   }
   // Level of a goal: longest chain of orderings before it, counting cycles as one level.
   std::vector<int> level(n, 0);

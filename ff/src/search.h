@@ -20,10 +20,12 @@ struct SearchResult {
 using Progress = std::function<void(const std::string&)>;
 
 // Goal agenda (Koehler & Hoffmann 2000): goals in entries to be achieved one entry after the other.
-// A goal A is ordered before B when, approximately, A cannot be reached once B holds without
-// destroying B. Each entry is the union of all goals up to that level.
-// The reachability tests run on h's relaxed actions: one per goal, each over all actions, so the
-// deadline is looked at before each (LimitReached when it has passed).
+// A goal A is ordered before B when, once B holds, every way to achieve A deletes B or needs a
+// fact of B's false set (the facts false in every state where B was just achieved: mutex with B,
+// or deleted by each of B's achievers or mutex with what it needs) that the actions keeping B
+// cannot reach again, relaxed, from all the other facts. In Blocksworld this orders a tower
+// bottom-up. Each entry is the union of all goals up to that level. LimitReached when the
+// deadline passes.
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
 
 // Enforced hill-climbing's order of the preferred (helpful) actions of an evaluation: which

@@ -5,6 +5,7 @@
 #include "ff/pddl.h"
 #include "ff/task.h"
 #include "heuristic.h"
+#include "mutex.h"
 #include "pddl_fixtures.h"
 #include "plan_improvement.h"
 #include "search.h"
@@ -231,6 +232,57 @@ TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
     EXPECT_TRUE(holds_all(s.data(), f.task.goal));
     EXPECT_GE(r->plan.size(), 6u);  // the optimal plan has 6 steps
   }
+}
+
+int fact(const GroundTask& task, const std::string& name) {
+  auto it = std::find(task.facts.begin(), task.facts.end(), name);
+  return it == task.facts.end() ? -1 : static_cast<int>(it - task.facts.begin());
+}
+
+TEST(Mutex, BlocksPairsNoStateHoldsTogetherAndNoOthers) {
+  const std::string problem = R"((define (problem three) (:domain blocks) (:objects a b c)
+    (:init (clear a) (on a b) (on b c) (ontable c) (handempty)) (:goal (and (on c a) (on b c)))))";
+  Fixture f(test::kBlocksDomain, problem);
+  const MutexPairs m(f.task, Deadline(0));
+  ASSERT_TRUE(m.known());
+  auto mutex = [&](const char* p, const char* q) { return m.mutex(fact(f.task, p), fact(f.task, q)); };
+  EXPECT_TRUE(mutex("(ON A B)", "(ON C B)"));  // one block on b
+  EXPECT_TRUE(mutex("(ON C B)", "(ON A B)"));
+  EXPECT_TRUE(mutex("(ON A B)", "(ON A C)"));  // a on one block
+  EXPECT_TRUE(mutex("(HOLDING A)", "(HANDEMPTY)"));
+  EXPECT_TRUE(mutex("(HOLDING A)", "(HOLDING B)"));
+  EXPECT_TRUE(mutex("(CLEAR B)", "(ON A B)"));
+  EXPECT_TRUE(mutex("(ON A B)", "(ON B A)"));
+  EXPECT_FALSE(mutex("(ON A B)", "(ON B C)"));  // both initially true
+  EXPECT_FALSE(mutex("(ON C A)", "(ON B C)"));  // the goal
+  EXPECT_FALSE(mutex("(HOLDING A)", "(CLEAR B)"));
+  EXPECT_EQ(m.mutex_with(fact(f.task, "(HANDEMPTY)")).size(), 3u);  // holding a, b or c
+  const MutexPairs none(f.task, Deadline(0), f.task.facts.size() - 1);
+  EXPECT_FALSE(none.known());
+  EXPECT_FALSE(none.mutex(fact(f.task, "(HOLDING A)"), fact(f.task, "(HANDEMPTY)")));
+}
+
+TEST(Search, GoalAgendaOrdersATowerBottomUpOverAnotherTower) {
+  // IPC Blocksworld 7-0: the goal tower e-f-c-b-d-g-a is built from the tower d-c-f-a-b-g-e. Once
+  // (on c f) holds, f cannot be held without unstacking c (f held, f clear and any block on f are
+  // mutex with it): (on f e) before (on c f), and so on up the tower. Taking the initial state as
+  // the state once a goal holds instead left e unmovable under a block and ordered two goals
+  // each before the other (two entries, and enforced hill-climbing gave up).
+  const std::string problem = R"((define (problem seven) (:domain blocks) (:objects c f a b g d e)
+    (:init (clear e) (ontable d) (on e g) (on g b) (on b a) (on a f) (on f c) (on c d) (handempty))
+    (:goal (and (on a g) (on g d) (on d b) (on b c) (on c f) (on f e)))))";
+  Fixture f(test::kBlocksDomain, problem);
+  RelaxedPlanHeuristic h(f.task);
+  std::vector<std::vector<int>> agenda = goal_agenda(f.task, h, Deadline(0));
+  ASSERT_EQ(agenda.size(), 6u);
+  const char* bottom_up[] = {"(ON F E)", "(ON C F)", "(ON B C)", "(ON D B)", "(ON G D)", "(ON A G)"};
+  for (size_t i = 0; i < agenda.size(); ++i) {
+    ASSERT_EQ(agenda[i].size(), i + 1);
+    EXPECT_NE(std::find(agenda[i].begin(), agenda[i].end(), fact(f.task, bottom_up[i])), agenda[i].end()) << i;
+  }
+  SearchResult ehc = enforced_hill_climbing(f.task, h, agenda, Deadline(0));
+  EXPECT_EQ(ehc.status, SearchResult::Status::Solved);
+  EXPECT_LT(h.evaluations(), 60);  // FF-v2.3: 26 states
 }
 
 TEST(Search, GoalAgendaOrdersATowerBottomUp) {
