@@ -110,6 +110,33 @@ TEST(Planner, AnAtomAddedAndDeletedUnderOtherConditionsKeepsItsComplementTheNega
   }
 }
 
+TEST(Planner, AnActionThatOnlyTurnsAConditionalEffectOffIsKept) {
+  // Every move sets off the alarm while it is armed, the goal wants every cell visited and no
+  // alarm: disarm, which only deletes (armed), must come first. Relevance kept only actions adding
+  // a needed fact, so disarm was dropped and the task "proven unsolvable".
+  const std::string domain = R"((define (domain alarm-corridor) (:requirements :adl :typing) (:types cell)
+    (:predicates (at ?c - cell) (next ?a ?b - cell) (visited ?c - cell) (open ?c - cell) (key-at ?c - cell)
+                 (has-key) (armed) (alarmed) (panel ?c - cell))
+    (:action advance :parameters (?a ?b - cell)
+      :precondition (and (at ?a) (or (next ?a ?b) (next ?b ?a)) (or (open ?b) (has-key)))
+      :effect (and (at ?b) (not (at ?a)) (visited ?b) (when (armed) (alarmed))))
+    (:action take-key :parameters (?c - cell) :precondition (and (at ?c) (key-at ?c) (not (has-key)))
+      :effect (and (has-key) (not (key-at ?c))))
+    (:action disarm :parameters (?c - cell) :precondition (and (at ?c) (panel ?c)) :effect (not (armed)))))";
+  std::string cells, init = "(at c0) (visited c0) (armed) (panel c0) (key-at c2)", goal = "(not (alarmed))";
+  for (int i = 0; i <= 12; ++i) {
+    cells += " c" + std::to_string(i);
+    if (i % 4 != 3) init += " (open c" + std::to_string(i) + ")";
+    if (i > 0) init += " (next c" + std::to_string(i - 1) + " c" + std::to_string(i) + ")";
+    if (i > 0) goal += " (visited c" + std::to_string(i) + ")";
+  }
+  const std::string problem = "(define (problem a) (:domain alarm-corridor) (:objects" + cells + " - cell) (:init " + init +
+                              ") (:goal (and " + goal + ")))";
+  PlanResult r = plan_and_validate(domain, problem);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_EQ(r.plan.front(), "DISARM C0");
+}
+
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   EXPECT_EQ(trivial.status, PlanStatus::Solved);
