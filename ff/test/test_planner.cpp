@@ -137,6 +137,38 @@ TEST(Planner, AnActionThatOnlyTurnsAConditionalEffectOffIsKept) {
   EXPECT_EQ(r.plan.front(), "DISARM C0");
 }
 
+TEST(Planner, CompiledAdlLiftAgreesWithAnIndependentPlanner) {
+  // test/data/pddl/lift-rules: disjunctive, quantified and negated preconditions and conditional
+  // effects. Solvable problems are solved by hill-climbing alone, with valid plans no shorter
+  // than Fast Downward's optimal ones and at most half as long again; unsolvable ones are proven
+  // so, as Fast Downward's complete search found.
+  const std::string dir = std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/pddl/lift-rules/";
+  std::ifstream verdicts(dir + "verdicts.tsv");
+  std::string line;
+  std::getline(verdicts, line);  // header
+  int problems = 0;
+  while (std::getline(verdicts, line)) {
+    std::istringstream row(line);
+    std::string name, optimal;
+    int solvable = 0;
+    row >> name >> solvable >> optimal;
+    ++problems;
+    PlanResult r = plan_files(dir + "domain.pddl", dir + name);
+    if (!solvable) {
+      EXPECT_EQ(r.status, PlanStatus::Unsolvable) << name;
+      continue;
+    }
+    ASSERT_EQ(r.status, PlanStatus::Solved) << name << ": " << r.message;
+    EXPECT_EQ(r.search, "EHC") << name;
+    Validation v = validate_plan(pddl::parse(pddl::read_file(dir + "domain.pddl"), "domain",
+                                             pddl::read_file(dir + name), name), r.plan);
+    EXPECT_TRUE(v.valid) << name << ": " << v.message;
+    EXPECT_GE(r.plan.size(), std::stoul(optimal)) << name;
+    EXPECT_LE(r.plan.size(), std::stoul(optimal) * 3 / 2) << name;
+  }
+  EXPECT_EQ(problems, 16);
+}
+
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   EXPECT_EQ(trivial.status, PlanStatus::Solved);
