@@ -24,12 +24,24 @@ MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t 
   // An effect adding p keeps {p, q} apart when it deletes q for sure or its conditions (the
   // precondition and the effect's condition) include a fact mutex with q; it breaks the pair
   // when any effect of the action may add q.
+  // An action's verdicts change only when a row of a fact it needs shrank: after the first pass,
+  // only those actions are looked at again.
   std::vector<uint64_t> apart(words_), added(words_);
   auto set = [](std::vector<uint64_t>& bits, int f) { bits[f >> 6] |= uint64_t(1) << (f & 63); };
-  for (bool changed = true; changed;) {
+  std::vector<char> shrank(n, 0), shrinking(n, 0);
+  auto needs_shrank = [&](const GroundAction& a) {
+    for (int f : a.pre)
+      if (shrank[f]) return true;
+    for (const GroundEffect& e : a.effects)
+      for (int f : e.condition)
+        if (shrank[f]) return true;
+    return false;
+  };
+  for (bool first_pass = true, changed = true; changed; first_pass = false) {
     changed = false;
     if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "finding mutex pairs");
     for (const GroundAction& a : task.actions) {
+      if (!first_pass && !needs_shrank(a)) continue;
       std::fill(added.begin(), added.end(), 0);
       for (const GroundEffect& e : a.effects)
         for (int f : e.add) set(added, f);
@@ -52,14 +64,18 @@ MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t 
             if (!broken) continue;
             changed = true;
             m[w] &= ~broken;
+            shrinking[p] = 1;
             for (uint64_t bits = broken; bits; bits &= bits - 1) {
               const size_t q = w * 64 + __builtin_ctzll(bits);
               row(static_cast<int>(q))[p >> 6] &= ~(uint64_t(1) << (p & 63));
+              shrinking[q] = 1;
             }
           }
         }
       }
     }
+    shrank.swap(shrinking);
+    std::fill(shrinking.begin(), shrinking.end(), 0);
   }
 }
 
