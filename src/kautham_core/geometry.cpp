@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <assimp/Importer.hpp>
 #include <cctype>
+#include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -150,6 +152,36 @@ TriangleMesh load_mesh(const std::string& path) {
   TriangleMesh mesh = it->second.load(path);
   if (mesh.triangles.empty()) throw Error(path, "", "the mesh has no triangles");
   return mesh;
+}
+
+void write_stl(const TriangleMesh& mesh, const std::string& path) {
+  const std::string temporary = path + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error(path, "", "cannot be written");
+    const char header[80] = "binary STL: the triangles flextamp checks";
+    out.write(header, sizeof header);
+    const uint32_t count = static_cast<uint32_t>(mesh.triangles.size());
+    out.write(reinterpret_cast<const char*>(&count), sizeof count);
+    for (const fcl::Triangle& t : mesh.triangles) {
+      const fcl::Vector3d& a = mesh.vertices[t[0]], &b = mesh.vertices[t[1]], &c = mesh.vertices[t[2]];
+      const fcl::Vector3d normal = (b - a).cross(c - a).normalized();
+      float record[12];
+      for (int k = 0; k < 3; ++k) {
+        record[k] = static_cast<float>(std::isfinite(normal[k]) ? normal[k] : 0.0);
+        record[3 + k] = static_cast<float>(a[k]);
+        record[6 + k] = static_cast<float>(b[k]);
+        record[9 + k] = static_cast<float>(c[k]);
+      }
+      const uint16_t attributes = 0;
+      out.write(reinterpret_cast<const char*>(record), sizeof record);
+      out.write(reinterpret_cast<const char*>(&attributes), sizeof attributes);
+    }
+    if (!out.flush()) throw Error(path, "", "cannot be written");
+  }
+  std::error_code error;
+  std::filesystem::rename(temporary, path, error);
+  if (error) throw Error(path, "", "cannot be written: " + error.message());
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& s, double pad) {

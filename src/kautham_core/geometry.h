@@ -22,6 +22,10 @@ struct TriangleMesh {
 // Throws kautham::Error naming the file when it cannot be read or holds no triangles.
 TriangleMesh load_mesh(const std::string& path);
 
+// Writes the mesh as binary STL, whole (a temporary file renamed into place), so that a viewer
+// draws the triangles that are checked. Throws kautham::Error naming the file when it cannot.
+void write_stl(const TriangleMesh& mesh, const std::string& path);
+
 // A box, cylinder or sphere grown by `padding` on every side; nullptr for a mesh (meshes are not grown).
 std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& shape, double padding = 0);
 

@@ -6,9 +6,14 @@
 #include <tinyxml2.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 #include "error.h"
+#include "geometry.h"
 #include "problem.h"
 
 namespace flextamp_nodes {
@@ -27,6 +32,33 @@ geometry_msgs::Pose pose_msg(const Eigen::Isometry3d& pose) {
   return p;
 }
 
+// The file RViz should load for a mesh the core reads: an STL as it is; any other format as an STL
+// of the core's triangles in cache_dir (RViz reads no Open Inventor or VRML, and applies a COLLADA
+// file's unit and up axis, which Kautham and the core ignore). The copy is named by the source's
+// path, size and time, so a changed source is converted again. On failure, the source, logged.
+std::string viewer_mesh(const std::string& path, const std::string& cache_dir) {
+  namespace fs = std::filesystem;
+  std::string extension = fs::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (extension == ".stl") return path;
+  try {
+    std::error_code error;
+    const auto size = fs::file_size(path, error);
+    const auto time = fs::last_write_time(path, error).time_since_epoch().count();
+    char name[32];
+    std::snprintf(name, sizeof name, "-%016zx.stl", std::hash<std::string>{}(path + "|" + std::to_string(size) + "|" + std::to_string(time)));
+    const fs::path copy = fs::path(cache_dir) / (fs::path(path).stem().string() + name);
+    if (!fs::exists(copy)) {
+      fs::create_directories(cache_dir);
+      kautham::write_stl(kautham::load_mesh(path), copy.string());
+    }
+    return copy.string();
+  } catch (const std::exception& e) {
+    ROS_WARN("kautham_node: %s: RViz gets the file as it is: %s", path.c_str(), e.what());
+    return path;
+  }
+}
+
 void mesh_elements(tinyxml2::XMLElement* e, std::vector<tinyxml2::XMLElement*>& out) {
   for (; e; e = e->NextSiblingElement()) {
     if (std::string(e->Name()) == "mesh") out.push_back(e);
@@ -34,9 +66,10 @@ void mesh_elements(tinyxml2::XMLElement* e, std::vector<tinyxml2::XMLElement*>& 
   }
 }
 
-// The URDF text with every mesh named by a file:// URI of the file the core loads (RViz resolves
-// neither names relative to the URDF nor our search directories).
-std::string robot_description(const kautham::BodySpec& robot, const std::vector<std::string>& search_dirs) {
+// The URDF text with every mesh named by a file:// URI of the file the core loads, as viewer_mesh
+// gives it (RViz resolves neither names relative to the URDF nor our search directories).
+std::string robot_description(const kautham::BodySpec& robot, const std::vector<std::string>& search_dirs,
+                              const std::string& cache_dir) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(robot.urdf.c_str()) != tinyxml2::XML_SUCCESS) throw kautham::Error(robot.urdf + ": cannot be read for robot_description");
   std::vector<std::string> dirs{std::filesystem::path(robot.urdf).parent_path().string()};
@@ -46,7 +79,7 @@ std::string robot_description(const kautham::BodySpec& robot, const std::vector<
   for (tinyxml2::XMLElement* mesh : meshes)
     if (const char* file = mesh->Attribute("filename")) {
       try {
-        mesh->SetAttribute("filename", ("file://" + kautham::resolve_file(file, dirs, robot.urdf)).c_str());
+        mesh->SetAttribute("filename", ("file://" + viewer_mesh(kautham::resolve_file(file, dirs, robot.urdf), cache_dir)).c_str());
       } catch (const kautham::Error& e) {  // a mesh the core never needed: RViz draws the rest
         ROS_WARN("kautham_node: robot_description: %s", e.what());
       }
@@ -56,7 +89,7 @@ std::string robot_description(const kautham::BodySpec& robot, const std::vector<
   return printer.CStr();
 }
 
-visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id) {
+visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id, const std::string& cache_dir) {
   using visualization_msgs::Marker;
   Marker m;
   m.header.frame_id = "world";
@@ -84,7 +117,7 @@ visualization_msgs::Marker marker_of(const kautham::PlacedShape& placed, int id)
       break;
     case kautham::Shape::Kind::Mesh:
       m.type = Marker::MESH_RESOURCE;
-      m.mesh_resource = "file://" + placed.shape.mesh;
+      m.mesh_resource = "file://" + viewer_mesh(placed.shape.mesh, cache_dir);
       m.scale.x = placed.shape.mesh_scale.x(), m.scale.y = placed.shape.mesh_scale.y(), m.scale.z = placed.shape.mesh_scale.z();
       break;
   }
@@ -110,6 +143,10 @@ ScenePublisher::ScenePublisher(ros::NodeHandle& private_nh, const kautham::Sessi
     : session_(session), scene_(private_nh.advertise<visualization_msgs::MarkerArray>("scene", 1, true)) {
   double rate = 10;
   private_nh.param("publish_rate", rate, 10.0);
+  const char* ros_home = std::getenv("ROS_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string ros_dir = ros_home ? ros_home : std::string(home ? home : "/tmp") + "/.ros";
+  private_nh.param("mesh_cache_dir", mesh_cache_dir_, ros_dir + "/flextamp_meshes");
   if (rate > 0) timer_ = private_nh.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish_robots(); });
 }
 
@@ -127,7 +164,7 @@ void ScenePublisher::opened() {
     const std::string ns = robot_namespace(r).empty() ? "" : "/" + robot_namespace(r);
     if (spec.scale != 1) ROS_WARN("kautham_node: robot %s has scale %g: robot_description is the URDF unscaled", scene.robot_name(r).c_str(), spec.scale);
     joint_states_.push_back(root.advertise<sensor_msgs::JointState>(ns + "/joint_states", 1));
-    root.setParam(ns + "/robot_description", robot_description(spec, scene.spec().search_dirs));
+    root.setParam(ns + "/robot_description", robot_description(spec, scene.spec().search_dirs, mesh_cache_dir_));
   }
 }
 
@@ -151,7 +188,7 @@ void ScenePublisher::publish_scene() {
     std::map<std::string, int> shapes_of;  // marker ids count within each obstacle's namespace
     for (const kautham::PlacedShape& placed : session_.scene().placed_shapes()) {
       if (placed.robot) continue;  // robots are drawn from robot_description
-      markers.markers.push_back(marker_of(placed, shapes_of[placed.owner]++));
+      markers.markers.push_back(marker_of(placed, shapes_of[placed.owner]++, mesh_cache_dir_));
     }
   }
   scene_.publish(markers);

@@ -1,7 +1,8 @@
 // The open problem as RViz shows it: the obstacles as a latched MarkerArray (~scene), and per
 // robot its URDF as robot_description, its joints as sensor_msgs/JointState and its base as a tf
 // from `world` to the URDF root (robot_state_publisher does the links). ROS-side translation only:
-// every pose, size and colour comes from the session.
+// every pose, size and colour comes from the session. Meshes reach RViz as STL copies of the
+// triangles the core checks (~mesh_cache_dir).
 #pragma once
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -37,6 +38,7 @@ class ScenePublisher {
   void publish_robots();
 
   const kautham::Session& session_;
+  std::string mesh_cache_dir_;  // ~mesh_cache_dir: the STL copies RViz loads (see viewer_mesh)
   ros::Publisher scene_;
   std::vector<ros::Publisher> joint_states_;
   tf2_ros::TransformBroadcaster tf_;

@@ -160,9 +160,12 @@ class RVizTopicsTest(unittest.TestCase):
         urdf = etree.fromstring(rospy.get_param("/robot_description").encode())
         moving = [j.get("name") for j in urdf.iter("joint") if j.get("type") != "fixed"]
         self.assertEqual(self.joints.after(seen).name, moving)
-        for mesh in urdf.iter("mesh"):  # RViz reads meshes by URI
+        meshes = list(urdf.iter("mesh"))
+        self.assertTrue(meshes)
+        for mesh in meshes:  # RViz reads meshes by URI, as STL of the triangles the core checks
             self.assertTrue(mesh.get("filename").startswith("file:///"), mesh.get("filename"))
             self.assertTrue(os.path.isfile(mesh.get("filename")[len("file://"):]), mesh.get("filename"))
+            self.assertTrue(mesh.get("filename").endswith(".stl"), mesh.get("filename"))
 
     def test_tool_link_tf_matches_forward_kinematics(self):
         _, segments = read_task(TASK)

@@ -205,6 +205,27 @@ TEST(Geometry, ColladaVerticesAreTakenAsWrittenWithoutUnitOrUpAxis) {
   EXPECT_TRUE(check_at(scene, 1.0 + 0.57).free);
 }
 
+// What a viewer is given for a mesh: an STL of the triangles the core checks, read back the same
+// (to float precision) by the STL loader; an Open Inventor cube, which RViz cannot read, included.
+TEST(Geometry, StlCopyHoldsTheTrianglesAsChecked) {
+  TempDir dir;
+  const std::string cube = dir.write("cube.iv", "#Inventor V2.1 ascii\nSeparator { Translation { translation 1 2 3 } Cube { width 0.2 height 0.4 depth 0.6 } }\n");
+  const std::string stl = std::filesystem::path(cube).replace_filename("copy.stl").string();
+  const TriangleMesh checked = load_mesh(cube);
+  write_stl(checked, stl);
+  EXPECT_FALSE(std::filesystem::exists(stl + ".part"));
+  const TriangleMesh copy = load_mesh(stl);
+  ASSERT_EQ(copy.triangles.size(), checked.triangles.size());
+  for (size_t t = 0; t < checked.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_LT((copy.vertices[copy.triangles[t][k]] - checked.vertices[checked.triangles[t][k]]).norm(), 1e-6) << t;
+  fcl::Vector3d lo = copy.vertices[0], hi = lo;
+  for (const fcl::Vector3d& v : copy.vertices) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  EXPECT_LT((lo - fcl::Vector3d(0.9, 1.8, 2.7)).norm(), 1e-6);
+  EXPECT_LT((hi - fcl::Vector3d(1.1, 2.2, 3.3)).norm(), 1e-6);
+  EXPECT_THROW(write_stl(checked, std::filesystem::path(cube).replace_filename("no/such/copy.stl").string()), Error);
+}
+
 // A mesh cannot be grown like a primitive: between checked states it is kept farther than the
 // padding from everything (a distance query), so a thin mesh robot does not slip through a thin wall
 // between two checks.
