@@ -12,85 +12,89 @@ namespace ff {
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline) {
   const std::vector<int>& goals = task.goal;
   const int n = static_cast<int>(goals.size());
-  if (n <= 1) return {goals};
+  if (n <= 1 || n > kMaxAgendaGoals) return {goals};
   const size_t num_facts = task.facts.size();
   const MutexPairs mutexes(task, deadline);
   // The ways to achieve each goal: (action, effect adding it).
+  std::vector<int> goal_of(num_facts, -1);
+  for (int i = 0; i < n; ++i) goal_of[goals[i]] = i;
   std::vector<std::vector<std::pair<int, int>>> achievers(n);
   for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
     for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k)
-      for (int i = 0; i < n; ++i) {
-        const std::vector<int>& add = task.actions[a].effects[k].add;
-        if (std::find(add.begin(), add.end(), goals[i]) != add.end()) achievers[i].push_back({a, k});
-      }
-  // Facts an achiever needs (its precondition and its effect's condition) and surely deletes.
+      for (int f : task.actions[a].effects[k].add)
+        if (goal_of[f] >= 0) achievers[goal_of[f]].push_back({a, k});
+  // Facts an achiever needs (its precondition and its effect's condition), and whether it surely
+  // deletes a fact.
   auto needs = [&](std::pair<int, int> way) {
     std::vector<int> facts = task.actions[way.first].pre;
     const std::vector<int>& condition = task.actions[way.first].effects[way.second].condition;
     facts.insert(facts.end(), condition.begin(), condition.end());
     return facts;
   };
-  auto deletes = [&](std::pair<int, int> way, int f) {
+  auto for_each_delete = [&](std::pair<int, int> way, auto&& body) {
     const GroundAction& a = task.actions[way.first];
     for (int k = 0; k < static_cast<int>(a.effects.size()); ++k)
       if (k == way.second || a.effects[k].condition.empty())
-        if (std::find(a.effects[k].del.begin(), a.effects[k].del.end(), f) != a.effects[k].del.end()) return true;
-    return false;
+        for (int f : a.effects[k].del) body(f);
   };
-  // False set of goal b: the facts false in every state where b was just achieved: mutex with b,
-  // or, for every achiever, deleted by it or mutex with what it needs, and not added by it.
-  std::vector<std::vector<char>> false_after(n, std::vector<char>(num_facts, 0));
-  for (int b = 0; b < n; ++b) {
-    if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
-    std::vector<char>& false_set = false_after[b];
-    for (size_t i = 0; i < achievers[b].size(); ++i) {
-      const std::pair<int, int> way = achievers[b][i];
-      std::vector<char> after(num_facts, 0);
-      for (int f : needs(way))
-        for (int q : mutexes.mutex_with(f)) after[q] = 1;
-      const GroundAction& action = task.actions[way.first];
-      for (int k = 0; k < static_cast<int>(action.effects.size()); ++k)
-        if (k == way.second || action.effects[k].condition.empty())
-          for (int f : action.effects[k].del) after[f] = 1;
-      for (const GroundEffect& e : action.effects)
-        for (int f : e.add) after[f] = 0;
-      if (i == 0) false_set = std::move(after);
-      else
-        for (size_t f = 0; f < num_facts; ++f) false_set[f] = false_set[f] && after[f];
-    }
-    for (int q : mutexes.mutex_with(goals[b])) false_set[q] = 1;
-  }
   // before[a][b]: goal a must be achieved before goal b: once b holds, every achiever of a deletes
   // b or needs a fact of b's false set that no action keeping b reaches again (relaxed, from every
-  // fact outside the false set).
+  // fact outside the false set). The false set of b: the facts false in every state where b was
+  // just achieved: mutex with b, or, for every achiever, deleted by it or mutex with what it needs,
+  // and not added by it.
   const std::vector<std::vector<int>> deleters = actions_by_fact(task, true);
   std::vector<std::vector<char>> before(n, std::vector<char>(n, 0));
-  std::vector<char> reached(num_facts), excluded(task.actions.size(), 0);
+  std::vector<char> false_set(num_facts), after(num_facts), reached(num_facts), excluded(task.actions.size(), 0);
   for (int b = 0; b < n; ++b) {
     if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
-    for (size_t f = 0; f < num_facts; ++f) reached[f] = !false_after[b][f];
+    for (size_t i = 0; i < achievers[b].size(); ++i) {
+      const std::pair<int, int> way = achievers[b][i];
+      std::vector<char>& target = i == 0 ? false_set : after;
+      std::fill(target.begin(), target.end(), 0);
+      for (int f : needs(way))
+        for (int q : mutexes.mutex_with(f)) target[q] = 1;
+      for_each_delete(way, [&](int f) { target[f] = 1; });
+      for (const GroundEffect& e : task.actions[way.first].effects)
+        for (int f : e.add) target[f] = 0;
+      if (i > 0)
+        for (size_t f = 0; f < num_facts; ++f) false_set[f] = false_set[f] && after[f];
+    }
+    if (achievers[b].empty()) std::fill(false_set.begin(), false_set.end(), 0);
+    for (int q : mutexes.mutex_with(goals[b])) false_set[q] = 1;
+    for (size_t f = 0; f < num_facts; ++f) reached[f] = !false_set[f];
     for (int a : deleters[goals[b]]) excluded[a] = 1;
     h.extend_reachable(reached, excluded);
     for (int a : deleters[goals[b]]) excluded[a] = 0;
     for (int a = 0; a < n; ++a) {
       if (a == b || achievers[a].empty()) continue;
       before[a][b] = std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
-        if (deletes(way, goals[b])) return true;
+        bool deletes_b = false;
+        for_each_delete(way, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
+        if (deletes_b) return true;
         for (int f : needs(way))
           if (!reached[f]) return true;
         return false;
       });
     }
   }
-  // Level of a goal: longest chain of orderings before it, counting cycles as one level.
-  std::vector<int> level(n, 0);
-  for (int round = 0; round < n; ++round) {
-    bool changed = false;
-    for (int a = 0; a < n; ++a)
-      for (int b = 0; b < n; ++b)
-        if (before[a][b] && !before[b][a] && level[b] < level[a] + 1) { level[b] = level[a] + 1; changed = true; }
-    if (!changed) break;
+  // Level of a goal: the longest chain of orderings before it, a pair ordered both ways counting as
+  // none; goals on longer cycles come last.
+  std::vector<int> level(n, 0), waiting(n, 0), ready;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) waiting[b] += before[a][b] && !before[b][a];
+  for (int b = 0; b < n; ++b)
+    if (waiting[b] == 0) ready.push_back(b);
+  for (size_t i = 0; i < ready.size(); ++i) {
+    const int a = ready[i];
+    for (int b = 0; b < n; ++b)
+      if (before[a][b] && !before[b][a]) {
+        level[b] = std::max(level[b], level[a] + 1);
+        if (--waiting[b] == 0) ready.push_back(b);
+      }
   }
+  const int last = *std::max_element(level.begin(), level.end()) + 1;
+  for (int b = 0; b < n; ++b)
+    if (waiting[b] > 0) level[b] = last;
   const int top = *std::max_element(level.begin(), level.end());
   std::vector<std::vector<int>> agenda;
   std::vector<int> entry;

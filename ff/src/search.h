@@ -24,8 +24,10 @@ using Progress = std::function<void(const std::string&)>;
 // fact of B's false set (the facts false in every state where B was just achieved: mutex with B,
 // or deleted by each of B's achievers or mutex with what it needs) that the actions keeping B
 // cannot reach again, relaxed, from all the other facts. In Blocksworld this orders a tower
-// bottom-up. Each entry is the union of all goals up to that level. LimitReached when the
-// deadline passes.
+// bottom-up. Each entry is the union of all goals up to that level. More than kMaxAgendaGoals
+// goals get one entry (the orderings are a goal-by-goal matrix). LimitReached when the deadline
+// passes.
+constexpr int kMaxAgendaGoals = 4096;
 std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeuristic& h, const Deadline& deadline);
 
 // Enforced hill-climbing's order of the preferred (helpful) actions of an evaluation: which
