@@ -10,8 +10,10 @@
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <tinyxml2.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <assimp/Importer.hpp>
 #include <cctype>
 #include <cmath>
@@ -155,7 +157,8 @@ TriangleMesh load_mesh(const std::string& path) {
 }
 
 void write_stl(const TriangleMesh& mesh, const std::string& path) {
-  const std::string temporary = path + ".part";
+  static std::atomic<unsigned> written{0};  // a temporary name of its own per writer, process or thread
+  const std::string temporary = path + "." + std::to_string(::getpid()) + "." + std::to_string(written++) + ".part";
   {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     if (!out) throw Error(path, "", "cannot be written");
@@ -181,7 +184,10 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
-  if (error) throw Error(path, "", "cannot be written: " + error.message());
+  if (error) {
+    std::filesystem::remove(temporary, error);
+    throw Error(path, "", "cannot be written");
+  }
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& s, double pad) {

@@ -213,7 +213,8 @@ TEST(Geometry, StlCopyHoldsTheTrianglesAsChecked) {
   const std::string stl = std::filesystem::path(cube).replace_filename("copy.stl").string();
   const TriangleMesh checked = load_mesh(cube);
   write_stl(checked, stl);
-  EXPECT_FALSE(std::filesystem::exists(stl + ".part"));
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(stl).parent_path()))
+    EXPECT_EQ(entry.path().string().find(".part"), std::string::npos) << entry.path();
   const TriangleMesh copy = load_mesh(stl);
   ASSERT_EQ(copy.triangles.size(), checked.triangles.size());
   for (size_t t = 0; t < checked.triangles.size(); ++t)
