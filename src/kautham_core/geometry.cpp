@@ -180,7 +180,12 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
       out.write(reinterpret_cast<const char*>(record), sizeof record);
       out.write(reinterpret_cast<const char*>(&attributes), sizeof attributes);
     }
-    if (!out.flush()) throw Error(path, "", "cannot be written");
+    if (!out.flush()) {
+      out.close();
+      std::error_code ignored;
+      std::filesystem::remove(temporary, ignored);
+      throw Error(path, "", "cannot be written");
+    }
   }
   std::error_code error;
   std::filesystem::rename(temporary, path, error);
