@@ -633,16 +633,18 @@ class Grounder {
     // Complementary facts follow their atoms: adding p deletes (not p) and vice versa.
     // Facts created here (a complementary fact no condition needs) are pruned as irrelevant below.
     for (GroundAction& a : actions) {
-      std::vector<int> added, deleted, both;
-      for (const GroundEffect& e : a.effects) {
-        added.insert(added.end(), e.add.begin(), e.add.end());
-        deleted.insert(deleted.end(), e.del.begin(), e.del.end());
+      if (a.effects.size() >= 2) {  // one effect no longer both adds and deletes an atom (above)
+        std::vector<int> added, deleted, both;
+        for (const GroundEffect& e : a.effects) {
+          added.insert(added.end(), e.add.begin(), e.add.end());
+          deleted.insert(deleted.end(), e.del.begin(), e.del.end());
+        }
+        sort_unique(added);
+        sort_unique(deleted);
+        std::set_intersection(added.begin(), added.end(), deleted.begin(), deleted.end(), std::back_inserter(both));
+        for (int f : both)
+          if (neg_fact[atom_of_positive_fact[f]] >= 0) a.complements.push_back({f, neg_fact[atom_of_positive_fact[f]]});
       }
-      sort_unique(added);
-      sort_unique(deleted);
-      std::set_intersection(added.begin(), added.end(), deleted.begin(), deleted.end(), std::back_inserter(both));
-      for (int f : both)
-        if (neg_fact[atom_of_positive_fact[f]] >= 0) a.complements.push_back({f, neg_fact[atom_of_positive_fact[f]]});
       for (GroundEffect& e : a.effects) {
         std::vector<int> add = e.add, del = e.del;
         for (int f : add) {
@@ -698,7 +700,10 @@ class Grounder {
         if (kept[i]) {
           // A complement this action sets from its fact needs the fact.
           for (const auto& [fact, complement] : g.actions[i].complements)
-            if (relevant[complement] && !relevant[fact]) relevant[fact] = changed = true;
+            if (relevant[complement] && !relevant[fact]) {
+              relevant[fact] = 1;
+              changed = true;
+            }
           continue;
         }
         bool useful = false;

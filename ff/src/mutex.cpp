@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "state.h"
+
 namespace ff {
 
 MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t max_facts) {
@@ -24,6 +26,15 @@ MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t 
   // An effect adding p keeps {p, q} apart when it deletes q for sure or its conditions (the
   // precondition and the effect's condition) include a fact mutex with q; it breaks the pair
   // when any effect of the action may add q.
+  // A fact and its complementary fact never hold together: actions whose effects both add and
+  // delete the atom set the complement from the fact after their effects (GroundAction::complements),
+  // which the effect-by-effect test below cannot see.
+  std::vector<int> complement_of(n, -1);
+  for (const GroundAction& a : task.actions)
+    for (const auto& [fact, complement] : a.complements) {
+      complement_of[fact] = complement;
+      complement_of[complement] = fact;
+    }
   // An action's verdicts change only when a row of a fact it needs shrank: after the first pass,
   // only those actions are looked at again.
   std::vector<uint64_t> apart(words_), added(words_);
@@ -48,9 +59,7 @@ MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t 
       for (const GroundEffect& e : a.effects) {
         if (e.add.empty()) continue;
         std::fill(apart.begin(), apart.end(), 0);
-        for (const GroundEffect& d : a.effects)
-          if (d.condition.empty() || &d == &e)
-            for (int f : d.del) set(apart, f);
+        for_each_sure_delete(a, static_cast<int>(&e - a.effects.data()), [&](int f) { set(apart, f); });
         for (const std::vector<int>* needs : {&a.pre, &e.condition})
           for (int r : *needs) {
             const uint64_t* m = row(r);
@@ -60,7 +69,8 @@ MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t 
         for (int p : e.add) {
           uint64_t* m = row(p);
           for (size_t w = 0; w < words_; ++w) {
-            const uint64_t broken = m[w] & ~apart[w];
+            uint64_t broken = m[w] & ~apart[w];
+            if (const int c = complement_of[p]; c >= 0 && static_cast<size_t>(c >> 6) == w) broken &= ~(uint64_t(1) << (c & 63));
             if (!broken) continue;
             changed = true;
             m[w] &= ~broken;

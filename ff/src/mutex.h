@@ -1,6 +1,6 @@
 // Invariant mutex pairs: pairs of facts no reachable state holds together, found as the greatest
-// set of pairs that the initial state respects and every action preserves (Graphplan's static
-// mutexes, as an inductive invariant rather than per layer). Used by the goal agenda: once a goal
+// set of pairs that the initial state respects and every action preserves (an inductive pair
+// invariant, where Graphplan computes its mutexes layer by layer). Used by the goal agenda: once a goal
 // holds, every fact mutex with it is false.
 #pragma once
 #include <cstdint>

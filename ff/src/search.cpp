@@ -23,19 +23,12 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
     for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k)
       for (int f : task.actions[a].effects[k].add)
         if (goal_of[f] >= 0) achievers[goal_of[f]].push_back({a, k});
-  // Facts an achiever needs (its precondition and its effect's condition), and whether it surely
-  // deletes a fact.
+  // Facts an achiever needs: its precondition and its effect's condition.
   auto needs = [&](std::pair<int, int> way) {
     std::vector<int> facts = task.actions[way.first].pre;
     const std::vector<int>& condition = task.actions[way.first].effects[way.second].condition;
     facts.insert(facts.end(), condition.begin(), condition.end());
     return facts;
-  };
-  auto for_each_delete = [&](std::pair<int, int> way, auto&& body) {
-    const GroundAction& a = task.actions[way.first];
-    for (int k = 0; k < static_cast<int>(a.effects.size()); ++k)
-      if (k == way.second || a.effects[k].condition.empty())
-        for (int f : a.effects[k].del) body(f);
   };
   // before[a][b]: goal a must be achieved before goal b: once b holds, every achiever of a deletes
   // b or needs a fact of b's false set that no action keeping b reaches again (relaxed, from every
@@ -53,9 +46,9 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
       std::fill(target.begin(), target.end(), 0);
       for (int f : needs(way))
         for (int q : mutexes.mutex_with(f)) target[q] = 1;
-      for_each_delete(way, [&](int f) { target[f] = 1; });
+      for_each_sure_delete(task.actions[way.first], way.second, [&](int f) { target[f] = 1; });
       for (const GroundEffect& e : task.actions[way.first].effects)
-        for (int f : e.add) target[f] = 0;
+        for (int f : e.add) target[f] = 0;  // mutex with a need, but added
       if (i > 0)
         for (size_t f = 0; f < num_facts; ++f) false_set[f] = false_set[f] && after[f];
     }
@@ -69,7 +62,7 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
       if (a == b || achievers[a].empty()) continue;
       before[a][b] = std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
         bool deletes_b = false;
-        for_each_delete(way, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
+        for_each_sure_delete(task.actions[way.first], way.second, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
         if (deletes_b) return true;
         for (int f : needs(way))
           if (!reached[f]) return true;

@@ -1,5 +1,6 @@
 // States as bitsets over the grounded facts, and a registry giving each distinct state an id.
 #pragma once
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -27,6 +28,21 @@ std::vector<Word> initial_state(const GroundTask& task, int words);
 
 // Per fact: the actions adding it (deletes = false) or deleting it (true) in any effect, in order.
 std::vector<std::vector<int>> actions_by_fact(const GroundTask& task, bool deletes);
+
+// Calls body(f) for each fact surely false once effect k of a fires: deleted by that effect or by
+// an unconditional one, and added by none of a's effects (adds win).
+template <class Body>
+void for_each_sure_delete(const GroundAction& a, int k, const Body& body) {
+  auto added = [&](int f) {
+    for (const GroundEffect& e : a.effects)
+      if (std::find(e.add.begin(), e.add.end(), f) != e.add.end()) return true;
+    return false;
+  };
+  for (int j = 0; j < static_cast<int>(a.effects.size()); ++j)
+    if (j == k || a.effects[j].condition.empty())
+      for (int f : a.effects[j].del)
+        if (!added(f)) body(f);
+}
 
 // Successor: effects whose conditions hold in s fire; deletes are applied before adds, then the
 // action's complements are set from their facts.

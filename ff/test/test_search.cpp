@@ -262,6 +262,21 @@ TEST(Mutex, BlocksPairsNoStateHoldsTogetherAndNoOthers) {
   EXPECT_FALSE(none.mutex(fact(f.task, "(HOLDING A)"), fact(f.task, "(HANDEMPTY)")));
 }
 
+TEST(Mutex, AnAtomAndItsComplementAreMutexWhenAnActionSetsTheComplementFromTheAtom) {
+  // off adds (p) when (q) and deletes it otherwise: its effects both add and delete (p), so the
+  // complement (not (p)) is set from (p) after them; effect by effect, the pair looked breakable.
+  const std::string domain = R"((define (domain flip) (:requirements :adl) (:predicates (p) (q) (g) (h))
+    (:action on :parameters () :effect (p))
+    (:action off :parameters () :effect (and (when (q) (p)) (not (p))))
+    (:action set-q :parameters () :effect (q))
+    (:action mid :parameters () :precondition (p) :effect (h))
+    (:action fin :parameters () :precondition (and (not (p)) (h)) :effect (g))))";
+  Fixture f(domain, "(define (problem x) (:domain flip) (:init) (:goal (g)))");
+  const MutexPairs m(f.task, Deadline(0));
+  EXPECT_TRUE(m.mutex(fact(f.task, "(P)"), fact(f.task, "(NOT (P))")));
+  EXPECT_FALSE(m.mutex(fact(f.task, "(P)"), fact(f.task, "(Q)")));
+}
+
 TEST(Search, GoalAgendaOrdersATowerBottomUpOverAnotherTower) {
   // IPC Blocksworld 7-0: the goal tower e-f-c-b-d-g-a is built from the tower d-c-f-a-b-g-e. Once
   // (on c f) holds, f cannot be held without unstacking c (f held, f clear and any block on f are
