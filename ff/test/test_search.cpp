@@ -277,6 +277,53 @@ TEST(Mutex, AnAtomAndItsComplementAreMutexWhenAnActionSetsTheComplementFromTheAt
   EXPECT_FALSE(m.mutex(fact(f.task, "(P)"), fact(f.task, "(Q)")));
 }
 
+// Every state reachable from the initial one, by breadth-first search over the ground actions.
+std::vector<std::vector<Word>> reachable_states(const GroundTask& task) {
+  const int words = state_words(task.facts.size());
+  StateRegistry registry(static_cast<int>(task.facts.size()));
+  bool is_new;
+  registry.insert(initial_state(task, words).data(), is_new);
+  std::vector<Word> next(words);
+  for (size_t id = 0; id < registry.size(); ++id)
+    for (const GroundAction& a : task.actions) {
+      if (!holds_all(registry.get(static_cast<int>(id)), a.pre)) continue;
+      apply_action(a, registry.get(static_cast<int>(id)), next.data(), words);
+      registry.insert(next.data(), is_new);
+    }
+  std::vector<std::vector<Word>> states;
+  for (size_t id = 0; id < registry.size(); ++id)
+    states.emplace_back(registry.get(static_cast<int>(id)), registry.get(static_cast<int>(id)) + words);
+  return states;
+}
+
+TEST(Mutex, NoReachableStateHoldsAMutexPair) {
+  // Exhaustively, on tasks with conditional effects, complements and many pairs.
+  const std::string flip = R"((define (domain flip) (:requirements :adl) (:predicates (p) (q) (r) (g))
+    (:action on :parameters () :precondition (not (r)) :effect (and (p) (when (q) (r))))
+    (:action off :parameters () :effect (and (when (q) (p)) (not (p)) (when (p) (not (q)))))
+    (:action set-q :parameters () :precondition (not (p)) :effect (q))
+    (:action fin :parameters () :precondition (and (not (p)) (r) (not (q))) :effect (g))))";
+  const std::vector<std::pair<std::string, std::string>> tasks = {
+      {test::kBlocksDomain, R"((define (problem four) (:domain blocks) (:objects a b c d)
+        (:init (clear a) (on a b) (on b c) (ontable c) (clear d) (ontable d) (handempty)) (:goal (and (on d a) (on c d)))))"},
+      {flip, "(define (problem x) (:domain flip) (:init) (:goal (g)))"},
+      {test::kLiftDomain, test::kLiftProblem},
+      {test::kCorridorAdlDomain, test::corridor_adl_problem(3, 2)}};
+  for (const auto& [domain, problem] : tasks) {
+    Fixture f(domain, problem);
+    const MutexPairs m(f.task, Deadline(0));
+    const std::vector<std::vector<Word>> states = reachable_states(f.task);
+    int pairs = 0;
+    for (int p = 0; p < static_cast<int>(f.task.facts.size()); ++p)
+      for (int q : m.mutex_with(p)) {
+        ++pairs;
+        for (const std::vector<Word>& s : states)
+          ASSERT_FALSE(has_fact(s.data(), p) && has_fact(s.data(), q)) << f.task.facts[p] << " " << f.task.facts[q];
+      }
+    EXPECT_GT(pairs, 0) << problem;
+  }
+}
+
 TEST(Search, GoalAgendaOrdersATowerBottomUpOverAnotherTower) {
   // IPC Blocksworld 7-0: the goal tower e-f-c-b-d-g-a is built from the tower d-c-f-a-b-g-e. Once
   // (on c f) holds, f cannot be held without unstacking c (f held, f clear and any block on f are
