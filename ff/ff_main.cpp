@@ -18,7 +18,7 @@
 namespace {
 
 // Exit statuses, documented in ff/README.md.
-enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kMemoryLimit = 4, kUsage = 64, kOutputError = 74 };
+enum Exit { kSolved = 0, kUnsolvable = 1, kInputError = 2, kTimeLimit = 3, kMemoryLimit = 4, kUsage = 64, kInternalError = 70, kOutputError = 74 };
 
 void usage(FILE* out) {
   std::fprintf(out,
@@ -35,7 +35,8 @@ void usage(FILE* out) {
                "  -q, --quiet      no progress lines on stderr\n"
                "  --plan-file PATH also write the plan there, one (ACTION ARG ...) per line\n"
                "exit status: 0 plan found, 1 proven unsolvable, 2 input error, 3 time limit, 4 memory limit,\n"
-               "             64 usage error, 74 output error (stdout or plan file not writable)\n");
+               "             64 usage error, 70 internal error (the plan found did not re-simulate: none given),\n"
+               "             74 output error (stdout or plan file not writable)\n");
 }
 
 // "" when path may be written: a regular file or a new name in an existing directory.
@@ -150,9 +151,9 @@ int main(int argc, char** argv) {
 
   const ff::PlanResult r = ff::plan_files(domain, problem, options);
   for (const std::string& w : r.warnings) std::fprintf(stderr, "ff: warning: %s\n", w.c_str());
-  if (r.status == ff::PlanStatus::InputError) {
+  if (r.status == ff::PlanStatus::InputError || r.status == ff::PlanStatus::InternalError) {
     std::fprintf(stderr, "ff: error: %s\n", r.message.c_str());
-    return kInputError;
+    return r.status == ff::PlanStatus::InputError ? kInputError : kInternalError;
   }
   if (r.status == ff::PlanStatus::Solved) {
     std::printf("\nff: found legal plan as follows\n\n");

@@ -7,6 +7,7 @@
 #include "ff/limits.h"
 #include "ff/pddl.h"
 #include "ff/task.h"
+#include "ff/validator.h"
 #include "plan_improvement.h"
 #include "search.h"
 
@@ -103,6 +104,13 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
       result.status = PlanStatus::Solved;
       for (int a : improve_plan(task, found.plan))
         if (task.actions[a].schema >= 0) result.plan.push_back(task.actions[a].name);
+      // Re-simulated on the lifted task, independently of the grounding: a wrong plan is never given.
+      if (const Validation v = validate_plan(lifted, result.plan); !v.valid) {
+        result.status = PlanStatus::InternalError;
+        result.message = "internal error: the plan found does not hold on the PDDL task (" + v.message + "); no plan is given";
+        result.plan.clear();
+        break;
+      }
       result.message = "found legal plan of " + std::to_string(result.plan.size()) + " steps";
       break;
     case SearchResult::Status::TimeLimit:
@@ -175,6 +183,7 @@ const char* to_string(PlanStatus status) {
     case PlanStatus::TimeLimit: return "time-limit";
     case PlanStatus::MemoryLimit: return "memory-limit";
     case PlanStatus::InputError: return "input-error";
+    case PlanStatus::InternalError: return "internal-error";
   }
   return "?";
 }

@@ -1,8 +1,8 @@
 #include "ff/validator.h"
 
 #include <cctype>
-#include <set>
 #include <sstream>
+#include <unordered_set>
 
 namespace ff {
 namespace {
@@ -10,7 +10,14 @@ namespace {
 using pddl::Formula;
 using pddl::FormulaKind;
 using AtomKey = std::vector<int>;  // predicate, then object indices
-using State = std::set<AtomKey>;
+struct AtomKeyHash {
+  size_t operator()(const AtomKey& k) const {
+    size_t h = 1469598103934665603ull;
+    for (int x : k) h = (h ^ static_cast<size_t>(x)) * 1099511628211ull;
+    return h;
+  }
+};
+using State = std::unordered_set<AtomKey, AtomKeyHash>;
 
 class Simulator {
  public:
@@ -20,7 +27,11 @@ class Simulator {
     switch (f.kind) {
       case FormulaKind::True: return true;
       case FormulaKind::False: return false;
-      case FormulaKind::Atom: return s.count(key(f.predicate, f.args, binding)) > 0;
+      case FormulaKind::Atom: {  // looked up through one reused key: no allocation per test
+        scratch_.assign(1, f.predicate);
+        for (const pddl::Term& t : f.args) scratch_.push_back(value(t, binding));
+        return s.count(scratch_) > 0;
+      }
       case FormulaKind::Equal: return value(f.args[0], binding) == value(f.args[1], binding);
       case FormulaKind::Not: return !holds(f.children[0], binding, s);
       case FormulaKind::And:
@@ -76,6 +87,7 @@ class Simulator {
   }
   const pddl::Task& task_;
   const std::vector<pddl::Variable>* variables_ = nullptr;
+  mutable AtomKey scratch_;
 };
 
 std::string lower(std::string s) {

@@ -34,7 +34,9 @@ struct PlanOptions {
   std::vector<std::string> excluded_actions;
 };
 
-enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError };
+// InternalError: the plan found did not hold when re-simulated on the PDDL task (a defect of the
+// grounding or search; the message says at which step), so none is given.
+enum class PlanStatus { Solved, Unsolvable, TimeLimit, MemoryLimit, InputError, InternalError };
 
 struct PlanResult {
   PlanStatus status = PlanStatus::InputError;
