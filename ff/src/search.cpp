@@ -54,21 +54,27 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
     }
     if (achievers[b].empty()) std::fill(false_set.begin(), false_set.end(), 0);
     for (int q : mutexes.mutex_with(goals[b])) false_set[q] = 1;
-    for (size_t f = 0; f < num_facts; ++f) reached[f] = !false_set[f];
-    for (int a : deleters[goals[b]]) excluded[a] = 1;
-    h.extend_reachable(reached, excluded);
-    for (int a : deleters[goals[b]]) excluded[a] = 0;
-    for (int a = 0; a < n; ++a) {
-      if (a == b || achievers[a].empty()) continue;
-      before[a][b] = std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
+    auto ordered_before_b = [&](int a, const std::vector<char>& usable) {
+      return std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
         bool deletes_b = false;
         for_each_sure_delete(task.actions[way.first], way.second, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
         if (deletes_b) return true;
         for (int f : needs(way))
-          if (!reached[f]) return true;
+          if (!usable[f]) return true;
         return false;
       });
-    }
+    };
+    // Only a goal some way of which deletes b or needs a false-set fact can be ordered before b:
+    // without one (most goals of Miconic or Logistics), the reachability analysis is skipped.
+    for (size_t f = 0; f < num_facts; ++f) reached[f] = !false_set[f];
+    bool any = false;
+    for (int a = 0; a < n && !any; ++a) any = a != b && !achievers[a].empty() && ordered_before_b(a, reached);
+    if (!any) continue;
+    for (int a : deleters[goals[b]]) excluded[a] = 1;
+    h.extend_reachable(reached, excluded);
+    for (int a : deleters[goals[b]]) excluded[a] = 0;
+    for (int a = 0; a < n; ++a)
+      if (a != b && !achievers[a].empty()) before[a][b] = ordered_before_b(a, reached);
   }
   // Level of a goal: the longest chain of orderings before it, a pair ordered both ways counting as
   // none; goals on longer cycles come last.
