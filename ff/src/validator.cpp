@@ -1,6 +1,8 @@
 #include "ff/validator.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <sstream>
 #include <unordered_set>
 
@@ -17,7 +19,56 @@ struct AtomKeyHash {
     return h;
   }
 };
-using State = std::unordered_set<AtomKey, AtomKeyHash>;
+
+// The state while re-simulating: the initial atoms in one sorted array of 64-bit codes and the
+// changes since in two hash sets, so that a million static atoms take 8 MB, not a hash node each.
+// A code holds the predicate and up to three objects in 16 bits each; a task whose atoms do not
+// fit keeps every atom as a key in a hash set.
+class State {
+ public:
+  State(const pddl::Task& task, const std::vector<char>& mentioned) {
+    packed_ = task.objects.size() < 0xffff && task.predicates.size() < 0xffff;
+    for (const pddl::Predicate& p : task.predicates) packed_ = packed_ && p.arg_types.size() <= 3;
+    AtomKey k;
+    for (const pddl::Atom& a : task.init) {
+      if (!mentioned[a.predicate]) continue;
+      k.assign(1, a.predicate);
+      k.insert(k.end(), a.args.begin(), a.args.end());
+      if (packed_) init_.push_back(code(k));
+      else wide_.insert(k);
+    }
+    std::sort(init_.begin(), init_.end());
+  }
+  bool contains(const AtomKey& k) const {
+    if (!packed_) return wide_.count(k) > 0;
+    const uint64_t c = code(k);
+    if (added_.count(c)) return true;
+    return !deleted_.count(c) && std::binary_search(init_.begin(), init_.end(), c);
+  }
+  void insert(const AtomKey& k) {
+    if (!packed_) { wide_.insert(k); return; }
+    const uint64_t c = code(k);
+    deleted_.erase(c);
+    if (!std::binary_search(init_.begin(), init_.end(), c)) added_.insert(c);
+  }
+  void erase(const AtomKey& k) {
+    if (!packed_) { wide_.erase(k); return; }
+    const uint64_t c = code(k);
+    added_.erase(c);
+    if (std::binary_search(init_.begin(), init_.end(), c)) deleted_.insert(c);
+  }
+
+ private:
+  static uint64_t code(const AtomKey& k) {
+    uint64_t c = 0;
+    for (size_t i = 0; i < 4; ++i) c = (c << 16) | (i < k.size() ? static_cast<uint64_t>(k[i]) : 0);
+    return c;
+  }
+  bool packed_ = false;
+  std::vector<uint64_t> init_;
+  std::unordered_set<uint64_t> added_, deleted_;
+  std::unordered_set<AtomKey, AtomKeyHash> wide_;
+};
 
 class Simulator {
  public:
@@ -30,7 +81,7 @@ class Simulator {
       case FormulaKind::Atom: {  // looked up through one reused key: no allocation per test
         scratch_.assign(1, f.predicate);
         for (const pddl::Term& t : f.args) scratch_.push_back(value(t, binding));
-        return s.count(scratch_) > 0;
+        return s.contains(scratch_);
       }
       case FormulaKind::Equal: return value(f.args[0], binding) == value(f.args[1], binding);
       case FormulaKind::Not: return !holds(f.children[0], binding, s);
@@ -90,6 +141,11 @@ class Simulator {
   mutable AtomKey scratch_;
 };
 
+void mark_predicates(const Formula& f, std::vector<char>& mentioned) {
+  if (f.kind == FormulaKind::Atom) mentioned[f.predicate] = 1;
+  for (const Formula& c : f.children) mark_predicates(c, mentioned);
+}
+
 std::string lower(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -99,12 +155,23 @@ std::string lower(std::string s) {
 
 Validation validate_plan(const pddl::Task& task, const std::vector<std::string>& plan) {
   Simulator sim(task);
-  State state;
-  for (const pddl::Atom& a : task.init) {
-    AtomKey k{a.predicate};
-    k.insert(k.end(), a.args.begin(), a.args.end());
-    state.insert(k);
+  // Only atoms of predicates the plan's actions or the goal mention can matter: a large table of
+  // init atoms no formula reads is not copied.
+  std::vector<char> mentioned(task.predicates.size(), 0);
+  mark_predicates(task.goal, mentioned);
+  for (const std::string& step : plan) {
+    std::istringstream words(lower(step));
+    std::string name;
+    words >> name;
+    if (const int index = task.find_action(name); index >= 0) {
+      mark_predicates(task.actions[index].precondition, mentioned);
+      for (const pddl::Effect& e : task.actions[index].effects) {
+        mentioned[e.predicate] = 1;
+        mark_predicates(e.condition, mentioned);
+      }
+    }
   }
+  State state(task, mentioned);
   for (size_t step = 0; step < plan.size(); ++step) {
     std::istringstream words(lower(plan[step]));
     std::string name, word;
