@@ -9,7 +9,6 @@ namespace ff {
 MutexPairs::MutexPairs(const GroundTask& task, const Deadline& deadline, size_t max_facts) {
   const size_t n = task.facts.size();
   if (n == 0 || n > max_facts) return;
-  facts_ = n;
   words_ = (n + 63) / 64;
   // Candidates: every pair of distinct facts not both initially true; then pairs an action can
   // make both true are removed until none is.

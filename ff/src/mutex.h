@@ -26,7 +26,7 @@ class MutexPairs {
  private:
   const uint64_t* row(int p) const { return &rows_[static_cast<size_t>(p) * words_]; }
   uint64_t* row(int p) { return &rows_[static_cast<size_t>(p) * words_]; }
-  size_t facts_ = 0, words_ = 0;
+  size_t words_ = 0;
   std::vector<uint64_t> rows_;  // row p, bit q: {p, q} is mutex
 };
 

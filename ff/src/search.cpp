@@ -15,21 +15,24 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   if (n <= 1 || n > kMaxAgendaGoals) return {goals};
   const size_t num_facts = task.facts.size();
   const MutexPairs mutexes(task, deadline);
-  // The ways to achieve each goal: (action, effect adding it).
+  // The ways to achieve each goal: an action, its effect adding the goal, and the facts it needs
+  // (the precondition and the effect's condition).
+  struct Way {
+    int action, effect;
+    std::vector<int> needs;
+  };
   std::vector<int> goal_of(num_facts, -1);
   for (int i = 0; i < n; ++i) goal_of[goals[i]] = i;
-  std::vector<std::vector<std::pair<int, int>>> achievers(n);
+  std::vector<std::vector<Way>> achievers(n);
   for (int a = 0; a < static_cast<int>(task.actions.size()); ++a)
     for (int k = 0; k < static_cast<int>(task.actions[a].effects.size()); ++k)
       for (int f : task.actions[a].effects[k].add)
-        if (goal_of[f] >= 0) achievers[goal_of[f]].push_back({a, k});
-  // Facts an achiever needs: its precondition and its effect's condition.
-  auto needs = [&](std::pair<int, int> way) {
-    std::vector<int> facts = task.actions[way.first].pre;
-    const std::vector<int>& condition = task.actions[way.first].effects[way.second].condition;
-    facts.insert(facts.end(), condition.begin(), condition.end());
-    return facts;
-  };
+        if (goal_of[f] >= 0) {
+          Way way{a, k, task.actions[a].pre};
+          const std::vector<int>& condition = task.actions[a].effects[k].condition;
+          way.needs.insert(way.needs.end(), condition.begin(), condition.end());
+          achievers[goal_of[f]].push_back(std::move(way));
+        }
   // before[a][b]: goal a must be achieved before goal b: once b holds, every achiever of a deletes
   // b or needs a fact of b's false set that no action keeping b reaches again (relaxed, from every
   // fact outside the false set). The false set of b: the facts false in every state where b was
@@ -41,13 +44,13 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
   for (int b = 0; b < n; ++b) {
     if (deadline.passed()) throw LimitReached(LimitReached::Kind::Time, "ordering the goals");
     for (size_t i = 0; i < achievers[b].size(); ++i) {
-      const std::pair<int, int> way = achievers[b][i];
+      const Way& way = achievers[b][i];
       std::vector<char>& target = i == 0 ? false_set : after;
       std::fill(target.begin(), target.end(), 0);
-      for (int f : needs(way))
+      for (int f : way.needs)
         for (int q : mutexes.mutex_with(f)) target[q] = 1;
-      for_each_sure_delete(task.actions[way.first], way.second, [&](int f) { target[f] = 1; });
-      for (const GroundEffect& e : task.actions[way.first].effects)
+      for_each_sure_delete(task.actions[way.action], way.effect, [&](int f) { target[f] = 1; });
+      for (const GroundEffect& e : task.actions[way.action].effects)
         for (int f : e.add) target[f] = 0;  // mutex with a need, but added
       if (i > 0)
         for (size_t f = 0; f < num_facts; ++f) false_set[f] = false_set[f] && after[f];
@@ -55,13 +58,10 @@ std::vector<std::vector<int>> goal_agenda(const GroundTask& task, RelaxedPlanHeu
     if (achievers[b].empty()) std::fill(false_set.begin(), false_set.end(), 0);
     for (int q : mutexes.mutex_with(goals[b])) false_set[q] = 1;
     auto ordered_before_b = [&](int a, const std::vector<char>& usable) {
-      return std::all_of(achievers[a].begin(), achievers[a].end(), [&](std::pair<int, int> way) {
+      return std::all_of(achievers[a].begin(), achievers[a].end(), [&](const Way& way) {
         bool deletes_b = false;
-        for_each_sure_delete(task.actions[way.first], way.second, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
-        if (deletes_b) return true;
-        for (int f : needs(way))
-          if (!usable[f]) return true;
-        return false;
+        for_each_sure_delete(task.actions[way.action], way.effect, [&](int f) { deletes_b = deletes_b || f == goals[b]; });
+        return deletes_b || std::any_of(way.needs.begin(), way.needs.end(), [&](int f) { return !usable[f]; });
       });
     };
     // Only a goal some way of which deletes b or needs a false-set fact can be ordered before b:
