@@ -155,20 +155,15 @@ std::string lower(std::string s) {
 
 Validation validate_plan(const pddl::Task& task, const std::vector<std::string>& plan) {
   Simulator sim(task);
-  // Only atoms of predicates the plan's actions or the goal mention can matter: a large table of
-  // init atoms no formula reads is not copied.
+  // Only atoms of predicates an action or the goal mentions can matter: a large table of init
+  // atoms no formula reads is not copied.
   std::vector<char> mentioned(task.predicates.size(), 0);
   mark_predicates(task.goal, mentioned);
-  for (const std::string& step : plan) {
-    std::istringstream words(lower(step));
-    std::string name;
-    words >> name;
-    if (const int index = task.find_action(name); index >= 0) {
-      mark_predicates(task.actions[index].precondition, mentioned);
-      for (const pddl::Effect& e : task.actions[index].effects) {
-        mentioned[e.predicate] = 1;
-        mark_predicates(e.condition, mentioned);
-      }
+  for (const pddl::Action& a : task.actions) {
+    mark_predicates(a.precondition, mentioned);
+    for (const pddl::Effect& e : a.effects) {
+      mentioned[e.predicate] = 1;
+      mark_predicates(e.condition, mentioned);
     }
   }
   State state(task, mentioned);
