@@ -28,13 +28,14 @@
 #include "xml_input.h"
 
 namespace kautham {
-namespace {
 
 std::string lower_extension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
   return ext;
 }
+
+namespace {
 
 // Triangles of a node (whose pose in the mesh's frame is `transform`) and of its children.
 void add_node(const aiScene* scene, const aiNode* node, const aiMatrix4x4& transform, TriangleMesh& mesh) {

@@ -19,6 +19,9 @@ struct TriangleMesh {
   std::vector<fcl::Triangle> triangles;
 };
 
+// A file's extension in lower case, dot included (".dae"): what picks its mesh loader.
+std::string lower_extension(const std::string& path);
+
 // Throws kautham::Error naming the file when it cannot be read or holds no triangles.
 TriangleMesh load_mesh(const std::string& path);
 

@@ -6,7 +6,6 @@
 #include <tinyxml2.h>
 #include <visualization_msgs/MarkerArray.h>
 
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -38,9 +37,7 @@ geometry_msgs::Pose pose_msg(const Eigen::Isometry3d& pose) {
 // path, size and time, so a changed source is converted again. On failure, the source, logged.
 std::string viewer_mesh(const std::string& path, const std::string& cache_dir) {
   namespace fs = std::filesystem;
-  std::string extension = fs::path(path).extension().string();
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension == ".stl") return path;
+  if (kautham::lower_extension(path) == ".stl") return path;
   try {
     std::error_code error;
     const auto size = fs::file_size(path, error);
