@@ -1,0 +1,153 @@
+// Problems as users' own material comes (test/data/kautham/real/, written by its make_fixtures.py):
+// meshes of 5,000 to 50,000 triangles in the four formats read (binary STL, COLLADA, Open Inventor,
+// VRML 2), robot meshes by package:// names, a column exported in millimetres, and contacts at the
+// ends of the queries (fingers closed on a can, a carried can on its table, a base on its floor).
+// Each problem: what its comment says is in contact is (free exactly, touching within 1 mm), and 3
+// seeded runs plan within the file's _Max Planning Time, every path re-checked.
+#include <gtest/gtest.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <cstdio>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include "fixtures.h"
+#include "motion_validator.h"
+#include "path_check.h"
+#include "planner.h"
+#include "problem.h"
+#include "scene.h"
+
+using namespace kautham;
+using namespace kautham::test;
+
+namespace {
+
+std::string real_problem(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/real/" + name; }
+
+// Whether something checked against the robots (or what they carry) is closer than `distance` at
+// the controls: Scene::check(controls, padding) where the core checks grown robots, else
+// Scene::clearance(controls, cap) where it measures distances instead.
+template <typename S, typename = void>
+struct HasPaddedCheck : std::false_type {};
+template <typename S>
+struct HasPaddedCheck<S, std::void_t<decltype(std::declval<const S&>().check(static_cast<const double*>(nullptr), 0.0))>> : std::true_type {};
+
+template <typename S>
+bool touches_within(const S& scene, const std::vector<double>& controls, double distance) {
+  if constexpr (HasPaddedCheck<S>::value)
+    return !scene.check(controls.data(), distance).free;
+  else
+    return scene.clearance(controls.data(), distance) < distance;
+}
+
+// All these problems are in metres: in contact means free, yet closer than 1 mm.
+constexpr double kContact = 0.001;
+
+void expect_in_contact(const Scene& scene, const std::vector<double>& controls, const std::string& what) {
+  const CollisionReport exact = scene.check(controls.data());
+  EXPECT_TRUE(exact.free) << what << ": " << exact.describe();
+  EXPECT_TRUE(touches_within(scene, controls, kContact)) << what << ": nothing within 1 mm";
+}
+
+double time_limit(const Scene& scene) { return std::stod(scene.spec().planner_parameters.at("_Max Planning Time")); }
+
+// Plans the problem's query `runs` times, seeds 1, 2, ...: every run solved within the file's time
+// limit, every path re-checked. Returns the paths.
+std::vector<PlanOutcome> expect_plans(const Scene& scene, int runs = 3) {
+  MotionPlanner planner(scene);
+  const Query& q = *scene.robot_query();
+  const double limit = time_limit(scene);
+  std::vector<PlanOutcome> paths;
+  for (int k = 1; k <= runs; ++k) {
+    SCOPED_TRACE("seed " + std::to_string(k));
+    ompl::RNG::setSeed(k);
+    const PlanOutcome out = planner.solve(q.init, q.goal);
+    std::printf("  %s, seed %d: %s, %.2f s\n", scene.spec().name.c_str(), k, out.solved ? "solved" : "not solved", out.planning_time);
+    EXPECT_TRUE(out.solved) << out.message;
+    if (!out.solved) continue;
+    EXPECT_LE(out.planning_time, limit);
+    expect_collision_free(scene, out, planner.resolution());
+    paths.push_back(out);
+  }
+  EXPECT_EQ(paths.size(), static_cast<size_t>(runs)) << "runs solved within " << limit << " s";
+  return paths;
+}
+
+}  // namespace
+
+// A six-joint mesh arm from folded to a side grasp of a can standing on a table: the closed fingers
+// 0.4 mm from the can's sides at the goal.
+TEST(RealMaterial, ArmGraspsACanOnATable) {
+  Scene scene(read_problem(real_problem("arm_grasp.xml")));
+  ASSERT_EQ(scene.num_controls(), 7);  // six joints, one gripper control for both fingers
+  const Query& q = *scene.robot_query();
+  EXPECT_TRUE(scene.check(q.init.data()).free) << scene.check(q.init.data()).describe();
+  expect_in_contact(scene, q.goal, "grasp");
+  expect_plans(scene);
+}
+
+// The same arm carrying the can (attached at the grasp) from the table to a second table: the can
+// rests 0.2 mm above its support at both ends.
+TEST(RealMaterial, ArmPlacesTheCanOnASecondTable) {
+  Scene scene(read_problem(real_problem("arm_place.xml")));
+  ASSERT_EQ(scene.num_controls(), 7);
+  const Query& q = *scene.robot_query();
+  expect_in_contact(scene, q.init, "can on the first table");
+  expect_in_contact(scene, q.goal, "can on the second table");
+  expect_plans(scene);
+}
+
+// A mobile base among ten mesh columns and mesh walls, its wheels 0.5 mm above the floor slab: in
+// contact along the whole motion.
+TEST(RealMaterial, MobileBaseCrossesARoomOnItsFloor) {
+  Scene scene(read_problem(real_problem("base_columns.xml")));
+  ASSERT_EQ(scene.num_controls(), 3);
+  const Query& q = *scene.robot_query();
+  expect_in_contact(scene, q.init, "start");
+  expect_in_contact(scene, q.goal, "goal");
+  for (const PlanOutcome& path : expect_plans(scene))
+    for (size_t k = 0; k < path.controls.size(); k += 25) EXPECT_TRUE(touches_within(scene, path.controls[k], kContact)) << "path state " << k;
+}
+
+// A 2-D maze of mesh walls (one of them Open Inventor), solved by PRM.
+TEST(RealMaterial, MazeOfMeshWallsByPRM) {
+  Scene scene(read_problem(real_problem("maze_prm.xml")));
+  ASSERT_EQ(scene.num_controls(), 2);
+  EXPECT_EQ(scene.spec().planner, "omplPRM");
+  expect_plans(scene);
+}
+
+// A chamfered bar 0.3 m long (COLLADA) through the 0.2 m hole of a perforated plate (STL), turning to fit.
+TEST(RealMaterial, BarTurnsThroughTheHoleOfAPlate) {
+  Scene scene(read_problem(real_problem("body_through_hole.xml")));
+  ASSERT_EQ(scene.num_controls(), 6);
+  expect_plans(scene);
+}
+
+// Straight motions that pass through a mesh obstacle are refused, though both their ends are free:
+// the puck through a maze wall 0.1 m thick, the bar through the plate between its holes.
+TEST(RealMaterial, StraightMotionThroughAMeshObstacleIsRefused) {
+  {
+    Scene scene(read_problem(real_problem("maze_prm.xml")));
+    MotionPlanner planner(scene);
+    const std::vector<double> west{0.3 / 3.6, 1.8 / 3.6}, east{1.1 / 3.6, 1.8 / 3.6};  // (0.5, 2.0) and (1.3, 2.0): wall_1 at x = 0.9
+    ASSERT_TRUE(scene.check(west.data()).free);
+    ASSERT_TRUE(scene.check(east.data()).free);
+    EXPECT_GE(first_collision_on_segment(scene, west.data(), east.data(), planner.resolution(), false), 0.0);
+    EXPECT_GE(first_collision_on_segment(scene, east.data(), west.data(), planner.resolution(), false), 0.0);
+  }
+  {
+    Scene scene(read_problem(real_problem("body_through_hole.xml")));
+    MotionPlanner planner(scene);
+    // The bar along x at y = 0.2 (its Limit), z = 1, from x = -0.5 to x = 0.5: through solid plate
+    // (the bar spans y 0.15 to 0.25; the middle hole ends at y = 0.1, the next one starts at 0.55).
+    const std::vector<double> before{0.4 / 1.8, 1.0, 0.5, 0, 0, 0}, after{1.4 / 1.8, 1.0, 0.5, 0, 0, 0};
+    ASSERT_TRUE(scene.check(before.data()).free);
+    ASSERT_TRUE(scene.check(after.data()).free);
+    EXPECT_GE(first_collision_on_segment(scene, before.data(), after.data(), planner.resolution(), false), 0.0);
+    EXPECT_GE(first_collision_on_segment(scene, before.data(), after.data(), planner.resolution(), true), 0.0);
+  }
+}
