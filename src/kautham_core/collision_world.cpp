@@ -5,11 +5,67 @@
 #include "error.h"
 
 namespace kautham {
+
+PlacedObject::PlacedObject(const std::shared_ptr<fcl::CollisionGeometryd>& geometry, const std::shared_ptr<fcl::CollisionGeometryd>& proxy)
+    : fcl::CollisionObjectd(geometry), proxy_(proxy ? std::make_unique<fcl::CollisionObjectd>(proxy) : nullptr) {}
+
+void PlacedObject::place(const Eigen::Isometry3d& pose) {
+  setTransform(pose.linear(), pose.translation());
+  if (proxy_) proxy_->setTransform(pose.linear(), pose.translation());
+  const fcl::AABBd& local = collisionGeometry()->aabb_local;
+  box_centre_ = pose * local.center();
+  box_half_ = 0.5 * (local.max_ - local.min_);
+  if (collisionGeometry()->getObjectType() != fcl::OT_BVH) return computeAABB();  // exact for primitives
+  const Eigen::Vector3d half = pose.linear().cwiseAbs() * box_half_;
+  aabb.min_ = box_centre_ - half;
+  aabb.max_ = box_centre_ + half;
+}
+
+double PlacedObject::box_gap(const PlacedObject& other) const {
+  const Eigen::Matrix3d& ra = getRotation();
+  const Eigen::Matrix3d& rb = other.getRotation();
+  const Eigen::Vector3d between = other.box_centre_ - box_centre_;
+  double gap = 0;
+  auto along = [&](Eigen::Vector3d axis) {
+    const double norm = axis.norm();
+    if (norm < 1e-9) return;
+    axis /= norm;
+    const double reach = (ra.transpose() * axis).cwiseAbs().dot(box_half_) + (rb.transpose() * axis).cwiseAbs().dot(other.box_half_);
+    gap = std::max(gap, std::abs(axis.dot(between)) - reach);
+  };
+  for (int i = 0; i < 3; ++i) {
+    along(ra.col(i));
+    along(rb.col(i));
+    for (int j = 0; j < 3; ++j) along(ra.col(i).cross(rb.col(j)));
+  }
+  return gap;
+}
+
 namespace {
 
-void set_transform(fcl::CollisionObjectd& o, const Eigen::Isometry3d& t) {
-  o.setTransform(t.linear(), t.translation());
-  o.computeAABB();
+bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
+  if (!a.getAABB().overlap(b.getAABB())) return false;
+  fcl::CollisionRequestd request;
+  fcl::CollisionResultd result;
+  return fcl::collide(&a, &b, request, result) > 0;
+}
+
+// A lower bound of their distance, at most `cap`: `cap` when they are at least that far apart, their
+// boxes' gap when it is at least a quarter of that (good enough: a distance query costs a hundred
+// gaps), else their distance (of their meshes or distance proxies: at most the true one; FCL stops
+// looking past the distance its result starts from). 0 or less when they touch. Every object
+// checked is a PlacedObject.
+double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap) {
+  if (a.getAABB().distance(b.getAABB()) >= cap) return cap;
+  const auto& placed_a = static_cast<const PlacedObject&>(a);
+  const auto& placed_b = static_cast<const PlacedObject&>(b);
+  const double gap = placed_a.box_gap(placed_b);
+  if (gap >= cap) return cap;
+  if (gap >= cap / 4) return gap;
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result(cap);
+  fcl::distance(&placed_a.measured(), &placed_b.measured(), request, result);
+  return std::min(cap, result.min_distance);
 }
 
 struct BroadphaseHit {
@@ -19,54 +75,84 @@ struct BroadphaseHit {
 
 bool stop_at_first_contact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data) {
   auto* hit = static_cast<BroadphaseHit*>(data);
-  if (hit->other) return true;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  if (fcl::collide(a, b, request, result) > 0) hit->other = a == hit->query ? b : a;
+  if (!hit->other && intersect(*a, *b)) hit->other = a == hit->query ? b : a;
   return hit->other != nullptr;
 }
 
-// A moving part of one check, grown by the padding; a mesh cannot be grown, so it is checked for
-// coming closer than `margin` (the padding) instead.
-struct Moving {
-  std::unique_ptr<fcl::CollisionObjectd> object;
-  double margin = 0;
+// The fraction of a motion a pair may travel before it can touch (see free_until), given how
+// far the pair closes in at most over the whole motion and whether it may stay in contact. `within`
+// is the fraction that matters (the best one found so far): a pair that cannot touch sooner gives it
+// back. -1: they collide, or come closer than `contact` without leave to.
+double pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const Displacement& moves, bool in_contact,
+                     double contact, double within) {
+  const double closing = moves.length;
+  if (closing <= 0) return within;  // they keep their distance on this motion: free as at its start
+  const Eigen::Vector3d reach = within * moves.along_axes;
+  const fcl::AABBd &box_a = a.getAABB(), &box_b = b.getAABB();
+  for (int e = 0; e < 3; ++e)  // their boxes cannot meet along this axis (a base on the floor moving level)
+    if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return within;
+  const double d = distance_within(a, b, within * closing);
+  if (d >= within * closing) return within;
+  if (!in_contact) return d < contact ? -1 : d / closing;
+  if (d >= contact) return d / closing;
+  return intersect(a, b) ? -1 : std::min(within, contact / closing);
+}
+
+struct AdvanceQuery {
+  const fcl::CollisionObjectd* query;
+  int part;
+  const MotionProgress* progress;
+  const Displacement* moves;
+  double contact, fraction;
 };
-using Objects = std::vector<Moving>;
 
-bool closer_than(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double margin) {
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result;
-  return fcl::distance(&a, &b, request, result) < margin;  // negative when they collide
+// Broadphase distance callback: `dist` is how near an obstacle must be to matter (FCL prunes farther ones).
+bool advance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
+  auto* q = static_cast<AdvanceQuery*>(data);
+  const fcl::CollisionObjectd* other = a == q->query ? b : a;
+  const auto& contacts = q->progress->standing_contacts;
+  const bool in_contact = std::find(contacts.begin(), contacts.end(), std::pair<int, const void*>{q->part, other}) != contacts.end();
+  q->fraction = pair_fraction(*q->query, *other, *q->moves, in_contact, q->contact, q->fraction);
+  if (q->fraction < 0) return true;
+  dist = q->fraction * q->moves->length;
+  return false;
 }
 
-bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
-  if (!a.getAABB().overlap(b.getAABB())) return false;
-  fcl::CollisionRequestd request;
-  fcl::CollisionResultd result;
-  return fcl::collide(&a, &b, request, result) > 0;
+struct ContactQuery {
+  const fcl::CollisionObjectd* query;
+  int part;
+  double contact;
+  MotionProgress* progress;
+};
+
+bool contacts_of(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
+  auto* q = static_cast<ContactQuery*>(data);
+  const fcl::CollisionObjectd* other = a == q->query ? b : a;
+  auto& contacts = q->progress->standing_contacts;
+  if (distance_within(*q->query, *other, q->contact) < q->contact && std::find(contacts.begin(), contacts.end(), std::pair<int, const void*>{q->part, other}) == contacts.end())
+    contacts.push_back({q->part, other});
+  dist = q->contact;
+  return false;
 }
 
-bool collide(const Moving& a, const Moving& b) {
-  const double margin = a.margin + b.margin;
-  if (margin == 0) return intersect(*a.object, *b.object);
-  fcl::AABBd box = a.object->getAABB();
-  box.expand(fcl::Vector3d::Constant(margin));
-  return box.overlap(b.object->getAABB()) && closer_than(*a.object, *b.object, margin);
+struct ClearanceQuery {
+  const fcl::CollisionObjectd* query;
+  double distance;
+};
+
+bool clearance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
+  auto* q = static_cast<ClearanceQuery*>(data);
+  q->distance = distance_within(*q->query, *(a == q->query ? b : a), q->distance);
+  dist = q->distance;
+  return q->distance <= 0;
 }
 
 }  // namespace
 
-// The moving objects of one check: the robots' parts and the carried obstacles' parts, grown by
-// `padding`. Kept for reuse by later checks with the same padding.
+// The moving parts placed for one check, in the order of moving_. Kept for reuse by later checks.
 struct CollisionWorld::Scratch {
-  double padding = 0;
   std::vector<std::vector<Eigen::Isometry3d>> poses;  // per robot, per link
-  std::vector<Objects> robot_objects;                 // per robot, per part
-  std::vector<Objects> carried_objects;               // per obstacle, per part; empty when not carried
-  // The obstacles that stand still, their primitives grown by the padding (nullptr for a mesh):
-  // a robot mesh, which cannot be grown itself, is checked against these instead.
-  std::vector<std::vector<std::unique_ptr<fcl::CollisionObjectd>>> grown_obstacles;
+  std::vector<std::unique_ptr<PlacedObject>> objects;
 };
 
 std::string CollisionReport::describe() const {
@@ -82,7 +168,7 @@ std::vector<CollisionWorld::Part> CollisionWorld::make_parts(const RobotModel& m
   std::vector<Part> parts;
   for (int l = 0; l < static_cast<int>(model.links.size()); ++l)
     for (const Shape& s : model.links[l].shapes)
-      parts.push_back({geometry_.geometry(s), s, link_frames.empty() ? s.origin : link_frames[l] * s.origin, l});
+      parts.push_back({geometry_.geometry(s), distance_proxy(s), link_frames.empty() ? s.origin : link_frames[l] * s.origin, l});
   return parts;
 }
 
@@ -91,10 +177,8 @@ void CollisionWorld::add_robot(const std::string& name, RobotModel model) {
   r.name = name;
   r.model = std::move(model);
   r.parts = make_parts(r.model, {});
-  r.self_pairs = self_pairs(r);
   robots_.push_back(std::move(r));
-  std::lock_guard<std::mutex> lock(scratch_mutex_);
-  idle_scratch_.clear();
+  rebuild();
 }
 
 int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, const Eigen::Isometry3d& pose, bool enabled) {
@@ -108,19 +192,19 @@ int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, cons
   o.model.forward(Eigen::Isometry3d::Identity(), zeros.data(), o.link_frames);
   o.parts = make_parts(o.model, o.link_frames);
   for (const Part& p : o.parts) {
-    o.objects.push_back(std::make_unique<fcl::CollisionObjectd>(p.geometry));
+    o.objects.push_back(std::make_unique<PlacedObject>(p.geometry, p.proxy));
     o.radius = std::max(o.radius, p.offset.translation().norm() + bounding_radius(*p.geometry));
   }
   place(o);
   obstacles_.push_back(std::move(o));
-  rebuild_broadphase();
+  rebuild();
   return num_obstacles() - 1;
 }
 
 void CollisionWorld::remove_obstacle(int obstacle) {
   if (is_attached(obstacle)) throw Error("obstacle '" + obstacles_[obstacle].name + "' is attached: detach it first");
   obstacles_.erase(obstacles_.begin() + obstacle);
-  rebuild_broadphase();
+  rebuild();
 }
 
 int CollisionWorld::obstacle_index(const std::string& name) const {
@@ -130,7 +214,7 @@ int CollisionWorld::obstacle_index(const std::string& name) const {
 }
 
 void CollisionWorld::place(Obstacle& o) {
-  for (size_t k = 0; k < o.parts.size(); ++k) set_transform(*o.objects[k], o.pose * o.parts[k].offset);
+  for (size_t k = 0; k < o.parts.size(); ++k) o.objects[k]->place(o.pose * o.parts[k].offset);
 }
 
 void CollisionWorld::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose) {
@@ -139,8 +223,6 @@ void CollisionWorld::set_obstacle_pose(int obstacle, const Eigen::Isometry3d& po
   o.pose = pose;
   place(o);
   broadphase_->update();
-  std::lock_guard<std::mutex> lock(scratch_mutex_);
-  idle_scratch_.clear();  // their grown obstacles stood at the old pose
 }
 
 Eigen::Isometry3d CollisionWorld::obstacle_pose(int obstacle) const {
@@ -148,19 +230,87 @@ Eigen::Isometry3d CollisionWorld::obstacle_pose(int obstacle) const {
   return o.carrier >= 0 ? robots_[o.carrier].poses[o.link] * o.offset : o.pose;
 }
 
-void CollisionWorld::rebuild_broadphase() {
+bool CollisionWorld::self_pair_skipped(const Robot& r, int a, int b) const {
+  const RobotModel& m = r.model;
+  if (a > b) std::swap(a, b);
+  // Kautham: neighbours in link order, and a link with its parent.
+  if (b == a + 1 || m.links[b].parent == a || m.links[a].parent == b) return true;
+  // Ours: one rigid body (links joined by fixed joints), or bodies joined by one moving joint.
+  auto group_top = [&](int link) {
+    while (m.links[link].parent >= 0 && m.links[link].type == JointType::Fixed) link = m.links[link].parent;
+    return link;
+  };
+  const int ta = group_top(a), tb = group_top(b);
+  return ta == tb || (m.links[ta].parent >= 0 && group_top(m.links[ta].parent) == tb) ||
+         (m.links[tb].parent >= 0 && group_top(m.links[tb].parent) == ta);
+}
+
+namespace {
+// Moving joints on the way up from `link` to `ancestor` (excluded).
+int joints_between(const RobotModel& m, int link, int ancestor) {
+  int joints = 0;
+  for (; link != ancestor; link = m.links[link].parent) joints += m.links[link].type != JointType::Fixed;
+  return joints;
+}
+
+int common_ancestor(const RobotModel& m, int a, int b) {
+  for (int x = a; x >= 0; x = m.links[x].parent)
+    for (int y = b; y >= 0; y = m.links[y].parent)
+      if (x == y) return x;
+  return 0;
+}
+}  // namespace
+
+void CollisionWorld::rebuild() {
   broadphase_->clear();
-  std::vector<fcl::CollisionObjectd*> objects;
+  std::vector<fcl::CollisionObjectd*> standing;
   for (size_t i = 0; i < obstacles_.size(); ++i) {
     Obstacle& o = obstacles_[i];
     for (auto& object : o.objects) object->setUserData(reinterpret_cast<void*>(static_cast<intptr_t>(i)));
     if (!o.enabled || o.carrier >= 0) continue;
-    for (auto& object : o.objects) objects.push_back(object.get());
+    for (auto& object : o.objects) standing.push_back(object.get());
   }
-  broadphase_->registerObjects(objects);
+  broadphase_->registerObjects(standing);
   broadphase_->setup();
+
+  moving_.clear();
+  moving_pairs_.clear();
+  std::vector<int> first_part;  // per robot, its first entry in moving_
+  for (int r = 0; r < num_robots(); ++r) {
+    first_part.push_back(static_cast<int>(moving_.size()));
+    for (int k = 0; k < static_cast<int>(robots_[r].parts.size()); ++k) moving_.push_back({r, robots_[r].parts[k].link, k});
+  }
+  auto same_robot_pair = [&](int a, int b) {
+    const RobotModel& m = robots_[moving_[a].robot].model;
+    const int la = moving_[a].link, lb = moving_[b].link, top = common_ancestor(m, la, lb);
+    moving_pairs_.push_back({a, b, joints_between(m, la, top), joints_between(m, lb, top)});
+  };
+  for (int r = 0; r < num_robots(); ++r) {
+    const Robot& robot = robots_[r];
+    for (size_t a = 0; a < robot.parts.size(); ++a)
+      for (size_t b = a + 1; b < robot.parts.size(); ++b)
+        if (!self_pair_skipped(robot, robot.parts[a].link, robot.parts[b].link)) same_robot_pair(first_part[r] + a, first_part[r] + b);
+  }
+  for (int i = 0; i < num_obstacles(); ++i) {
+    const Obstacle& o = obstacles_[i];
+    if (o.carrier < 0 || !o.enabled) continue;
+    for (int k = 0; k < static_cast<int>(o.parts.size()); ++k) {
+      const int carried = static_cast<int>(moving_.size());
+      moving_.push_back({o.carrier, o.link, k, i});
+      for (int r = 0; r < num_robots(); ++r)
+        for (size_t p = 0; p < robots_[r].parts.size(); ++p)
+          if (r != o.carrier) moving_pairs_.push_back({carried, first_part[r] + static_cast<int>(p)});
+          else if (std::find(o.ignored_links.begin(), o.ignored_links.end(), robots_[r].parts[p].link) == o.ignored_links.end())
+            same_robot_pair(carried, first_part[r] + static_cast<int>(p));
+    }
+  }
+  for (int r = 0; r < num_robots(); ++r)
+    for (int s = r + 1; s < num_robots(); ++s)
+      for (size_t a = 0; a < robots_[r].parts.size(); ++a)
+        for (size_t b = 0; b < robots_[s].parts.size(); ++b) moving_pairs_.push_back({first_part[r] + a, first_part[s] + b});
+
   std::lock_guard<std::mutex> lock(scratch_mutex_);
-  idle_scratch_.clear();  // the carried objects changed
+  idle_scratch_.clear();  // made for the moving parts before
 }
 
 void CollisionWorld::set_configuration(const std::vector<RobotState>& states) {
@@ -181,7 +331,7 @@ void CollisionWorld::attach(int robot, int link, int obstacle) {
   for (int l = 0; l < static_cast<int>(r.model.links.size()); ++l)
     if (r.model.is_descendant(l, link) && std::find(o.ignored_links.begin(), o.ignored_links.end(), l) == o.ignored_links.end())
       o.ignored_links.push_back(l);
-  rebuild_broadphase();
+  rebuild();
 }
 
 void CollisionWorld::detach(int obstacle) {
@@ -191,7 +341,7 @@ void CollisionWorld::detach(int obstacle) {
   o.carrier = o.link = -1;
   o.ignored_links.clear();
   place(o);
-  rebuild_broadphase();
+  rebuild();
 }
 
 Eigen::AlignedBox3d CollisionWorld::obstacles_box() const {
@@ -214,60 +364,29 @@ std::vector<double> CollisionWorld::link_radii(int robot) const {
   return radius;
 }
 
-std::vector<std::pair<int, int>> CollisionWorld::self_pairs(const Robot& r) const {
-  const RobotModel& m = r.model;
-  auto group_top = [&](int link) {
-    while (m.links[link].parent >= 0 && m.links[link].type == JointType::Fixed) link = m.links[link].parent;
-    return link;
-  };
-  auto adjacent = [&](int a, int b) {  // same rigid body, or bodies joined by one moving joint
-    const int ta = group_top(a), tb = group_top(b);
-    if (ta == tb) return true;
-    return (m.links[ta].parent >= 0 && group_top(m.links[ta].parent) == tb) ||
-           (m.links[tb].parent >= 0 && group_top(m.links[tb].parent) == ta);
-  };
-  std::vector<std::pair<int, int>> pairs;
-  for (size_t i = 0; i < r.parts.size(); ++i)
-    for (size_t j = i + 1; j < r.parts.size(); ++j)
-      if (!adjacent(r.parts[i].link, r.parts[j].link)) pairs.push_back({static_cast<int>(i), static_cast<int>(j)});
-  return pairs;
-}
-
-std::unique_ptr<CollisionWorld::Scratch> CollisionWorld::take_scratch(double padding) const {
+// The moving parts where `states` put them, in a scratch set of this check's own.
+std::unique_ptr<CollisionWorld::Scratch> CollisionWorld::placed(const std::vector<RobotState>& states) const {
+  if (states.size() != robots_.size()) throw Error("a configuration of " + std::to_string(states.size()) + " robots, the problem has " + std::to_string(robots_.size()));
+  checks_.fetch_add(1, std::memory_order_relaxed);
+  std::unique_ptr<Scratch> s;
   {
     std::lock_guard<std::mutex> lock(scratch_mutex_);
-    for (auto it = idle_scratch_.begin(); it != idle_scratch_.end(); ++it)
-      if ((*it)->padding == padding) {
-        std::unique_ptr<Scratch> s = std::move(*it);
-        idle_scratch_.erase(it);
-        return s;
-      }
+    if (!idle_scratch_.empty()) {
+      s = std::move(idle_scratch_.back());
+      idle_scratch_.pop_back();
+    }
   }
-  auto s = std::make_unique<Scratch>();
-  s->padding = padding;
-  auto moving = [padding](const Part& p) {
-    std::shared_ptr<fcl::CollisionGeometryd> grown = padding > 0 ? primitive_geometry(p.shape, padding) : nullptr;
-    return Moving{std::make_unique<fcl::CollisionObjectd>(grown ? grown : p.geometry), grown || padding == 0 ? 0.0 : padding};
-  };
-  s->poses.resize(robots_.size());
-  for (const Robot& r : robots_) {
-    s->robot_objects.emplace_back();
-    for (const Part& p : r.parts) s->robot_objects.back().push_back(moving(p));
+  auto part_of = [&](const Moving& m) -> const Part& { return m.obstacle < 0 ? robots_[m.robot].parts[m.part] : obstacles_[m.obstacle].parts[m.part]; };
+  if (!s) {
+    s = std::make_unique<Scratch>();
+    s->poses.resize(robots_.size());
+    for (const Moving& m : moving_) s->objects.push_back(std::make_unique<PlacedObject>(part_of(m).geometry, part_of(m).proxy));
   }
-  for (const Obstacle& o : obstacles_) {
-    s->carried_objects.emplace_back();
-    s->grown_obstacles.emplace_back();
-    if (o.carrier >= 0)
-      for (const Part& p : o.parts) s->carried_objects.back().push_back(moving(p));
-    else if (padding > 0)
-      for (const Part& p : o.parts) {
-        std::unique_ptr<fcl::CollisionObjectd> grown;
-        if (auto geometry = primitive_geometry(p.shape, padding)) {
-          grown = std::make_unique<fcl::CollisionObjectd>(geometry);
-          set_transform(*grown, o.pose * p.offset);
-        }
-        s->grown_obstacles.back().push_back(std::move(grown));
-      }
+  for (size_t i = 0; i < robots_.size(); ++i) robots_[i].model.forward(states[i].root, states[i].joints.data(), s->poses[i]);
+  for (size_t k = 0; k < moving_.size(); ++k) {
+    const Moving& m = moving_[k];
+    const Eigen::Isometry3d& link = s->poses[m.robot][m.link];
+    s->objects[k]->place(m.obstacle < 0 ? link * part_of(m).offset : link * obstacles_[m.obstacle].offset * part_of(m).offset);
   }
   return s;
 }
@@ -277,85 +396,99 @@ void CollisionWorld::return_scratch(std::unique_ptr<Scratch> scratch) const {
   idle_scratch_.push_back(std::move(scratch));
 }
 
-CollisionReport CollisionWorld::check(const std::vector<RobotState>& states, double padding) const {
-  if (states.size() != robots_.size()) throw Error("a configuration of " + std::to_string(states.size()) + " robots, the problem has " + std::to_string(robots_.size()));
-  checks_.fetch_add(1, std::memory_order_relaxed);
-  std::unique_ptr<Scratch> s = take_scratch(padding);
-  for (size_t i = 0; i < robots_.size(); ++i) {
-    const Robot& r = robots_[i];
-    r.model.forward(states[i].root, states[i].joints.data(), s->poses[i]);
-    for (size_t k = 0; k < r.parts.size(); ++k) set_transform(*s->robot_objects[i][k].object, s->poses[i][r.parts[k].link] * r.parts[k].offset);
-  }
-  for (size_t i = 0; i < obstacles_.size(); ++i) {
-    const Obstacle& o = obstacles_[i];
-    if (o.carrier < 0) continue;
-    const Eigen::Isometry3d pose = s->poses[o.carrier][o.link] * o.offset;
-    for (size_t k = 0; k < o.parts.size(); ++k) set_transform(*s->carried_objects[i][k].object, pose * o.parts[k].offset);
-  }
-  auto against_world = [&](const Moving& part) -> const fcl::CollisionObjectd* {
-    if (part.margin > 0) {  // a mesh: against the grown obstacles, or measured against a mesh obstacle
-      fcl::AABBd reach = part.object->getAABB();
-      reach.expand(fcl::Vector3d::Constant(part.margin));
-      for (size_t i = 0; i < obstacles_.size(); ++i) {
-        const Obstacle& o = obstacles_[i];
-        if (!o.enabled || o.carrier >= 0) continue;
-        for (size_t k = 0; k < o.objects.size(); ++k) {
-          if (!reach.overlap(o.objects[k]->getAABB())) continue;
-          const fcl::CollisionObjectd* grown = s->grown_obstacles[i][k].get();
-          if (grown ? intersect(*part.object, *grown) : closer_than(*part.object, *o.objects[k], part.margin)) return o.objects[k].get();
-        }
-      }
-      return nullptr;
-    }
-    BroadphaseHit hit;
-    hit.query = part.object.get();
-    broadphase_->collide(part.object.get(), &hit, stop_at_first_contact);
-    return hit.other;
-  };
-  auto obstacle_of = [&](const fcl::CollisionObjectd* o) { return obstacles_[reinterpret_cast<intptr_t>(o->getUserData())].name; };
-  auto link_name = [&](size_t robot, int link) { return robots_[robot].name + "/" + robots_[robot].model.links[link].name; };
+std::string CollisionWorld::name_of(const Moving& m) const {
+  if (m.obstacle >= 0) return obstacles_[m.obstacle].name + " (attached)";
+  return robots_[m.robot].name + "/" + robots_[m.robot].model.links[m.link].name;
+}
+
+CollisionReport CollisionWorld::check(const std::vector<RobotState>& states) const {
+  std::unique_ptr<Scratch> s = placed(states);
   CollisionReport report;
-  auto found = [&](int robot, std::string part, std::string other) {
-    report = {false, robot, std::move(part), std::move(other)};
-    return true;
-  };
-  auto first_collision = [&]() {
-    for (size_t i = 0; i < robots_.size(); ++i) {
-      const Robot& r = robots_[i];
-      const Objects& objects = s->robot_objects[i];
-      for (size_t k = 0; k < r.parts.size(); ++k)
-        if (const fcl::CollisionObjectd* other = against_world(objects[k]))
-          return found(static_cast<int>(i), link_name(i, r.parts[k].link), obstacle_of(other));
-      for (const auto& [a, b] : r.self_pairs)
-        if (collide(objects[a], objects[b])) return found(static_cast<int>(i), link_name(i, r.parts[a].link), link_name(i, r.parts[b].link));
-    }
-    for (size_t o = 0; o < obstacles_.size(); ++o) {
-      const Obstacle& carried = obstacles_[o];
-      if (carried.carrier < 0 || !carried.enabled) continue;
-      for (const Moving& object : s->carried_objects[o]) {
-        if (const fcl::CollisionObjectd* other = against_world(object))
-          return found(carried.carrier, carried.name + " (attached)", obstacle_of(other));
-        for (size_t i = 0; i < robots_.size(); ++i)
-          for (size_t k = 0; k < robots_[i].parts.size(); ++k) {
-            const int link = robots_[i].parts[k].link;
-            if (static_cast<int>(i) == carried.carrier &&
-                std::find(carried.ignored_links.begin(), carried.ignored_links.end(), link) != carried.ignored_links.end())
-              continue;
-            if (collide(object, s->robot_objects[i][k])) return found(carried.carrier, carried.name + " (attached)", link_name(i, link));
-          }
-      }
-    }
-    for (size_t i = 0; i < robots_.size(); ++i)
-      for (size_t j = i + 1; j < robots_.size(); ++j)
-        for (size_t a = 0; a < robots_[i].parts.size(); ++a)
-          for (size_t b = 0; b < robots_[j].parts.size(); ++b)
-            if (collide(s->robot_objects[i][a], s->robot_objects[j][b]))
-              return found(static_cast<int>(i), link_name(i, robots_[i].parts[a].link), link_name(j, robots_[j].parts[b].link));
-    return false;
-  };
-  first_collision();
+  for (size_t k = 0; k < moving_.size() && report.free; ++k) {
+    BroadphaseHit hit;
+    hit.query = s->objects[k].get();
+    broadphase_->collide(s->objects[k].get(), &hit, stop_at_first_contact);
+    if (hit.other) report = {false, moving_[k].robot, name_of(moving_[k]), obstacles_[reinterpret_cast<intptr_t>(hit.other->getUserData())].name};
+  }
+  for (size_t p = 0; p < moving_pairs_.size() && report.free; ++p) {
+    const int a = moving_pairs_[p].a, b = moving_pairs_[p].b;
+    if (intersect(*s->objects[a], *s->objects[b])) report = {false, moving_[a].robot, name_of(moving_[a]), name_of(moving_[b])};
+  }
   return_scratch(std::move(s));
   return report;
+}
+
+void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact,
+                                  MotionProgress& progress) const {
+  progress.standing_contacts.clear();
+  progress.moving_contacts.clear();
+  progress.part_clear_until.assign(moving_.size(), 0.0);
+  progress.pair_clear_until.assign(moving_pairs_.size(), 0.0);
+  for (const std::vector<RobotState>* states : {&start, &end}) {
+    std::unique_ptr<Scratch> s = placed(*states);
+    for (size_t k = 0; k < moving_.size(); ++k) {
+      ContactQuery q{s->objects[k].get(), static_cast<int>(k), contact, &progress};
+      broadphase_->distance(s->objects[k].get(), &q, contacts_of);
+    }
+    auto& contacts = progress.moving_contacts;
+    for (size_t p = 0; p < moving_pairs_.size(); ++p)
+      if (distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], contact) < contact &&
+          std::find(contacts.begin(), contacts.end(), static_cast<int>(p)) == contacts.end())
+        contacts.push_back(static_cast<int>(p));
+    return_scratch(std::move(s));
+  }
+}
+
+double CollisionWorld::free_until(const std::vector<RobotState>& states, double t, const std::vector<std::vector<Displacement>>& link_moves,
+                                  double contact, MotionProgress& progress) const {
+  std::unique_ptr<Scratch> s = placed(states);
+  auto moves = [&](int k) -> const Displacement& { return link_moves[moving_[k].robot][moving_[k].link]; };
+  double until = 1;
+  for (size_t k = 0; k < moving_.size() && until >= 0; ++k) {
+    double& clear = progress.part_clear_until[k];
+    if (clear <= t) {
+      if (moves(k).length <= 0) {
+        clear = 1;  // it stands still on this motion: free as at its start
+      } else {
+        AdvanceQuery q{s->objects[k].get(), static_cast<int>(k), &progress, &moves(k), contact, 1 - t};
+        broadphase_->distance(s->objects[k].get(), &q, advance_against);
+        clear = q.fraction < 0 ? -1 : t + q.fraction;
+      }
+    }
+    until = clear < 0 ? -1 : std::min(until, clear);
+  }
+  for (size_t p = 0; p < moving_pairs_.size() && until >= 0; ++p) {
+    double& clear = progress.pair_clear_until[p];
+    if (clear <= t) {
+      const MovingPair& pair = moving_pairs_[p];
+      const Displacement &a = moves(pair.a), &b = moves(pair.b);
+      const bool in_contact = std::find(progress.moving_contacts.begin(), progress.moving_contacts.end(), static_cast<int>(p)) != progress.moving_contacts.end();
+      Displacement both{a.length + b.length, a.along_axes + b.along_axes, {}};
+      if (pair.joints_a >= 0) {
+        both.length = a.by_joints[pair.joints_a] + b.by_joints[pair.joints_b];
+        both.along_axes.setConstant(both.length);
+      }
+      const double fraction = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, in_contact, contact, 1 - t);
+      clear = fraction < 0 ? -1 : t + fraction;
+    }
+    until = clear < 0 ? -1 : std::min(until, clear);
+  }
+  return_scratch(std::move(s));
+  return until;
+}
+
+double CollisionWorld::clearance(const std::vector<RobotState>& states, double cap) const {
+  std::unique_ptr<Scratch> s = placed(states);
+  double distance = cap;
+  for (size_t k = 0; k < moving_.size() && distance > 0; ++k) {
+    ClearanceQuery q{s->objects[k].get(), distance};
+    broadphase_->distance(s->objects[k].get(), &q, clearance_against);
+    distance = q.distance;
+  }
+  for (size_t p = 0; p < moving_pairs_.size() && distance > 0; ++p)
+    distance = distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], distance);
+  return_scratch(std::move(s));
+  return distance;
 }
 
 std::vector<PlacedShape> CollisionWorld::placed_shapes() const {

@@ -25,6 +25,43 @@ struct CollisionReport {
   std::string describe() const;
 };
 
+// How far the points of a link (and of what it carries) move at most over a motion: in all, and
+// along each world axis.
+struct Displacement {
+  double length = 0;
+  Eigen::Vector3d along_axes = Eigen::Vector3d::Zero();
+  // [i]: the part of `length` due to the link's i nearest moving joints (walking up to the root):
+  // how far it moves relative to a link of its robot that shares the other joints.
+  std::vector<double> by_joints;
+};
+
+// An FCL object whose world AABB is the box around its rotated local one (FCL takes the box around
+// the bounding sphere for a rotated mesh, which reaches far below a base resting on the floor), and
+// what distances are measured on: its mesh, or the distance proxy of a primitive.
+class PlacedObject : public fcl::CollisionObjectd {
+ public:
+  PlacedObject(const std::shared_ptr<fcl::CollisionGeometryd>& geometry, const std::shared_ptr<fcl::CollisionGeometryd>& proxy);
+  void place(const Eigen::Isometry3d& pose);
+  const fcl::CollisionObjectd& measured() const { return proxy_ ? *proxy_ : static_cast<const fcl::CollisionObjectd&>(*this); }
+  // A lower bound of the distance to `other`: how far apart their local boxes, placed, are along
+  // the best of the 15 separating axes of two boxes (0 when none separates them). A hundred times
+  // cheaper than a distance query.
+  double box_gap(const PlacedObject& other) const;
+
+ private:
+  std::unique_ptr<fcl::CollisionObjectd> proxy_;
+  Eigen::Vector3d box_centre_, box_half_;  // the local box, its centre in the world
+};
+
+// A motion being checked (CollisionWorld::free_until): the pairs in contact at its ends, and up to
+// which fraction of it each moving part is known clear of the standing obstacles and each pair of
+// moving parts of each other.
+struct MotionProgress {
+  std::vector<std::pair<int, const void*>> standing_contacts;  // a moving part and a standing obstacle's FCL object
+  std::vector<int> moving_contacts;                            // pairs of moving parts, by index
+  std::vector<double> part_clear_until, pair_clear_until;
+};
+
 // A shape where it is now, for pictures.
 struct PlacedShape {
   Shape shape;
@@ -65,10 +102,23 @@ class CollisionWorld {
   // The box holding every obstacle that is not carried (empty when there is none).
   Eigen::AlignedBox3d obstacles_box() const;
 
-  // Every collision of the robots at `states`, what they carry included. padding > 0 grows the
-  // robots' and carried primitives by that much on every side; their meshes, which cannot be grown,
-  // collide when closer than that (a distance query).
-  CollisionReport check(const std::vector<RobotState>& states, double padding = 0) const;
+  // Every collision of the robots at `states`, what they carry included (the first pair found).
+  CollisionReport check(const std::vector<RobotState>& states) const;
+  // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends
+  // (a grasp, an object on its support, a base on the floor) may stay in contact along it.
+  void begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, MotionProgress& progress) const;
+  // The robots at `states`, fraction t of the motion: how far along it everything is known clear,
+  // when each link's points move at most link_moves[robot][link] over the whole motion
+  // (MotionBound::link_displacements). What is not known clear at t is measured again: a pair is
+  // clear for its distance over the sum of its displacements (conservative advancement), or to the
+  // end when its boxes cannot meet along some axis. A pair in contact at an end and closer than
+  // `contact` is checked exactly instead, and clear for `contact` over its displacement.
+  // -1 when that exact check finds a collision, or another pair is closer than `contact`.
+  double free_until(const std::vector<RobotState>& states, double t, const std::vector<std::vector<Displacement>>& link_moves, double contact,
+                    MotionProgress& progress) const;
+  // The smallest distance between two things checked against each other at `states`, up to `cap`
+  // (0 or less when some touch).
+  double clearance(const std::vector<RobotState>& states, double cap) const;
   long checks_done() const { return checks_; }
   // Visual geometry (collision geometry where a link has none) of the robots at the configuration
   // set last, and of every obstacle, carried ones where their link holds them.
@@ -77,7 +127,7 @@ class CollisionWorld {
  private:
   struct Part {
     std::shared_ptr<fcl::CollisionGeometryd> geometry;
-    Shape shape;               // what the geometry was made from, to grow it
+    std::shared_ptr<fcl::CollisionGeometryd> proxy;  // distance_proxy of a primitive; nullptr for a mesh
     Eigen::Isometry3d offset;  // in the link frame (robots) or the obstacle frame (obstacles)
     int link = 0;
   };
@@ -85,8 +135,7 @@ class CollisionWorld {
     std::string name;
     RobotModel model;
     std::vector<Part> parts;
-    std::vector<std::pair<int, int>> self_pairs;  // part indices checked against each other
-    std::vector<Eigen::Isometry3d> poses;         // link poses at the configuration set last
+    std::vector<Eigen::Isometry3d> poses;  // link poses at the configuration set last
   };
   struct Obstacle {
     std::string name;
@@ -94,26 +143,42 @@ class CollisionWorld {
     Eigen::Isometry3d pose;  // when not carried
     bool enabled = true;
     std::vector<Part> parts;
-    std::vector<std::unique_ptr<fcl::CollisionObjectd>> objects;  // placed at pose, in the broadphase
+    std::vector<std::unique_ptr<PlacedObject>> objects;  // placed at pose, in the broadphase
     std::vector<Eigen::Isometry3d> link_frames;  // in the obstacle frame, its joints at zero
     double radius = 0;       // of all its geometry about its frame
     int carrier = -1, link = -1;
     Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // obstacle frame in the link frame
     std::vector<int> ignored_links;  // links of the carrier it is not checked against
   };
-  struct Scratch;  // the moving objects of one check
+  // A part that moves with a robot link: the robot's own, or one of an obstacle it carries.
+  struct Moving {
+    int robot, link;
+    int part;           // index into the robot's or the carried obstacle's parts
+    int obstacle = -1;  // the carried obstacle; -1 for the robot's own part
+  };
+  struct Scratch;  // the moving parts placed for one check
 
   std::vector<Part> make_parts(const RobotModel& model, const std::vector<Eigen::Isometry3d>& link_frames);
-  std::vector<std::pair<int, int>> self_pairs(const Robot& r) const;
+  // Whether Kautham or our rigid-body rule leaves two parts of one robot unchecked (see the README).
+  bool self_pair_skipped(const Robot& r, int link_a, int link_b) const;
   void place(Obstacle& o);
-  void rebuild_broadphase();
-  std::unique_ptr<Scratch> take_scratch(double padding) const;
+  void rebuild();  // the broadphase and the moving parts and pairs, after robots, obstacles or attachments change
+  std::unique_ptr<Scratch> placed(const std::vector<RobotState>& states) const;
   void return_scratch(std::unique_ptr<Scratch> scratch) const;
+  std::string name_of(const Moving& m) const;
 
   GeometryCache geometry_;
   std::vector<Robot> robots_;
   std::vector<Obstacle> obstacles_;
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> broadphase_;  // obstacles not carried
+  // Two moving parts checked against each other. On one robot, only the joints below their common
+  // ancestor move one relative to the other: joints_a and joints_b count them (-1: two robots).
+  struct MovingPair {
+    int a, b;
+    int joints_a = -1, joints_b = -1;
+  };
+  std::vector<Moving> moving_;            // checked against the standing obstacles, in this order
+  std::vector<MovingPair> moving_pairs_;  // then these: self, carried-robot, robot-robot
   mutable std::atomic<long> checks_{0};
   mutable std::mutex scratch_mutex_;
   mutable std::vector<std::unique_ptr<Scratch>> idle_scratch_;

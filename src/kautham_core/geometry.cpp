@@ -1,5 +1,9 @@
 #include "geometry.h"
 
+#include <fcl/geometry/geometric_shape_to_BVH_model.h>
+
+#include <functional>
+
 #include <Inventor/SbLinear.h>
 #include <Inventor/SoDB.h>
 #include <Inventor/SoInput.h>
@@ -196,16 +200,58 @@ void write_stl(const TriangleMesh& mesh, const std::string& path) {
   }
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& s, double pad) {
+std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& s) {
   std::shared_ptr<fcl::CollisionGeometryd> primitive;
   switch (s.kind) {
-    case Shape::Kind::Box: primitive = std::make_shared<fcl::Boxd>(s.size[0] + 2 * pad, s.size[1] + 2 * pad, s.size[2] + 2 * pad); break;
-    case Shape::Kind::Cylinder: primitive = std::make_shared<fcl::Cylinderd>(s.size[0] + pad, s.size[1] + 2 * pad); break;
-    case Shape::Kind::Sphere: primitive = std::make_shared<fcl::Sphered>(s.size[0] + pad); break;
+    case Shape::Kind::Box: primitive = std::make_shared<fcl::Boxd>(s.size[0], s.size[1], s.size[2]); break;
+    case Shape::Kind::Cylinder: primitive = std::make_shared<fcl::Cylinderd>(s.size[0], s.size[1]); break;
+    case Shape::Kind::Sphere: primitive = std::make_shared<fcl::Sphered>(s.size[0]); break;
     case Shape::Kind::Mesh: return nullptr;
   }
   primitive->computeLocalAABB();
   return primitive;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> distance_proxy(const Shape& s) {
+  const Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+  fcl::BVHModel<fcl::OBBRSSd> made;
+  // How far the primitive reaches along a unit direction (its support function).
+  std::function<double(const Eigen::Vector3d&)> reach;
+  switch (s.kind) {
+    case Shape::Kind::Box:
+      fcl::generateBVHModel(made, fcl::Boxd(s.size[0], s.size[1], s.size[2]), origin);
+      reach = [&s](const Eigen::Vector3d& n) { return 0.5 * n.cwiseAbs().dot(s.size); };
+      break;
+    case Shape::Kind::Cylinder:
+      fcl::generateBVHModel(made, fcl::Cylinderd(s.size[0], s.size[1]), origin, 16, 1);
+      reach = [&s](const Eigen::Vector3d& n) { return s.size[0] * n.head<2>().norm() + 0.5 * s.size[1] * std::abs(n[2]); };
+      break;
+    case Shape::Kind::Sphere:
+      fcl::generateBVHModel(made, fcl::Sphered(s.size[0]), origin, 8, 8);
+      reach = [&s](const Eigen::Vector3d&) { return s.size[0]; };
+      break;
+    case Shape::Kind::Mesh: return nullptr;
+  }
+  // The tessellation has its vertices on the surface, so it lies inside: grown about the centre
+  // until every face plane is at least as far out as the primitive reaches along its normal.
+  std::vector<fcl::Vector3d> vertices(made.vertices, made.vertices + made.num_vertices);
+  std::vector<fcl::Triangle> triangles(made.tri_indices, made.tri_indices + made.num_tris);
+  double grow = 1;
+  for (const fcl::Triangle& t : triangles) {
+    const Eigen::Vector3d &a = vertices[t[0]], &b = vertices[t[1]], &c = vertices[t[2]];
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    if (n.norm() < 1e-15) continue;
+    n.normalize();
+    const double plane = std::abs(n.dot(a));
+    if (plane > 0) grow = std::max(grow, reach(n) / plane);
+  }
+  for (fcl::Vector3d& v : vertices) v *= grow * (1 + 1e-9);
+  auto proxy = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  proxy->beginModel();
+  proxy->addSubModel(vertices, triangles);
+  proxy->endModel();
+  proxy->computeLocalAABB();
+  return proxy;
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {

@@ -29,8 +29,14 @@ TriangleMesh load_mesh(const std::string& path);
 // draws the triangles that are checked. Throws kautham::Error naming the file when it cannot.
 void write_stl(const TriangleMesh& mesh, const std::string& path);
 
-// A box, cylinder or sphere grown by `padding` on every side; nullptr for a mesh (meshes are not grown).
-std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& shape, double padding = 0);
+// A box, cylinder or sphere; nullptr for a mesh.
+std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& shape);
+
+// For distance queries, a triangle mesh that holds the box, cylinder or sphere (nullptr for a mesh,
+// which is measured itself): FCL's distances between triangles are exact, while its GJK distances
+// of primitives can be far too large (a 0.1 m box 7.5 cm from a wall measured at 31 cm), which
+// would certify motions through it.
+std::shared_ptr<fcl::CollisionGeometryd> distance_proxy(const Shape& shape);
 
 // Mesh geometry shared by every part that uses the same file at the same scale, for as long as one
 // does: the mesh of a removed obstacle is released with its last part.

@@ -6,7 +6,8 @@
 namespace kautham {
 
 void MotionBound::update(const CollisionWorld& world) {
-  reach_.assign(world.num_robots(), {});
+  levers_.assign(world.num_robots(), {});
+  reach_.assign(world.num_robots(), 0.0);
   for (int robot = 0; robot < world.num_robots(); ++robot) {
     const RobotModel& m = world.robot(robot);
     const std::vector<double> radius = world.link_radii(robot);
@@ -15,39 +16,66 @@ void MotionBound::update(const CollisionWorld& world) {
       const Link& k = m.links[l];
       return k.joint_origin.translation().norm() + (k.type == JointType::Prismatic ? std::max(std::abs(k.lower), std::abs(k.upper)) : 0.0);
     };
-    std::vector<double>& reach = reach_[robot];
-    reach.assign(m.links.size(), 0.0);
-    for (int b = 0; b < static_cast<int>(m.links.size()); ++b) {
-      double chain = 0;
-      for (int a = b; a >= 0; a = m.links[a].parent) {
-        reach[a] = std::max(reach[a], chain + radius[b]);
+    std::vector<LinkLevers>& levers = levers_[robot];
+    levers.assign(m.links.size(), {});
+    for (int l = 0; l < static_cast<int>(m.links.size()); ++l) {
+      double chain = 0;  // from the frame of the link visited to link l's frame
+      for (int a = l; a >= 0; a = m.links[a].parent) {
+        if (m.links[a].parent < 0) levers[l].from_root = chain + radius[l];
+        else if (m.links[a].type != JointType::Fixed) levers[l].joints.push_back({a - 1, chain + radius[l]});
         chain += step(a);
       }
+      reach_[robot] = std::max(reach_[robot], levers[l].from_root);
+    }
+  }
+}
+
+void MotionBound::link_displacements(const Parametrisation& parametrisation, const double* from, const double* to,
+                                     std::vector<std::vector<Displacement>>& out) const {
+  const int n = parametrisation.num_controls();
+  const ControlSet& controls = parametrisation.controls();
+  const Eigen::VectorXd dc = Eigen::Map<const Eigen::VectorXd>(to, n) - Eigen::Map<const Eigen::VectorXd>(from, n);
+  const Eigen::VectorXd dp = (controls.matrix() * dc).cwiseAbs();
+  const Eigen::VectorXd p_from = controls.parameters(from), p_to = controls.parameters(to);
+  out.resize(parametrisation.num_robots());
+  for (int robot = 0; robot < parametrisation.num_robots(); ++robot) {
+    const RobotDofs& r = parametrisation.robot(robot);
+    const int k = r.first_parameter;
+    const Eigen::Matrix3d home = r.home.linear();
+    const Eigen::Vector3d shift = dp.segment<3>(k).cwiseProduct((r.base_max - r.base_min).cwiseAbs());
+    const double translation = shift.sum();
+    const Eigen::Vector3d translation_along = home.cwiseAbs() * shift;
+    // Exact for a yaw-only base (X1 = 0: yaw = 2 pi X3); a bound of the same form otherwise.
+    const double rotation = 2 * M_PI * (dp[k + 3] + dp[k + 4] + dp[k + 5]);
+    Eigen::Vector3d across = Eigen::Vector3d::Ones();  // how much of a turn's motion can go along each axis
+    if (p_from[k + 3] == 0 && p_to[k + 3] == 0) {
+      const Eigen::Vector3d axis = home.col(2);
+      for (int e = 0; e < 3; ++e) across[e] = std::sqrt(std::max(0.0, 1 - axis[e] * axis[e]));
+    }
+    const std::vector<LinkLevers>& levers = levers_[robot];
+    out[robot].resize(levers.size());
+    for (size_t l = 0; l < levers.size(); ++l) {
+      const double turn = rotation * levers[l].from_root;
+      Displacement& d = out[robot][l];
+      d.by_joints.assign(1, 0.0);
+      for (const Lever& lever : levers[l].joints) {
+        const RobotDofs::Joint& joint = r.joints[lever.joint];
+        const double dq = dp[k + Parametrisation::kBaseParameters + lever.joint] * (joint.upper - joint.lower);
+        d.by_joints.push_back(d.by_joints.back() + (joint.type == JointType::Prismatic ? dq : dq * lever.distance));
+      }
+      const double joints = d.by_joints.back();
+      d.length = translation + turn + joints;
+      d.along_axes = translation_along + turn * across + Eigen::Vector3d::Constant(joints);
     }
   }
 }
 
 double MotionBound::max_displacement(const Parametrisation& parametrisation, const double* from, const double* to) const {
-  const int n = parametrisation.num_controls();
-  const Eigen::VectorXd dc = Eigen::Map<const Eigen::VectorXd>(to, n) - Eigen::Map<const Eigen::VectorXd>(from, n);
-  const Eigen::VectorXd dp = (parametrisation.controls().matrix() * dc).cwiseAbs();  // clamping only shortens motions
+  thread_local std::vector<std::vector<Displacement>> moves;
+  link_displacements(parametrisation, from, to, moves);
   double worst = 0;
-  for (int robot = 0; robot < parametrisation.num_robots(); ++robot) {
-    const RobotDofs& r = parametrisation.robot(robot);
-    const std::vector<double>& reach = reach_[robot];
-    const int k = r.first_parameter;
-    const double translation = dp.segment<3>(k).dot((r.base_max - r.base_min).cwiseAbs());
-    // Exact for a yaw-only base (X1 = 0: yaw = 2 pi X3); a bound of the same form otherwise.
-    const double rotation = 2 * M_PI * (dp[k + 3] + dp[k + 4] + dp[k + 5]);
-    double d = translation + rotation * reach[0];
-    for (size_t j = 0; j < r.joints.size(); ++j) {
-      const RobotDofs::Joint& joint = r.joints[j];
-      const double dq = dp[k + Parametrisation::kBaseParameters + j] * (joint.upper - joint.lower);
-      if (joint.type == JointType::Revolute) d += dq * reach[j + 1];
-      else if (joint.type == JointType::Prismatic) d += dq;
-    }
-    worst = std::max(worst, d);
-  }
+  for (const std::vector<Displacement>& robot : moves)
+    for (const Displacement& d : robot) worst = std::max(worst, d.length);
   return worst;
 }
 

@@ -5,40 +5,13 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <vector>
 
 namespace kautham {
 namespace ob = ompl::base;
 
 namespace {
-
 const double* values(const ob::State* s) { return s->as<ob::RealVectorStateSpace::StateType>()->values; }
-
-// The order the intervals 0..steps-1 are checked in. To report the first collision they go from
-// the start; otherwise by bisection: an invalid motion (most of RRT-Connect's, crossing an obstacle)
-// is rejected after a few checks.
-void interval_order(int steps, bool from_start, std::vector<int>& order) {
-  order.clear();
-  if (from_start) {
-    for (int k = 0; k < steps; ++k) order.push_back(k);
-    return;
-  }
-  std::vector<std::pair<int, int>> ranges{{0, steps}};  // [lo, hi)
-  for (size_t i = 0; i < ranges.size(); ++i) {
-    const auto [lo, hi] = ranges[i];
-    if (lo >= hi) continue;
-    const int mid = (lo + hi) / 2;
-    order.push_back(mid);
-    ranges.push_back({lo, mid});
-    ranges.push_back({mid + 1, hi});
-  }
-}
-
-// Halvings of an interval near contact before a grown check that still fails counts as a collision:
-// motions with less clearance than resolution / 2^(kMaxRefinement + 1) are refused.
-constexpr int kMaxRefinement = 4;
-
 }  // namespace
 
 int intervals_between(const Scene& scene, const double* from, const double* to, double resolution) {
@@ -51,38 +24,38 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   return walk(s1, s2, &last_valid);
 }
 
-// The motion is cut into intervals in which no robot point moves more than `resolution`. A check
-// at an interval's middle with the robots grown by half of that covers the whole interval: every
-// state in it is within resolution / 2 of the middle one. Where that grown check fails (near
-// contact, as when a gripper closes in on an object) the middle is checked exactly and each half
-// the same way with half the growth, down to kMaxRefinement halvings.
 double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start) {
+  const bool end_free = scene.check(to).free;
+  if (!end_free && !from_start) return 1.0;
   const int n = scene.num_controls();
-  const int steps = intervals_between(scene, from, to, resolution);
   thread_local std::vector<double> probe;
-  thread_local std::vector<int> order;
-  probe.resize(n);
-  auto at = [&](double fraction) {
-    for (int i = 0; i < n; ++i) probe[i] = from[i] + (to[i] - from[i]) * fraction;
+  auto at = [&](double t) {
+    for (int i = 0; i < n; ++i) probe[i] = from[i] + (to[i] - from[i]) * t;
     return probe.data();
   };
-  // Whether [lo, hi] (fractions, displacement at most `reach`) is clear; if not, where the part
-  // found clear from lo on ends.
-  std::function<double(double, double, double, int)> sweep = [&](double lo, double hi, double reach, int depth) -> double {
-    const double mid = (lo + hi) / 2;
-    if (scene.check(at(mid), reach / 2).free) return -1;
-    if (!scene.check(at(mid)).free || depth == kMaxRefinement) return lo;
-    const double first = sweep(lo, mid, reach / 2, depth + 1);
-    return first >= 0 ? first : sweep(mid, hi, reach / 2, depth + 1);
-  };
-  const bool end_free = scene.check(at(1.0)).free;
-  if (!end_free && !from_start) return 1.0;
-  interval_order(steps, from_start, order);
-  for (const int k : order) {
-    const double failed = sweep(static_cast<double>(k) / steps, static_cast<double>(k + 1) / steps, resolution, 0);
-    if (failed >= 0) return failed;
+  probe.resize(n);
+  // Most motions a planner tries cross an obstacle: a few exact checks by bisection find most of
+  // those before the motion is certified.
+  if (!from_start)
+    for (const double t : {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875})
+      if (!scene.check(at(t)).free) return t;
+  thread_local std::vector<RobotState> states, end_states;
+  thread_local std::vector<std::vector<Displacement>> link_moves;
+  thread_local MotionProgress progress;
+  scene.link_displacements(from, to, link_moves);
+  const double contact = resolution * kContactOfResolution;
+  scene.states_from_controls(from, states);
+  scene.states_from_controls(to, end_states);
+  scene.world().begin_motion(states, end_states, contact, progress);
+  double free_until = 0;  // the last state reached, free
+  for (double t = 0; t < 1;) {
+    scene.states_from_controls(at(t), states);
+    const double clear_until = scene.world().free_until(states, t, link_moves, contact, progress);
+    if (clear_until <= t) return from_start ? free_until : t;  // a collision at t (or no progress: refused)
+    free_until = t;
+    t = clear_until;
   }
-  return end_free ? -1 : 1.0;
+  return end_free ? -1 : (from_start ? free_until : 1.0);
 }
 
 // OMPL's valid_ and invalid_ counters are not kept: they would be a data race under a parallel planner.

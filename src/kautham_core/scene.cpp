@@ -20,6 +20,7 @@ std::string control_file_name(const ControlSet& controls) {
 Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
   for (const BodySpec& b : spec_.robots) {
     RobotModel model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
+    spec_.warnings.insert(spec_.warnings.end(), model.warnings.begin(), model.warnings.end());
     const std::string name = b.name.empty() ? model.name : b.name;
     for (int r = 0; r < num_robots(); ++r)
       if (robot_name(r) == name) throw Error(spec_.file, "line " + std::to_string(b.line), "two robots are named '" + name + "': give one a <KauthamName>");
@@ -29,6 +30,7 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
   }
   for (const BodySpec& b : spec_.obstacles) {
     RobotModel model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
+    spec_.warnings.insert(spec_.warnings.end(), model.warnings.begin(), model.warnings.end());
     std::string name = b.name.empty() ? model.name : b.name;
     // Kautham keeps one obstacle per name (the later ones vanish); here every one stays, renamed.
     if (obstacle_index(name) >= 0) {
@@ -151,10 +153,16 @@ double Scene::extent() const {
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 
-CollisionReport Scene::check(const double* controls, double padding) const {
+CollisionReport Scene::check(const double* controls) const {
   thread_local std::vector<RobotState> states;
   parametrisation_.states(controls, states);
-  return world_.check(states, padding);
+  return world_.check(states);
+}
+
+double Scene::clearance(const double* controls, double cap) const {
+  thread_local std::vector<RobotState> states;
+  parametrisation_.states(controls, states);
+  return world_.clearance(states, cap);
 }
 
 int Scene::add_obstacle(const std::string& urdf, const std::string& name, double scale, const Eigen::Isometry3d& pose) {

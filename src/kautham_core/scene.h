@@ -42,12 +42,16 @@ class Scene {
   void states_from_controls(const double* controls, std::vector<RobotState>& states) const { parametrisation_.states(controls, states); }
   std::vector<RobotState> states_at(const std::vector<double>& controls) const;
 
-  // Collisions of the robots at the controls (or states). padding > 0 grows the robots and what
-  // they carry by that much (primitives only): the motion validator's checks between exact ones.
-  CollisionReport check(const double* controls, double padding = 0) const;
-  CollisionReport check_states(const std::vector<RobotState>& states, double padding = 0) const { return world_.check(states, padding); }
+  // Collisions of the robots at the controls (or states), what they carry included.
+  CollisionReport check(const double* controls) const;
+  CollisionReport check_states(const std::vector<RobotState>& states) const { return world_.check(states); }
+  // The smallest distance between two things checked against each other, up to `cap` (0 or less: touching).
+  double clearance(const double* controls, double cap) const;
   long checks_done() const { return world_.checks_done(); }
   double max_displacement(const double* from, const double* to) const { return bound_.max_displacement(parametrisation_, from, to); }
+  void link_displacements(const double* from, const double* to, std::vector<std::vector<Displacement>>& out) const {
+    bound_.link_displacements(parametrisation_, from, to, out);
+  }
   // Diagonal of the box holding the obstacles and every place the robots can reach (their base's
   // Limits grown by their reach): the scene's size, in its own units.
   double extent() const;

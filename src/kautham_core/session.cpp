@@ -306,6 +306,7 @@ CollisionReport Session::check(const std::vector<double>& values) const { return
 bool Session::connects(const std::vector<double>& from, const std::vector<double>& to) const {
   check_controls(from, "sample1");
   check_controls(to, "sample2");
+  if (!scene().check(from.data()).free) return false;  // the motion check takes its start as free
   return first_collision_on_segment(scene(), from.data(), to.data(), planner().resolution(), false) < 0;
 }
 

@@ -123,7 +123,7 @@ inline bool run_readers(const std::string& input, const std::filesystem::path& d
     if (const Query* q = scene.robot_query()) controls = q->init;
     const std::vector<RobotState> states = scene.states_at(controls);
     scene.check(controls.data());
-    scene.check(controls.data(), 0.01);
+    scene.clearance(controls.data(), 0.01);
     scene.extent();
     const std::vector<double> goal(scene.num_controls(), 1.0);
     scene.max_displacement(controls.data(), goal.data());

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <array>
+
 #include "fixtures.h"
 #include "geometry.h"
 #include "robot_model.h"
@@ -153,6 +155,49 @@ TEST(Collision, SelfCollisionBetweenNonAdjacentLinks) {
   EXPECT_EQ(scene.check(folded).describe(), "fold/base collides with fold/l2");
 }
 
+// Kautham never checks neighbours in link order: a hand whose fingertips touch (tip_a, tip_b, written
+// one after the other) opens; a third finger written after a spacer link is checked.
+TEST(Collision, NeighboursInLinkOrderAreNotChecked) {
+  TempDir dir;
+  auto finger = [](const std::string& name, const std::string& y) {
+    return "<link name=\"" + name + "\"><collision><origin xyz=\"0.2 " + y + " 0\"/><geometry><box size=\"0.1 0.05 0.05\"/></geometry></collision></link>"
+           "<joint name=\"j_" + name + "\" type=\"revolute\"><parent link=\"palm\"/><child link=\"" + name + "\"/><axis xyz=\"0 0 1\"/>"
+           "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/></joint>";
+  };
+  const std::string palm = "<?xml version=\"1.0\"?><robot name=\"hand\"><link name=\"palm\"><collision><geometry><box size=\"0.1 0.1 0.1\"/></geometry></collision></link>";
+  dir.write("touching.urdf", palm + finger("tip_a", "0") + finger("tip_b", "0.04") + "</robot>");
+  dir.write("third.urdf", palm + finger("tip_a", "0") + "<link name=\"spacer\"/><joint name=\"s\" type=\"fixed\"><parent link=\"palm\"/><child link=\"spacer\"/></joint>" +
+                              finger("tip_c", "0.04") + "</robot>");
+  Scene touching(read_problem(dir.write("a.xml", planar_problem("touching.urdf", 0, 0, {}))));
+  EXPECT_TRUE(touching.check(std::vector<double>(touching.num_controls(), 0.5).data()).free);
+  Scene third(read_problem(dir.write("b.xml", planar_problem("third.urdf", 0, 0, {}))));
+  EXPECT_EQ(third.check(std::vector<double>(third.num_controls(), 0.5).data()).describe(), "hand/tip_a collides with hand/tip_c");
+}
+
+// FCL's GJK distance of two boxes can be far too large (a 0.1 m box 7.5 cm from a wall measured at
+// 31 cm): these motions, which graze a wall's corner, were certified through it.
+TEST(Collision, MotionsGrazingACornerAreNotCertifiedThroughIt) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("wall.urdf", body_urdf("wall", "<box size=\"0.1 3 0.5\"/>"));
+  Scene scene(read_problem(dir.write("maze.xml", planar_problem("robot.urdf", 0, 4, {{"wall.urdf", "w1", 1.3, 1.5, 0}, {"wall.urdf", "w2", 2.6, 2.5, 0}}))));
+  const double resolution = scene.extent() / 1650;
+  // The box at (2.4699, 0.8814), the wall's corner at (2.55, 1.0): 0.0749 apart (GJK said 0.309).
+  const double near_corner[2] = {2.4699 / 4, 0.8814 / 4};
+  EXPECT_NEAR(scene.clearance(near_corner, 1), std::hypot(2.55 - 2.5199, 1.0 - 0.9314), 1e-3);
+  for (const auto& [from, to] : {std::pair<std::array<double, 2>, std::array<double, 2>>{{0.49543, 0.183124}, {0.728164, 0.254107}},
+                                 {{0.936444, 0.187786}, {0.547701, 0.249873}}}) {
+    ASSERT_TRUE(scene.check(from.data()).free);
+    bool free_all_along = true;
+    for (int s = 0; s <= 1000; ++s) {
+      const double at[2] = {from[0] + (to[0] - from[0]) * s / 1000, from[1] + (to[1] - from[1]) * s / 1000};
+      free_all_along = free_all_along && scene.check(at).free;
+    }
+    ASSERT_FALSE(free_all_along) << "the fixture grazes the wall";
+    EXPECT_GE(first_collision_on_segment(scene, from.data(), to.data(), resolution, false), 0);
+  }
+}
+
 TEST(Geometry, DemoRobotVisualMeshesLoadThroughAssimp) {
   const RobotModel tiago = load_robot_model(demo_file("models/tiago.urdf"), 1, {});
   ASSERT_EQ(tiago.links.size(), 18u);
@@ -227,9 +272,8 @@ TEST(Geometry, StlCopyHoldsTheTrianglesAsChecked) {
   EXPECT_THROW(write_stl(checked, std::filesystem::path(cube).replace_filename("no/such/copy.stl").string()), Error);
 }
 
-// A mesh cannot be grown like a primitive: between checked states it is kept farther than the
-// padding from everything (a distance query), so a thin mesh robot does not slip through a thin wall
-// between two checks.
+// The motion check advances by distances, never by a fixed step: a thin mesh robot does not slip
+// through a thin wall between two checked states.
 TEST(Collision, ThinMeshRobotDoesNotJumpAThinWall) {
   TempDir dir;
   std::string plate = kCubeStl;
