@@ -1,6 +1,9 @@
 // kautham_console: opens a Kautham problem, solves its query, prints figures and writes the path.
 //   kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...
 // Exit status: 0 path found, 1 no path (in time, or the query is invalid), 2 problem error, 64 usage.
+// _Max Planning Time (or --time) covers the whole run: loading is taken from the planner's share.
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -21,6 +24,7 @@ void usage(FILE* out) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto started = std::chrono::steady_clock::now();
   std::string problem, planner, out;
   std::vector<std::string> dirs;
   double time = 0;
@@ -48,6 +52,9 @@ int main(int argc, char** argv) {
     session.open(problem, dirs);
     if (!planner.empty()) session.set_planner(planner);
     if (time > 0) session.set_parameter("_Max Planning Time", std::to_string(time));
+    const double loading = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    const double budget = session.planner().max_time();
+    session.set_parameter("_Max Planning Time", std::to_string(std::max(budget - loading, 0.05 * budget)));
     for (const std::string& warning : session.take_warnings()) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
     if (!session.scene().robot_query()) throw kautham::Error(problem, "<Queries>", "the problem has no query to solve");
     kautham::PlanOutcome result;

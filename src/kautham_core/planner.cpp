@@ -1,5 +1,6 @@
 #include "planner.h"
 
+#include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/PathSimplifier.h>
@@ -8,6 +9,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -55,6 +57,8 @@ std::string parameter_names(const ob::ParamSet& params) {
 
 struct MotionPlanner::Impl {
   std::unique_ptr<og::SimpleSetup> setup;
+  ob::MotionValidatorPtr screen;   // Kautham's discrete check: what the planner explores with
+  ob::MotionValidatorPtr certify;  // SweptMotionValidator: what every motion of an answer passes (none: the Kautham baseline)
   int dimension = 0;
   ob::PlannerPtr probe;  // an instance of the chosen planner, for the names and ranges of its parameters
 };
@@ -114,6 +118,11 @@ void MotionPlanner::set_parameter(const std::string& name, const std::string& va
   reset();
 }
 
+void MotionPlanner::set_motion_check(MotionCheck check) {
+  motion_check_ = check;
+  reset();
+}
+
 std::vector<std::string> MotionPlanner::take_warnings() { return std::exchange(warnings_, {}); }
 
 void MotionPlanner::reset() { impl_->setup.reset(); }
@@ -155,7 +164,12 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     impl_->setup->setStateValidityChecker([scene](const ob::State* s) {
       return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free;
     });
-    si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
+    // Kautham's resolution: 5 states per Range step; OMPL's fraction is of the space's extent, sqrt(n).
+    const auto range = parameters_.find("Range");
+    const double step = (range == parameters_.end() ? 0.05 : std::stod(range->second)) / 5;
+    si->setStateValidityCheckingResolution(std::min(1.0, step / std::sqrt(static_cast<double>(n))));
+    impl_->screen = std::make_shared<ob::DiscreteMotionValidator>(si);
+    impl_->certify = motion_check_ == MotionCheck::Swept ? std::make_shared<SweptMotionValidator>(si, scene_, resolution_) : nullptr;
     if (gaussian_sampler_)
       si->setValidStateSamplerAllocator([](const ob::SpaceInformation* s) { return std::make_shared<ob::GaussianValidStateSampler>(s); });
     ob::PlannerPtr planner = make_planner(planner_name_, si);
@@ -171,8 +185,27 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   ob::ScopedState<> start(ss.getStateSpace()), target(ss.getStateSpace());
   for (int i = 0; i < n; ++i) { start[i] = init[i]; target[i] = goal[i]; }
   ss.setStartAndGoalStates(start, target, 1e-9);
-  const ob::PlannerStatus status = ss.solve(max_time_);
-  out.planning_time = ss.getLastPlanComputationTime();
+  const auto started = std::chrono::steady_clock::now();
+  auto seconds_left = [&] { return max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto certified = [&](const og::PathGeometric& p) {
+    if (!impl_->certify) return true;
+    for (size_t k = 1; k < p.getStateCount(); ++k)
+      if (!impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) return false;
+    return true;
+  };
+  // The planner explores with Kautham's check, and its answer is certified motion by motion. An
+  // answer that does not certify (a motion grazing or crossing what the discrete check missed) is
+  // planned again with the certified check, in the time left.
+  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
+  si->setMotionValidator(impl_->screen);
+  ob::PlannerStatus status = ss.solve(max_time_);
+  if (status == ob::PlannerStatus::EXACT_SOLUTION && !certified(ss.getSolutionPath())) {
+    si->setMotionValidator(impl_->certify);
+    ss.getPlanner()->clear();
+    ss.getProblemDefinition()->clearSolutionPaths();
+    status = seconds_left() > 0 ? ss.solve(seconds_left()) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+  }
+  out.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
     out.message = status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION
                       ? "no path found within _Max Planning Time = " + std::to_string(max_time_) + " s (" + planner_name_ + ")"
@@ -181,14 +214,17 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   }
   og::PathGeometric& path = ss.getSolutionPath();
   // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
-  // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost).
+  // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost). A step
+  // starts only while _Max Planning Time is not spent: planning and simplification share it.
+  // The simplified path is certified too; when it does not, the planner's answer stays.
+  auto time_left = [&] { return seconds_left() > 0; };
   if (simplify_ >= 1) {
-    og::PathSimplifier simplifier(ss.getSpaceInformation());
-    if (simplify_ == 2) {
-      simplifier.reduceVertices(path);
-      simplifier.shortcutPath(path);
-    }
-    simplifier.smoothBSpline(path, 2);  // two rounds: OMPL's five took the kitchen queries from 41 to 79 ms
+    const og::PathGeometric answer = path;
+    og::PathSimplifier simplifier(si);
+    if (simplify_ == 2 && time_left()) simplifier.reduceVertices(path);
+    if (simplify_ == 2 && time_left()) simplifier.shortcutPath(path);
+    if (time_left()) simplifier.smoothBSpline(path, 2);  // two rounds: OMPL's five took the kitchen queries from 41 to 79 ms
+    if (!certified(path)) path = answer;
   }
   out.solved = true;
   out.path_length = path.length();

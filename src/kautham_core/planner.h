@@ -1,6 +1,6 @@
 // Sampling-based motion planning with OMPL in the scene's control space ([0,1]^n), planners chosen
 // by their Kautham name. Validity: Scene::check (const: parallel planners are safe). Motions:
-// SweptMotionValidator, no point of a robot moving more than `resolution` metres between two checks.
+// SweptMotionValidator (conservative advancement), or Kautham's discrete check for comparison.
 #pragma once
 #include <map>
 #include <memory>
@@ -21,11 +21,16 @@ struct PlanOutcome {
 
 class MotionPlanner {
  public:
-  // How far any robot point may move between two checked states, as a fraction of the scene's
-  // extent (Scene::extent, in the scene's units): 1 cm in the TIAGo kitchen (16.5 m), 0.5 units in
-  // a free-flyer scene 300 units across. Each interval is checked grown by half of it, so no
-  // obstacle is jumped over whatever its thickness.
+  // The motion resolution as a fraction of the scene's extent (Scene::extent, in the scene's units):
+  // 1 cm in the TIAGo kitchen (16.5 m), 0.5 units in a free-flyer scene 300 units across. Paths are
+  // densified so that no robot point moves more than this between two states; the contact step of
+  // the motion check is a fraction of it (motion_validator.h).
   static constexpr double kResolutionOfExtent = 1.0 / 1650;
+
+  // How motions are checked: SweptMotionValidator (the default), or as Kautham does: OMPL's
+  // DiscreteMotionValidator, states Range / 5 apart in control space, each checked exactly (what
+  // bench/run_motion.py compares with). It can jump an obstacle thinner than that step.
+  enum class MotionCheck { Swept, KauthamDiscrete };
 
   explicit MotionPlanner(const Scene& scene);
   ~MotionPlanner();
@@ -40,8 +45,10 @@ class MotionPlanner {
   void set_parameter(const std::string& name, const std::string& value, bool strict = true);
   // What was accepted but differs from Kautham (a planner run as another, a parameter ignored).
   std::vector<std::string> take_warnings();
-  void set_resolution(double metres) { resolution_ = metres; }
+  void set_motion_check(MotionCheck check);
   double resolution() const { return resolution_; }
+  // _Max Planning Time, in seconds: planning and simplification together stay within it.
+  double max_time() const { return max_time_; }
   static std::vector<std::string> known_planners();
 
   // Plans between two control vectors. Errors in the query (wrong length, out of [0,1], colliding
@@ -61,6 +68,7 @@ class MotionPlanner {
   int simplify_ = 2;  // Kautham's default: shorten and smooth
   bool incremental_ = false;
   bool gaussian_sampler_ = false;
+  MotionCheck motion_check_ = MotionCheck::Swept;
   std::vector<std::string> warnings_;
   double resolution_;
   std::unique_ptr<Impl> impl_;
