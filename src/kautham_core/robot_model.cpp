@@ -68,10 +68,7 @@ struct LinkElements {
   size_t collisions = 0, visuals = 0;
 };
 
-std::vector<LinkElements> links_as_written(const std::string& text, const std::string& path) {
-  tinyxml2::XMLDocument doc;
-  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
-    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+std::vector<LinkElements> links_as_written(const tinyxml2::XMLDocument& doc, const std::string& path) {
   std::vector<LinkElements> links;
   // urdfdom reads the first <robot> element: so do we, and nothing else may stand beside it.
   const tinyxml2::XMLElement* robot = doc.RootElement();
@@ -103,6 +100,23 @@ std::vector<LinkElements> links_as_written(const std::string& text, const std::s
     if (link == child) throw Error(path, "", "the joints make a cycle through link '" + excerpt(child) + "'");
   }
   return links;
+}
+
+// urdfdom refuses a <visual> whose <material> has no name (a <color> only); Kautham reads such
+// files, and a visual's material never changes what is checked: it is named here, with a warning.
+// True when the document changed.
+bool name_unnamed_materials(tinyxml2::XMLDocument& doc, const std::string& path, std::vector<std::string>& warnings) {
+  bool changed = false;
+  for (tinyxml2::XMLElement* l = doc.RootElement()->FirstChildElement("link"); l; l = l->NextSiblingElement("link"))
+    for (tinyxml2::XMLElement* v = l->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
+      for (tinyxml2::XMLElement* m = v->FirstChildElement("material"); m; m = m->NextSiblingElement("material"))
+        if (!m->Attribute("name")) {
+          const std::string line = std::to_string(m->GetLineNum());
+          m->SetAttribute("name", ("unnamed_material_line_" + line).c_str());
+          warnings.push_back(path + ": line " + line + ": a <visual> <material> without a name (read as Kautham does; the material is cosmetic)");
+          changed = true;
+        }
+  return changed;
 }
 
 // urdfdom says why it refuses a file or drops an element through console_bridge, which prints to
@@ -164,8 +178,17 @@ Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, 
 }  // namespace
 
 RobotModel load_robot_model(const std::string& path, double scale, const std::vector<std::string>& search_dirs) {
-  const std::string text = read_text_file(path);
-  const std::vector<LinkElements> written = links_as_written(text, path);
+  std::string text = read_text_file(path);
+  tinyxml2::XMLDocument doc;
+  if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
+    throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());
+  const std::vector<LinkElements> written = links_as_written(doc, path);
+  RobotModel model;
+  if (name_unnamed_materials(doc, path, model.warnings)) {
+    tinyxml2::XMLPrinter printer;
+    doc.Print(&printer);
+    text = printer.CStr();
+  }
   urdf::ModelInterfaceSharedPtr urdf;
   UrdfdomMessages messages;
   try {
@@ -182,7 +205,6 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
       throw Error(path, "line " + std::to_string(l.line) + ", <link name=\"" + excerpt(l.name) + "\">",
                   "a <collision> or <visual> element has invalid geometry" + messages.because());
   }
-  RobotModel model;
   model.name = urdf->getName();
   std::vector<std::string> dirs{std::filesystem::absolute(path).parent_path().string()};
   dirs.insert(dirs.end(), search_dirs.begin(), search_dirs.end());

@@ -43,7 +43,7 @@ class RobotModel {
   std::vector<int> rigid_group(int link) const;
   bool is_descendant(int link, int ancestor) const;
   std::vector<int> order;           // link indices, parents before children
-
+  std::vector<std::string> warnings;  // what was read in a way the user should know of (file and line)
 };
 
 // Reads a URDF with urdfdom; mesh files are resolved next to the URDF, then along search_dirs.

@@ -9,6 +9,8 @@
 #include "error.h"
 #include "fixtures.h"
 #include "pose.h"
+#include "problem.h"
+#include "scene.h"
 #include "session.h"
 
 using namespace kautham;
@@ -84,6 +86,27 @@ TEST(HostileInput, InvalidUrdfGeometryAndUrdfdomsReasonAreReported) {
   dir.write("roots.urdf", "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/></robot>");
   const std::string roots = error_of([&] { Scene scene(read_problem(dir.write("q.xml", planar_problem("roots.urdf", 0, 1, {})))); });
   EXPECT_NE(roots.find("roots.urdf: invalid URDF (urdfdom: "), std::string::npos) << roots;
+}
+
+// A visual's material with a colour and no name (urdfdom refuses it) is cosmetic: read with a
+// warning naming the file and line, as Kautham reads it; the obstacle collides as its geometry says.
+TEST(HostileInput, UnnamedVisualMaterialIsReadWithAWarning) {
+  TempDir dir;
+  dir.write("table.urdf", R"(<?xml version="1.0"?>
+<robot name="table">
+  <link name="top">
+    <visual><geometry><box size="1 1 0.05"/></geometry>
+      <material><color rgba="0.6 0.4 0.2 1"/></material></visual>
+    <collision><geometry><box size="1 1 0.05"/></geometry></collision>
+  </link>
+</robot>)");
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  Scene scene(read_problem(dir.write("p.xml", planar_problem("robot.urdf", -2, 2, {{"table.urdf", "table", 0, 0, 0}}))));
+  ASSERT_EQ(scene.spec().warnings.size(), 1u);
+  EXPECT_NE(scene.spec().warnings[0].find("table.urdf: line 5: a <visual> <material> without a name"), std::string::npos) << scene.spec().warnings[0];
+  const double on_table[2] = {0.5, 0.5}, beside[2] = {0.9, 0.5};
+  EXPECT_EQ(scene.check(on_table).describe(), "robot/body collides with table");
+  EXPECT_TRUE(scene.check(beside).free);
 }
 
 TEST(HostileInput, HugeTimeLimitsMeanNoLimit) {
