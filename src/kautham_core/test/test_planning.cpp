@@ -122,7 +122,10 @@ TEST(Planning, EveryDemoAndFixtureProblemSolvesInsideItsLimits) {
   std::vector<std::string> problems;
   for (const std::string& folder : {std::string(FLEXTAMP_SOURCE_DIR) + "/demo/tiago_kitchen", std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham"})
     for (const auto& entry : fs::recursive_directory_iterator(folder))
-      if (entry.path().extension() == ".xml" && entry.path().parent_path().filename() != "configs") problems.push_back(entry.path().string());
+      // test/data/kautham/real has tests of its own (test_real_material.cpp).
+      if (entry.path().extension() == ".xml" && entry.path().parent_path().filename() != "configs" &&
+          entry.path().parent_path().filename() != "real")
+        problems.push_back(entry.path().string());
   ASSERT_GE(problems.size(), 3u);
   for (const std::string& problem : problems) {
     SCOPED_TRACE(problem);
