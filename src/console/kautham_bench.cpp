@@ -1,10 +1,13 @@
-// kautham_bench: planning-time statistics of a problem's query over seeded runs, and the rate of
-// collision checks. Prints one markdown table row per problem (used by bench/run_motion.py).
-// With --ik LINK: IK of the link at the poses it has in N random collision-free configurations,
-// from the query's initial configuration, instead.
-//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--ik LINK]
+// kautham_bench: planning-time statistics of a problem's query over seeded runs, the rate of
+// collision checks and of motion checks. Prints one markdown table row per problem (used by
+// bench/run_motion.py). --check kautham plans and checks motions as Kautham does (OMPL's
+// DiscreteMotionValidator, exact checks Range / 5 apart): the baseline. With --ik LINK: IK of the
+// link at the poses it has in N random collision-free configurations, from the query's initial
+// configuration, instead.
+//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -12,7 +15,11 @@
 #include <string>
 #include <vector>
 
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
 #include "error.h"
+#include "motion_validator.h"
 #include "planner.h"
 #include "problem.h"
 #include "scene.h"
@@ -52,6 +59,49 @@ int bench_ik(const kautham::Scene& scene, const kautham::Query& q, const std::st
   return 0;
 }
 
+// Motions checked per second, and resolution-spaced states certified per second, on straight
+// motions of one Range (0.05 of control space, RRT-Connect's step) from random free states in
+// random directions: the motion check alone, as the planner calls it.
+std::pair<double, double> motion_check_rate(const kautham::Scene& scene, kautham::MotionPlanner::MotionCheck check, double resolution) {
+  namespace ob = ompl::base;
+  const int n = scene.num_controls();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  space->setBounds(0.0, 1.0);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker([&scene](const ob::State* s) { return scene.check(s->as<ob::RealVectorStateSpace::StateType>()->values).free; });
+  if (check == kautham::MotionPlanner::MotionCheck::Swept) si->setMotionValidator(std::make_shared<kautham::SweptMotionValidator>(si, scene, resolution));
+  else si->setStateValidityCheckingResolution(std::min(1.0, 0.05 / 5 / std::sqrt(static_cast<double>(n))));
+  si->setup();
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::normal_distribution<double> g(0, 1);
+  const int motions = 2000;
+  std::vector<std::pair<ob::State*, ob::State*>> segments;
+  double states = 0;
+  while (static_cast<int>(segments.size()) < motions) {
+    ob::State* a = si->allocState();
+    ob::State* b = si->allocState();
+    double* va = a->as<ob::RealVectorStateSpace::StateType>()->values;
+    double* vb = b->as<ob::RealVectorStateSpace::StateType>()->values;
+    do {
+      for (int i = 0; i < n; ++i) va[i] = u(rng);
+    } while (!scene.check(va).free);
+    double norm = 0;
+    std::vector<double> d(n);
+    for (double& x : d) { x = g(rng); norm += x * x; }
+    for (int i = 0; i < n; ++i) vb[i] = std::clamp(va[i] + 0.05 * d[i] / std::sqrt(norm), 0.0, 1.0);
+    states += kautham::intervals_between(scene, va, vb, resolution);
+    segments.push_back({a, b});
+  }
+  const auto start = std::chrono::steady_clock::now();
+  int valid = 0;
+  for (const auto& [a, b] : segments) valid += si->checkMotion(a, b);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const auto& [a, b] : segments) { si->freeState(a); si->freeState(b); }
+  (void)valid;
+  return {motions / seconds, states / seconds};
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -60,12 +110,13 @@ int main(int argc, char** argv) {
     return 64;
   }
   int runs = 50;
-  std::string time = "10", ik_link;
+  std::string time = "10", ik_link, check = "swept";
   for (int i = 2; i + 1 < argc; i += 2) {
     const std::string arg = argv[i];
     if (arg == "--runs") runs = std::atoi(argv[i + 1]);
     else if (arg == "--time") time = argv[i + 1];
     else if (arg == "--ik") ik_link = argv[i + 1];
+    else if (arg == "--check") check = argv[i + 1];
   }
   try {
     kautham::Session::set_seed(1);
@@ -74,6 +125,9 @@ int main(int argc, char** argv) {
     kautham::MotionPlanner planner(scene);
     const double load = std::chrono::duration<double>(std::chrono::steady_clock::now() - load_start).count();
     planner.set_parameter("_Max Planning Time", time);
+    if (check != "swept" && check != "kautham") throw kautham::Error("--check: expected swept or kautham, got '" + check + "'");
+    const auto motion_check = check == "swept" ? kautham::MotionPlanner::MotionCheck::Swept : kautham::MotionPlanner::MotionCheck::KauthamDiscrete;
+    planner.set_motion_check(motion_check);
     if (!scene.robot_query()) throw kautham::Error(argv[1], "<Queries>", "the problem has no query to solve");
     const kautham::Query& q = *scene.robot_query();
     if (!ik_link.empty()) return bench_ik(scene, q, ik_link, runs, argv[1]);
@@ -83,9 +137,8 @@ int main(int argc, char** argv) {
       const auto start = std::chrono::steady_clock::now();
       const kautham::PlanOutcome out = planner.solve(q.init, q.goal);
       total_times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-      if (!out.solved) continue;
-      ++solved;
-      plan_times.push_back(out.planning_time);
+      plan_times.push_back(out.planning_time);  // a failed run counts with the time it took (the limit)
+      solved += out.solved;
     }
     // Collision checks of uniformly random controls, one core.
     std::mt19937 rng(7);
@@ -99,9 +152,10 @@ int main(int argc, char** argv) {
       free += scene.check(c.data()).free;
     }
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    std::printf("| %s | %d | %d/%d | %.1f | %.1f | %.1f | %.0f | %.0f %% | %.0f |\n", std::filesystem::path(argv[1]).filename().c_str(),
-                scene.num_controls(), solved, runs, 1000 * percentile(plan_times, 0.5), 1000 * percentile(plan_times, 0.9),
-                1000 * percentile(total_times, 0.5), checks / seconds, 100.0 * free / checks, 1000 * load);
+    const auto [motions_per_s, states_per_s] = motion_check_rate(scene, motion_check, planner.resolution());
+    std::printf("| %s | %s | %d | %d/%d | %.1f | %.1f | %.1f | %.0f | %.0f | %.0f | %.0f %% | %.0f |\n", std::filesystem::path(argv[1]).filename().c_str(),
+                check.c_str(), scene.num_controls(), solved, runs, 1000 * percentile(plan_times, 0.5), 1000 * percentile(plan_times, 0.9),
+                1000 * percentile(total_times, 0.5), motions_per_s, states_per_s, checks / seconds, 100.0 * free / checks, 1000 * load);
     return 0;
   } catch (const kautham::Error& e) {
     std::fprintf(stderr, "kautham_bench: error: %s\n", e.what());
