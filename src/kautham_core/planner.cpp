@@ -195,12 +195,14 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   };
   // The planner explores with Kautham's check, and its answer is certified motion by motion. An
   // answer that does not certify (a motion grazing or crossing what the discrete check missed) is
-  // planned again with the certified check, in the time left.
+  // planned again from scratch, up to kScreenedAttempts times, then with the certified check, in
+  // the time left.
+  constexpr int kScreenedAttempts = 3;
   const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
   si->setMotionValidator(impl_->screen);
   ob::PlannerStatus status = ss.solve(max_time_);
-  if (status == ob::PlannerStatus::EXACT_SOLUTION && !certified(ss.getSolutionPath())) {
-    si->setMotionValidator(impl_->certify);
+  for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !certified(ss.getSolutionPath()); ++attempt) {
+    if (attempt == kScreenedAttempts) si->setMotionValidator(impl_->certify);
     ss.getPlanner()->clear();
     ss.getProblemDefinition()->clearSolutionPaths();
     status = seconds_left() > 0 ? ss.solve(seconds_left()) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
