@@ -59,7 +59,7 @@ def main():
         ours, base = by_check["swept"], by_check["kautham"]
         plan = float(ours[4]) / float(base[4]) if float(base[4]) > 0 else float("nan")
         states = float(ours[8]) / float(base[8]) if float(base[8]) > 0 else float("nan")
-        ratios.append(f"| {ours[0]} | {ours[3]} / {base[3]} | {plan:.2f} | {states:.1f} |")
+        ratios.append(f"| {ours[0]} | {ours[3]} / {base[3]} | {plan:.3g} | {states:.3g} |")
     ik = run(args.bench, [str(ROOT / PROBLEMS[0]), "--runs", str(args.runs), "--ik", "arm_tool_link"])
     table = (HEADER + "\n" + "\n".join(rows) + "\n\n" + RATIO_HEADER + "\n" + "\n".join(ratios) + "\n\n" +
              IK_HEADER + "\n" + ik + "\n")
