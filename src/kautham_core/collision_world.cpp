@@ -50,18 +50,18 @@ bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   return fcl::collide(&a, &b, request, result) > 0;
 }
 
-// A lower bound of their distance, at most `cap`: `cap` when they are at least that far apart, their
-// boxes' gap when it is at least a quarter of that (good enough: a distance query costs a hundred
-// gaps), else their distance (of their meshes or distance proxies: at most the true one; FCL stops
-// looking past the distance its result starts from). 0 or less when they touch. Every object
-// checked is a PlacedObject.
-double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap) {
+// A lower bound of their distance, at most `cap`: `cap` when they are at least that far apart; their
+// boxes' gap when it is at least 1/64 of that and at least `floor` (good enough: a distance query
+// costs a hundred gaps, and steps of 1/64 are few), else their distance (of their meshes or
+// distance proxies: at most the true one; FCL stops looking past the distance its result starts
+// from). 0 or less when they touch. Every object checked is a PlacedObject.
+double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double floor = 0) {
   if (a.getAABB().distance(b.getAABB()) >= cap) return cap;
   const auto& placed_a = static_cast<const PlacedObject&>(a);
   const auto& placed_b = static_cast<const PlacedObject&>(b);
   const double gap = placed_a.box_gap(placed_b);
   if (gap >= cap) return cap;
-  if (gap >= cap / 4) return gap;
+  if (gap >= cap / 64 && gap >= floor) return gap;
   fcl::DistanceRequestd request;
   fcl::DistanceResultd result(cap);
   fcl::distance(&placed_a.measured(), &placed_b.measured(), request, result);
@@ -91,7 +91,7 @@ double pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd
   const fcl::AABBd &box_a = a.getAABB(), &box_b = b.getAABB();
   for (int e = 0; e < 3; ++e)  // their boxes cannot meet along this axis (a base on the floor moving level)
     if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return within;
-  const double d = distance_within(a, b, within * closing);
+  const double d = distance_within(a, b, within * closing, contact);
   if (d >= within * closing) return within;
   if (!in_contact) return d < contact ? -1 : d / closing;
   if (d >= contact) return d / closing;
@@ -142,7 +142,7 @@ struct ClearanceQuery {
 
 bool clearance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<ClearanceQuery*>(data);
-  q->distance = distance_within(*q->query, *(a == q->query ? b : a), q->distance);
+  q->distance = distance_within(*q->query, *(a == q->query ? b : a), q->distance, q->distance);
   dist = q->distance;
   return q->distance <= 0;
 }
@@ -486,7 +486,7 @@ double CollisionWorld::clearance(const std::vector<RobotState>& states, double c
     distance = q.distance;
   }
   for (size_t p = 0; p < moving_pairs_.size() && distance > 0; ++p)
-    distance = distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], distance);
+    distance = distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], distance, distance);
   return_scratch(std::move(s));
   return distance;
 }
