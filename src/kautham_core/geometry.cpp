@@ -126,10 +126,21 @@ void check_ply_header(const std::string& path) {
 }
 
 // Open Inventor and VRML nodes can name other files (File, Inline, textures): Coin would read
-// them, devices included. Such meshes are refused.
+// them, devices included. Such meshes are refused. Comments (# to the end of the line, outside
+// quoted strings) are not read: exporters write "# File exported by ...".
 void check_inventor_references(const std::string& path) {
+  const std::string text = read_text_file(path);
+  std::string content;
+  content.reserve(text.size());
+  bool quoted = false, comment = false;
+  for (const char c : text) {
+    if (comment) comment = c != '\n';
+    else if (c == '#' && !quoted) comment = true;
+    else if (c == '"') quoted = !quoted;
+    if (!comment) content += c;
+  }
   static const std::regex names_a_file(R"(\b(File|Inline|SoFile|filename|url)\b)");
-  if (std::regex_search(read_text_file(path), names_a_file))
+  if (std::regex_search(content, names_a_file))
     throw Error(path, "", "the mesh names other files (File, Inline, filename or url): such meshes are not read");
 }
 

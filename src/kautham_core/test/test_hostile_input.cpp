@@ -8,6 +8,7 @@
 
 #include "error.h"
 #include "fixtures.h"
+#include "geometry.h"
 #include "pose.h"
 #include "problem.h"
 #include "scene.h"
@@ -107,6 +108,16 @@ TEST(HostileInput, UnnamedVisualMaterialIsReadWithAWarning) {
   const double on_table[2] = {0.5, 0.5}, beside[2] = {0.9, 0.5};
   EXPECT_EQ(scene.check(on_table).describe(), "robot/body collides with table");
   EXPECT_TRUE(scene.check(beside).free);
+}
+
+// Open Inventor nodes that name other files are refused; the words in a comment are not nodes.
+TEST(HostileInput, InventorFilesNamingOtherFilesAreRefusedNotTheirComments) {
+  TempDir dir;
+  const std::string triangle = "Separator { Coordinate3 { point [0 0 0, 1 0 0, 0 1 0] } IndexedFaceSet { coordIndex [0, 1, 2, -1] } }\n";
+  const std::string exported = dir.write("exported.iv", "#Inventor V2.1 ascii\n# File exported by a CAD tool (no Inline, no url)\n" + triangle);
+  EXPECT_EQ(load_mesh(exported).triangles.size(), 1u);
+  const std::string naming = dir.write("naming.iv", "#Inventor V2.1 ascii\nSeparator { File { name \"exported.iv\" } }\n" + triangle);
+  EXPECT_NE(error_of([&] { load_mesh(naming); }).find("naming.iv: the mesh names other files"), std::string::npos);
 }
 
 TEST(HostileInput, HugeTimeLimitsMeanNoLimit) {
