@@ -187,10 +187,11 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   ss.setStartAndGoalStates(start, target, 1e-9);
   const auto started = std::chrono::steady_clock::now();
   auto seconds_left = [&] { return max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  // Whether every motion of the path certifies within the time left (not: the time is up).
   auto certified = [&](const og::PathGeometric& p) {
     if (!impl_->certify) return true;
     for (size_t k = 1; k < p.getStateCount(); ++k)
-      if (!impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) return false;
+      if (seconds_left() <= 0 || !impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) return false;
     return true;
   };
   // The planner explores with Kautham's check, and its answer is certified motion by motion. An
