@@ -194,15 +194,31 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
       if (seconds_left() <= 0 || !impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) return false;
     return true;
   };
+  // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
+  // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost). A step
+  // starts only while _Max Planning Time is not spent. The answer is certified as simplified; when
+  // that does not certify, the planner's own path is.
+  auto time_left = [&] { return seconds_left() > 0; };
+  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
+  auto simplify_and_certify = [&](og::PathGeometric& path) {
+    if (simplify_ == 0) return certified(path);
+    const og::PathGeometric answer = path;
+    og::PathSimplifier simplifier(si);
+    if (simplify_ == 2 && time_left()) simplifier.reduceVertices(path);
+    if (simplify_ == 2 && time_left()) simplifier.shortcutPath(path);
+    if (time_left()) simplifier.smoothBSpline(path, 2);  // two rounds: OMPL's five took the kitchen queries from 41 to 79 ms
+    if (certified(path)) return true;
+    path = answer;
+    return certified(path);
+  };
   // The planner explores with Kautham's check, and its answer is certified motion by motion. An
   // answer that does not certify (a motion grazing or crossing what the discrete check missed) is
   // planned again from scratch, up to kScreenedAttempts times, then with the certified check, in
   // the time left.
   constexpr int kScreenedAttempts = 3;
-  const ob::SpaceInformationPtr& si = ss.getSpaceInformation();
   si->setMotionValidator(impl_->screen);
   ob::PlannerStatus status = ss.solve(max_time_);
-  for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !certified(ss.getSolutionPath()); ++attempt) {
+  for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !simplify_and_certify(ss.getSolutionPath()); ++attempt) {
     if (attempt == kScreenedAttempts) si->setMotionValidator(impl_->certify);
     ss.getPlanner()->clear();
     ss.getProblemDefinition()->clearSolutionPaths();
@@ -215,20 +231,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
                       : std::string("planner failed: ") + status.asString();
     return out;
   }
-  og::PathGeometric& path = ss.getSolutionPath();
-  // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
-  // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost). A step
-  // starts only while _Max Planning Time is not spent: planning and simplification share it.
-  // The simplified path is certified too; when it does not, the planner's answer stays.
-  auto time_left = [&] { return seconds_left() > 0; };
-  if (simplify_ >= 1) {
-    const og::PathGeometric answer = path;
-    og::PathSimplifier simplifier(si);
-    if (simplify_ == 2 && time_left()) simplifier.reduceVertices(path);
-    if (simplify_ == 2 && time_left()) simplifier.shortcutPath(path);
-    if (time_left()) simplifier.smoothBSpline(path, 2);  // two rounds: OMPL's five took the kitchen queries from 41 to 79 ms
-    if (!certified(path)) path = answer;
-  }
+  const og::PathGeometric& path = ss.getSolutionPath();
   out.solved = true;
   out.path_length = path.length();
   // Densified so that no robot point moves more than the resolution between consecutive states.
