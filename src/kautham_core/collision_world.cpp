@@ -110,9 +110,7 @@ struct AdvanceQuery {
 bool advance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<AdvanceQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  const auto& contacts = q->progress->standing_contacts;
-  const bool in_contact = std::find(contacts.begin(), contacts.end(), std::pair<int, const void*>{q->part, other}) != contacts.end();
-  q->fraction = pair_fraction(*q->query, *other, *q->moves, in_contact, q->contact, q->fraction);
+  q->fraction = pair_fraction(*q->query, *other, *q->moves, q->progress->in_contact(q->part, other), q->contact, q->fraction);
   if (q->fraction < 0) return true;
   dist = q->fraction * q->moves->length;
   return false;
@@ -128,9 +126,8 @@ struct ContactQuery {
 bool contacts_of(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<ContactQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  auto& contacts = q->progress->standing_contacts;
-  if (distance_within(*q->query, *other, q->contact) < q->contact && std::find(contacts.begin(), contacts.end(), std::pair<int, const void*>{q->part, other}) == contacts.end())
-    contacts.push_back({q->part, other});
+  if (distance_within(*q->query, *other, q->contact) < q->contact && !q->progress->in_contact(q->part, other))
+    q->progress->standing_contacts.push_back({q->part, other});
   dist = q->contact;
   return false;
 }
@@ -430,11 +427,9 @@ void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const st
       ContactQuery q{s->objects[k].get(), static_cast<int>(k), contact, &progress};
       broadphase_->distance(s->objects[k].get(), &q, contacts_of);
     }
-    auto& contacts = progress.moving_contacts;
     for (size_t p = 0; p < moving_pairs_.size(); ++p)
-      if (distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], contact) < contact &&
-          std::find(contacts.begin(), contacts.end(), static_cast<int>(p)) == contacts.end())
-        contacts.push_back(static_cast<int>(p));
+      if (distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], contact) < contact && !progress.in_contact(static_cast<int>(p)))
+        progress.moving_contacts.push_back(static_cast<int>(p));
     return_scratch(std::move(s));
   }
 }
@@ -462,13 +457,12 @@ double CollisionWorld::free_until(const std::vector<RobotState>& states, double 
     if (clear <= t) {
       const MovingPair& pair = moving_pairs_[p];
       const Displacement &a = moves(pair.a), &b = moves(pair.b);
-      const bool in_contact = std::find(progress.moving_contacts.begin(), progress.moving_contacts.end(), static_cast<int>(p)) != progress.moving_contacts.end();
       Displacement both{a.length + b.length, a.along_axes + b.along_axes, {}};
       if (pair.joints_a >= 0) {
         both.length = a.by_joints[pair.joints_a] + b.by_joints[pair.joints_b];
         both.along_axes.setConstant(both.length);
       }
-      const double fraction = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, in_contact, contact, 1 - t);
+      const double fraction = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, progress.in_contact(static_cast<int>(p)), contact, 1 - t);
       clear = fraction < 0 ? -1 : t + fraction;
     }
     until = clear < 0 ? -1 : std::min(until, clear);

@@ -5,6 +5,7 @@
 #pragma once
 #include <fcl/fcl.h>
 
+#include <algorithm>
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -60,6 +61,10 @@ struct MotionProgress {
   std::vector<std::pair<int, const void*>> standing_contacts;  // a moving part and a standing obstacle's FCL object
   std::vector<int> moving_contacts;                            // pairs of moving parts, by index
   std::vector<double> part_clear_until, pair_clear_until;
+  bool in_contact(int part, const void* standing) const {
+    return std::find(standing_contacts.begin(), standing_contacts.end(), std::pair<int, const void*>{part, standing}) != standing_contacts.end();
+  }
+  bool in_contact(int pair) const { return std::find(moving_contacts.begin(), moving_contacts.end(), pair) != moving_contacts.end(); }
 };
 
 // A shape where it is now, for pictures.
