@@ -304,7 +304,7 @@ void CollisionWorld::rebuild() {
   for (int r = 0; r < num_robots(); ++r)
     for (int s = r + 1; s < num_robots(); ++s)
       for (size_t a = 0; a < robots_[r].parts.size(); ++a)
-        for (size_t b = 0; b < robots_[s].parts.size(); ++b) moving_pairs_.push_back({first_part[r] + a, first_part[s] + b});
+        for (size_t b = 0; b < robots_[s].parts.size(); ++b) moving_pairs_.push_back({first_part[r] + static_cast<int>(a), first_part[s] + static_cast<int>(b)});
 
   std::lock_guard<std::mutex> lock(scratch_mutex_);
   idle_scratch_.clear();  // made for the moving parts before

@@ -103,6 +103,8 @@ class CollisionWorld {
   bool is_attached(int obstacle) const { return obstacles_[obstacle].carrier >= 0; }
   // Per link of the robot: radius of a ball about the link frame holding its geometry and what it carries.
   std::vector<double> link_radii(int robot) const;
+  // Loads the meshes of models about to be added at once, on every core (see GeometryCache).
+  void prefetch_geometry(const std::vector<const RobotModel*>& models) { geometry_.prefetch(models); }
   size_t meshes_loaded() const { return geometry_.meshes_loaded(); }
   // The box holding every obstacle that is not carried (empty when there is none).
   Eigen::AlignedBox3d obstacles_box() const;

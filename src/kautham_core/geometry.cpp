@@ -2,7 +2,6 @@
 
 #include <fcl/geometry/geometric_shape_to_BVH_model.h>
 
-#include <functional>
 
 #include <Inventor/SbLinear.h>
 #include <Inventor/SoDB.h>
@@ -26,7 +25,8 @@
 #include <fstream>
 #include <functional>
 #include <mutex>
-#include <regex>
+#include <set>
+#include <thread>
 
 #include "error.h"
 #include "xml_input.h"
@@ -62,7 +62,7 @@ TriangleMesh load_with_assimp(const std::string& path) {
   // ValidateDataStructure: a malformed file (an OFF header promising more faces than it has) is
   // refused instead of failing one of assimp's assertions, which aborts.
   const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_SortByPType);
   if (!scene || !scene->mRootNode) throw Error(path, "", std::string("cannot read mesh: ") + importer.GetErrorString());
   // assimp folds a COLLADA file's <unit> and <up_axis> into the root node's transform; Kautham
   // takes the vertices as written (only the URDF's scale applies), so that transform is left out.
@@ -127,21 +127,30 @@ void check_ply_header(const std::string& path) {
 
 // Open Inventor and VRML nodes can name other files (File, Inline, textures): Coin would read
 // them, devices included. Such meshes are refused. Comments (# to the end of the line, outside
-// quoted strings) are not read: exporters write "# File exported by ...".
+// quoted strings) are not read: exporters write "# File exported by ...". One pass over the words
+// (std::regex took a fifth of a scene's loading).
 void check_inventor_references(const std::string& path) {
+  static const std::set<std::string> names_a_file = {"File", "Inline", "SoFile", "filename", "url"};
   const std::string text = read_text_file(path);
-  std::string content;
-  content.reserve(text.size());
-  bool quoted = false, comment = false;
-  for (const char c : text) {
-    if (comment) comment = c != '\n';
-    else if (c == '#' && !quoted) comment = true;
-    else if (c == '"') quoted = !quoted;
-    if (!comment) content += c;
+  auto word_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  bool quoted = false;
+  for (size_t i = 0; i < text.size();) {
+    const char c = text[i];
+    if (c == '#' && !quoted) {
+      i = text.find('\n', i);
+      if (i == std::string::npos) break;
+    } else if (c == '"') {
+      quoted = !quoted;
+      ++i;
+    } else if (word_char(c)) {
+      const size_t start = i;
+      while (i < text.size() && word_char(text[i])) ++i;
+      if (names_a_file.count(text.substr(start, i - start)))
+        throw Error(path, "", "the mesh names other files (File, Inline, filename or url): such meshes are not read");
+    } else {
+      ++i;
+    }
   }
-  static const std::regex names_a_file(R"(\b(File|Inline|SoFile|filename|url)\b)");
-  if (std::regex_search(content, names_a_file))
-    throw Error(path, "", "the mesh names other files (File, Inline, filename or url): such meshes are not read");
 }
 
 struct MeshFormat {
@@ -265,20 +274,73 @@ std::shared_ptr<fcl::CollisionGeometryd> distance_proxy(const Shape& s) {
   return proxy;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {
-  if (auto primitive = primitive_geometry(s)) return primitive;
-  const std::pair<std::string, std::array<double, 3>> key{s.mesh, {s.mesh_scale[0], s.mesh_scale[1], s.mesh_scale[2]}};
-  if (auto held = meshes_[key].lock()) return held;
+namespace {
+
+GeometryCache::Key mesh_key(const Shape& s) { return {s.mesh, {s.mesh_scale[0], s.mesh_scale[1], s.mesh_scale[2]}}; }
+
+TriangleMesh load_scaled_mesh(const Shape& s) {
   TriangleMesh mesh = load_mesh(s.mesh);
   for (fcl::Vector3d& v : mesh.vertices) v = v.cwiseProduct(s.mesh_scale);
+  return mesh;
+}
+
+std::shared_ptr<fcl::CollisionGeometryd> mesh_geometry(const TriangleMesh& mesh) {
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
   model->beginModel();
   model->addSubModel(mesh.vertices, mesh.triangles);
   model->endModel();
   model->computeLocalAABB();
+  return model;
+}
+
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {
+  if (auto primitive = primitive_geometry(s)) return primitive;
+  const Key key = mesh_key(s);
+  if (auto held = meshes_[key].lock()) return held;
+  std::shared_ptr<fcl::CollisionGeometryd> model;
+  if (auto ready = prefetched_.find(key); ready != prefetched_.end()) {
+    model = std::move(ready->second);
+    prefetched_.erase(ready);
+  } else {
+    model = mesh_geometry(load_scaled_mesh(s));
+  }
   for (auto it = meshes_.begin(); it != meshes_.end();) it = it->second.expired() ? meshes_.erase(it) : std::next(it);
   meshes_[key] = model;
   return model;
+}
+
+void GeometryCache::prefetch(const std::vector<const RobotModel*>& models) {
+  std::vector<std::pair<Key, TriangleMesh>> todo;
+  std::set<Key> seen;
+  for (const RobotModel* model : models)
+    for (const Link& link : model->links)
+      for (const Shape& s : link.shapes) {
+        const Key key = mesh_key(s);
+        if (s.kind != Shape::Kind::Mesh || !seen.insert(key).second || prefetched_.count(key)) continue;
+        if (auto it = meshes_.find(key); it != meshes_.end() && !it->second.expired()) continue;
+        todo.emplace_back(key, load_scaled_mesh(s));
+      }
+  std::vector<std::shared_ptr<fcl::CollisionGeometryd>> built(todo.size());
+  std::vector<std::exception_ptr> failed(todo.size());
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t k; (k = next++) < todo.size();) try {
+        built[k] = mesh_geometry(todo[k].second);
+      } catch (...) {
+        failed[k] = std::current_exception();
+      }
+  };
+  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), todo.size());
+  std::vector<std::thread> helpers;
+  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+  work();
+  for (std::thread& t : helpers) t.join();
+  for (size_t k = 0; k < todo.size(); ++k) {
+    if (failed[k]) std::rethrow_exception(failed[k]);
+    prefetched_[todo[k].first] = std::move(built[k]);
+  }
 }
 
 size_t GeometryCache::meshes_loaded() const {

@@ -42,11 +42,17 @@ std::shared_ptr<fcl::CollisionGeometryd> distance_proxy(const Shape& shape);
 // does: the mesh of a removed obstacle is released with its last part.
 class GeometryCache {
  public:
+  using Key = std::pair<std::string, std::array<double, 3>>;  // a mesh file at a scale
   std::shared_ptr<fcl::CollisionGeometryd> geometry(const Shape& shape);
+  // Loads the meshes of these models that are not held yet, the files one after the other (Coin is
+  // not thread-safe) and their bounding-volume trees on every core: the trees are most of a mesh
+  // scene's loading. They are held until geometry() hands them out.
+  void prefetch(const std::vector<const RobotModel*>& models);
   size_t meshes_loaded() const;  // meshes held by some part now
 
  private:
-  std::map<std::pair<std::string, std::array<double, 3>>, std::weak_ptr<fcl::CollisionGeometryd>> meshes_;
+  std::map<Key, std::weak_ptr<fcl::CollisionGeometryd>> meshes_;
+  std::map<Key, std::shared_ptr<fcl::CollisionGeometryd>> prefetched_;
 };
 
 // Radius of a ball around the shape's origin containing it.

@@ -18,8 +18,16 @@ std::string control_file_name(const ControlSet& controls) {
 }  // namespace
 
 Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
-  for (const BodySpec& b : spec_.robots) {
-    RobotModel model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
+  std::vector<RobotModel> robot_models, obstacle_models;
+  std::vector<const RobotModel*> all_models;
+  for (const BodySpec& b : spec_.robots) robot_models.push_back(load_robot_model(b.urdf, b.scale, spec_.search_dirs));
+  for (const BodySpec& b : spec_.obstacles) obstacle_models.push_back(load_robot_model(b.urdf, b.scale, spec_.search_dirs));
+  for (const auto* models : {&robot_models, &obstacle_models})
+    for (const RobotModel& m : *models) all_models.push_back(&m);
+  world_.prefetch_geometry(all_models);
+  for (size_t i = 0; i < spec_.robots.size(); ++i) {
+    const BodySpec& b = spec_.robots[i];
+    RobotModel& model = robot_models[i];
     spec_.warnings.insert(spec_.warnings.end(), model.warnings.begin(), model.warnings.end());
     const std::string name = b.name.empty() ? model.name : b.name;
     for (int r = 0; r < num_robots(); ++r)
@@ -28,8 +36,9 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
     rows_.add_robot(name, model);
     world_.add_robot(name, std::move(model));
   }
-  for (const BodySpec& b : spec_.obstacles) {
-    RobotModel model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
+  for (size_t i = 0; i < spec_.obstacles.size(); ++i) {
+    const BodySpec& b = spec_.obstacles[i];
+    RobotModel& model = obstacle_models[i];
     spec_.warnings.insert(spec_.warnings.end(), model.warnings.begin(), model.warnings.end());
     std::string name = b.name.empty() ? model.name : b.name;
     // Kautham keeps one obstacle per name (the later ones vanish); here every one stays, renamed.
