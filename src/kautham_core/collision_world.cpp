@@ -1,6 +1,10 @@
 #include "collision_world.h"
 
 #include <algorithm>
+#include <limits>
+
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 
 #include "error.h"
 
@@ -50,22 +54,51 @@ bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
   return fcl::collide(&a, &b, request, result) > 0;
 }
 
+// How much a distance measured for the motion check may fall short of the true one (see
+// lower_distance_bound): steps a quarter shorter, queries near surfaces hundreds of times cheaper.
+constexpr double kDistanceSlack = 0.25;
+// A pair in contact at an end of the motion is checked exactly while its boxes are this many contact
+// distances apart or nearer: a few exact checks cost less than measuring a distance that small.
+constexpr double kContactBand = 8;
+
+// A lower bound of the distance of two BVH models (meshes, distance proxies), at most `cap`: FCL
+// may stop at (1 + slack) times the least distance (it prunes what cannot be that much nearer), so
+// its answer divided by that is one; with slack 0 it is the distance. Near surfaces (a can 2 cm
+// above a table) a slack of 0.25 costs 14 microseconds where the distance costs 5 milliseconds.
+// fcl::distance cannot be asked for it: FCL 0.7 copies rel_err and abs_err into its traversal
+// before the request is set.
+double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack) {
+  using Model = fcl::BVHModel<fcl::OBBRSSd>;
+  const auto* model_a = dynamic_cast<const Model*>(a.collisionGeometry().get());
+  const auto* model_b = dynamic_cast<const Model*>(b.collisionGeometry().get());
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result(cap * (1 + slack));
+  if (!model_a || !model_b) {
+    fcl::distance(&a, &b, request, result);
+    return result.min_distance;
+  }
+  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+  fcl::detail::initialize(node, *model_a, a.getTransform(), *model_b, b.getTransform(), request, result);
+  node.rel_err = slack;
+  node.abs_err = std::numeric_limits<double>::infinity();  // FCL prunes on both bounds: only the relative one counts
+  fcl::detail::distance(&node);
+  return result.min_distance / (1 + slack);
+}
+
 // A lower bound of their distance, at most `cap`: `cap` when they are at least that far apart; their
 // boxes' gap when it is at least 1/64 of that and at least `floor` (good enough: a distance query
 // costs a hundred gaps, and steps of 1/64 are few), else their distance (of their meshes or
-// distance proxies: at most the true one; FCL stops looking past the distance its result starts
-// from). 0 or less when they touch. Every object checked is a PlacedObject.
-double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double floor = 0) {
+// distance proxies: a lower bound within `slack`, see lower_distance_bound). 0 or less when they
+// touch. Every object checked is a PlacedObject.
+double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double floor = 0,
+                       double slack = kDistanceSlack) {
   if (a.getAABB().distance(b.getAABB()) >= cap) return cap;
   const auto& placed_a = static_cast<const PlacedObject&>(a);
   const auto& placed_b = static_cast<const PlacedObject&>(b);
   const double gap = placed_a.box_gap(placed_b);
   if (gap >= cap) return cap;
   if (gap >= cap / 64 && gap >= floor) return gap;
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result(cap);
-  fcl::distance(&placed_a.measured(), &placed_b.measured(), request, result);
-  return std::min(cap, result.min_distance);
+  return std::min(cap, lower_distance_bound(placed_a.measured(), placed_b.measured(), cap, slack));
 }
 
 struct BroadphaseHit {
@@ -91,6 +124,10 @@ double pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd
   const fcl::AABBd &box_a = a.getAABB(), &box_b = b.getAABB();
   for (int e = 0; e < 3; ++e)  // their boxes cannot meet along this axis (a base on the floor moving level)
     if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return within;
+  // A pair in contact is checked exactly, a contact step at a time, while its boxes are near: the
+  // distance of two surfaces that nearly touch visits most pairs of their triangles.
+  if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact)
+    return intersect(a, b) ? -1 : std::min(within, contact / closing);
   const double d = distance_within(a, b, within * closing, contact);
   if (d >= within * closing) return within;
   if (!in_contact) return d < contact ? -1 : d / closing;
@@ -139,7 +176,7 @@ struct ClearanceQuery {
 
 bool clearance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<ClearanceQuery*>(data);
-  q->distance = distance_within(*q->query, *(a == q->query ? b : a), q->distance, q->distance);
+  q->distance = distance_within(*q->query, *(a == q->query ? b : a), q->distance, q->distance, 0);
   dist = q->distance;
   return q->distance <= 0;
 }
@@ -480,7 +517,7 @@ double CollisionWorld::clearance(const std::vector<RobotState>& states, double c
     distance = q.distance;
   }
   for (size_t p = 0; p < moving_pairs_.size() && distance > 0; ++p)
-    distance = distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], distance, distance);
+    distance = distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], distance, distance, 0);
   return_scratch(std::move(s));
   return distance;
 }
