@@ -1,10 +1,6 @@
 #include "collision_world.h"
 
 #include <algorithm>
-#include <limits>
-
-#include <fcl/narrowphase/detail/traversal/collision_node.h>
-#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 
 #include "error.h"
 
@@ -60,30 +56,6 @@ constexpr double kDistanceSlack = 0.25;
 // A pair in contact at an end of the motion is checked exactly while its boxes are this many contact
 // distances apart or nearer: a few exact checks cost less than measuring a distance that small.
 constexpr double kContactBand = 8;
-
-// A lower bound of the distance of two BVH models (meshes, distance proxies), at most `cap`: FCL
-// may stop at (1 + slack) times the least distance (it prunes what cannot be that much nearer), so
-// its answer divided by that is one; with slack 0 it is the distance. Near surfaces (a can 2 cm
-// above a table) a slack of 0.25 costs 14 microseconds where the distance costs 5 milliseconds.
-// fcl::distance cannot be asked for it: FCL 0.7 copies rel_err and abs_err into its traversal
-// before the request is set.
-double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack) {
-  using Model = fcl::BVHModel<fcl::OBBRSSd>;
-  const auto* model_a = dynamic_cast<const Model*>(a.collisionGeometry().get());
-  const auto* model_b = dynamic_cast<const Model*>(b.collisionGeometry().get());
-  fcl::DistanceRequestd request;
-  fcl::DistanceResultd result(cap * (1 + slack));
-  if (!model_a || !model_b) {
-    fcl::distance(&a, &b, request, result);
-    return result.min_distance;
-  }
-  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
-  fcl::detail::initialize(node, *model_a, a.getTransform(), *model_b, b.getTransform(), request, result);
-  node.rel_err = slack;
-  node.abs_err = std::numeric_limits<double>::infinity();  // FCL prunes on both bounds: only the relative one counts
-  fcl::detail::distance(&node);
-  return result.min_distance / (1 + slack);
-}
 
 // A lower bound of their distance, at most `cap`: `cap` when they are at least that far apart; their
 // boxes' gap when it is at least 1/64 of that and at least `floor` (good enough: a distance query

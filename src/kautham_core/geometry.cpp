@@ -1,6 +1,8 @@
 #include "geometry.h"
 
 #include <fcl/geometry/geometric_shape_to_BVH_model.h>
+#include <fcl/narrowphase/detail/traversal/collision_node.h>
+#include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 
 
 #include <Inventor/SbLinear.h>
@@ -23,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -347,6 +350,24 @@ size_t GeometryCache::meshes_loaded() const {
   size_t held = 0;
   for (const auto& entry : meshes_) held += !entry.second.expired();
   return held;
+}
+
+double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack) {
+  using Model = fcl::BVHModel<fcl::OBBRSSd>;
+  const auto* model_a = dynamic_cast<const Model*>(a.collisionGeometry().get());
+  const auto* model_b = dynamic_cast<const Model*>(b.collisionGeometry().get());
+  fcl::DistanceRequestd request;
+  fcl::DistanceResultd result(cap * (1 + slack));
+  if (!model_a || !model_b) {
+    fcl::distance(&a, &b, request, result);
+    return result.min_distance;
+  }
+  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+  fcl::detail::initialize(node, *model_a, a.getTransform(), *model_b, b.getTransform(), request, result);
+  node.rel_err = slack;
+  node.abs_err = std::numeric_limits<double>::infinity();  // FCL prunes on both bounds: only the relative one counts
+  fcl::detail::distance(&node);
+  return result.min_distance / (1 + slack);
 }
 
 double bounding_radius(const fcl::CollisionGeometryd& g) {

@@ -55,6 +55,14 @@ class GeometryCache {
   std::map<Key, std::shared_ptr<fcl::CollisionGeometryd>> prefetched_;
 };
 
+// A lower bound of the distance of two BVH models (meshes, distance proxies), at most `cap`: FCL
+// may stop at (1 + slack) times the least distance (it prunes what cannot be that much nearer), so
+// its answer divided by that is one; with slack 0 it is the distance. Near surfaces (a can 2 cm
+// above a table) a slack of 0.25 costs 14 microseconds where the distance costs 5 milliseconds.
+// fcl::distance cannot be asked for it: FCL 0.7 copies rel_err and abs_err into its traversal
+// before the request is set.
+double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack);
+
 // Radius of a ball around the shape's origin containing it.
 double bounding_radius(const fcl::CollisionGeometryd& geometry);
 

@@ -7,11 +7,13 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "fixtures.h"
+#include "geometry.h"
 #include "motion_validator.h"
 #include "path_check.h"
 #include "planner.h"
@@ -64,6 +66,39 @@ std::vector<PlanOutcome> expect_plans(const Scene& scene, int runs = 3, const st
 }
 
 }  // namespace
+
+// The motion check's distances are lower bounds within their slack, on meshes that nearly touch:
+// a can (12,800 triangles) moved over a table top (20,120) from 0.1 mm to 20 cm above it, tilted.
+TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
+  GeometryCache cache;
+  auto shape = [](const std::string& file) {
+    Shape s;
+    s.kind = Shape::Kind::Mesh;
+    s.mesh = real_problem("models/meshes/objects/" + file);
+    return s;
+  };
+  fcl::CollisionObjectd can(cache.geometry(shape("can.iv"))), table(cache.geometry(shape("table.dae")));
+  const double top = table.collisionGeometry()->aabb_local.max_[2];
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int k = 0; k < 60; ++k) {
+    const double height = 0.0001 * std::pow(2000.0, (u(rng) + 1) / 2);
+    const Eigen::Isometry3d pose = Eigen::Translation3d(0.3 * u(rng), 0.3 * u(rng), top + height) *
+                                   Eigen::AngleAxisd(0.2 * u(rng), Eigen::Vector3d(u(rng), u(rng), 0).normalized());
+    can.setTransform(pose.linear(), pose.translation());
+    can.computeAABB();
+    fcl::DistanceRequestd request;
+    fcl::DistanceResultd result;
+    fcl::distance(&can, &table, request, result);
+    const double exact = result.min_distance;
+    for (const double slack : {0.0, 0.25, 1.0}) {
+      const double bound = lower_distance_bound(can, table, 1.0, slack);
+      EXPECT_LE(bound, exact + 1e-12) << "height " << height << ", slack " << slack;
+      EXPECT_GE(bound, exact / (1 + slack) - 1e-12) << "height " << height << ", slack " << slack;
+    }
+    EXPECT_NEAR(lower_distance_bound(can, table, exact / 2, 0.25), exact / 2, 1e-12) << "capped";
+  }
+}
 
 // A six-joint mesh arm from folded to a side grasp of a can standing on a table: the closed fingers
 // 0.4 mm from the can's sides at the goal. From the pinch no arm motion is free (RRT-Connect's goal
