@@ -1,6 +1,7 @@
 #include "collision_world.h"
 
 #include <algorithm>
+#include <limits>
 
 #include "error.h"
 
@@ -84,27 +85,34 @@ bool stop_at_first_contact(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, v
   return hit->other != nullptr;
 }
 
+// How far a pair is clear of each other from where it is measured: a fraction of the motion, and
+// whether behind as well as ahead.
+struct Advance {
+  double fraction;
+  bool both_sides;
+};
+
 // The fraction of a motion a pair may travel before it can touch (see free_until), given how
 // far the pair closes in at most over the whole motion and whether it may stay in contact. `within`
 // is the fraction that matters (the best one found so far): a pair that cannot touch sooner gives it
-// back. -1: they collide, or come closer than `contact` without leave to.
-double pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const Displacement& moves, bool in_contact,
-                     double contact, double within) {
+// back. A fraction of -1: they collide, or come closer than `contact` without leave to.
+Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const Displacement& moves, bool in_contact,
+                      double contact, double within) {
   const double closing = moves.length;
-  if (closing <= 0) return within;  // they keep their distance on this motion: free as at its start
+  if (closing <= 0) return {within, true};  // they keep their distance on this motion: free as at its start
   const Eigen::Vector3d reach = within * moves.along_axes;
   const fcl::AABBd &box_a = a.getAABB(), &box_b = b.getAABB();
   for (int e = 0; e < 3; ++e)  // their boxes cannot meet along this axis (a base on the floor moving level)
-    if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return within;
+    if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return {within, true};
   // A pair in contact is checked exactly, a contact step at a time, while its boxes are near: the
   // distance of two surfaces that nearly touch visits most pairs of their triangles.
   if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact)
-    return intersect(a, b) ? -1 : std::min(within, contact / closing);
+    return {intersect(a, b) ? -1 : std::min(within, contact / closing), false};
   const double d = distance_within(a, b, within * closing, contact);
-  if (d >= within * closing) return within;
-  if (!in_contact) return d < contact ? -1 : d / closing;
-  if (d >= contact) return d / closing;
-  return intersect(a, b) ? -1 : std::min(within, contact / closing);
+  if (d >= within * closing) return {within, true};
+  if (!in_contact) return {d < contact ? -1 : d / closing, true};
+  if (d >= contact) return {d / closing, true};
+  return {intersect(a, b) ? -1 : std::min(within, contact / closing), false};
 }
 
 struct AdvanceQuery {
@@ -112,16 +120,18 @@ struct AdvanceQuery {
   int part;
   const MotionProgress* progress;
   const Displacement* moves;
-  double contact, fraction;
+  double contact;
+  Advance advance;  // the least over the obstacles met so far
 };
 
 // Broadphase distance callback: `dist` is how near an obstacle must be to matter (FCL prunes farther ones).
 bool advance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<AdvanceQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  q->fraction = pair_fraction(*q->query, *other, *q->moves, q->progress->in_contact(q->part, other), q->contact, q->fraction);
-  if (q->fraction < 0) return true;
-  dist = q->fraction * q->moves->length;
+  const Advance pair = pair_fraction(*q->query, *other, *q->moves, q->progress->in_contact(q->part, other), q->contact, q->advance.fraction);
+  q->advance = {std::min(q->advance.fraction, pair.fraction), q->advance.both_sides && pair.both_sides};
+  if (q->advance.fraction < 0) return true;
+  dist = q->advance.fraction * q->moves->length;
   return false;
 }
 
@@ -428,8 +438,8 @@ void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const st
                                   MotionProgress& progress) const {
   progress.standing_contacts.clear();
   progress.moving_contacts.clear();
-  progress.part_clear_until.assign(moving_.size(), 0.0);
-  progress.pair_clear_until.assign(moving_pairs_.size(), 0.0);
+  progress.parts.assign(moving_.size(), Coverage{});
+  progress.pairs.assign(moving_pairs_.size(), Coverage{});
   for (const std::vector<RobotState>* states : {&start, &end}) {
     std::unique_ptr<Scratch> s = placed(*states);
     for (size_t k = 0; k < moving_.size(); ++k) {
@@ -443,27 +453,44 @@ void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const st
   }
 }
 
+bool Coverage::record(double t, double fraction, bool both_sides) {
+  constexpr double kAim = 0.7;  // of the last step: a shorter aim misses the known-clear end less often (kitchen arm: 38 -> 33 states a motion)
+  if (fraction <= 0) return false;
+  if ((both_sides ? t - fraction : t) <= clear_until) {
+    clear_until = std::max(clear_until, t + fraction);
+    next = both_sides ? clear_until + kAim * fraction : clear_until;
+  } else {
+    next = clear_until;
+  }
+  next = clear_until >= 1 ? std::numeric_limits<double>::infinity() : std::min(next, 1.0);
+  return true;
+}
+
+double MotionProgress::clear_until() const {
+  double until = 1;
+  for (const std::vector<Coverage>* all : {&parts, &pairs})
+    for (const Coverage& c : *all) until = std::min(until, c.clear_until);
+  return until;
+}
+
 double CollisionWorld::free_until(const std::vector<RobotState>& states, double t, const std::vector<std::vector<Displacement>>& link_moves,
                                   double contact, MotionProgress& progress) const {
   std::unique_ptr<Scratch> s = placed(states);
   auto moves = [&](int k) -> const Displacement& { return link_moves[moving_[k].robot][moving_[k].link]; };
-  double until = 1;
-  for (size_t k = 0; k < moving_.size() && until >= 0; ++k) {
-    double& clear = progress.part_clear_until[k];
-    if (clear <= t) {
-      if (moves(k).length <= 0) {
-        clear = 1;  // it stands still on this motion: free as at its start
-      } else {
-        AdvanceQuery q{s->objects[k].get(), static_cast<int>(k), &progress, &moves(k), contact, 1 - t};
-        broadphase_->distance(s->objects[k].get(), &q, advance_against);
-        clear = q.fraction < 0 ? -1 : t + q.fraction;
-      }
+  double next = std::numeric_limits<double>::infinity();
+  bool progressing = true;
+  for (size_t k = 0; k < moving_.size() && progressing; ++k) {
+    Coverage& c = progress.parts[k];
+    if (c.next <= t) {
+      AdvanceQuery q{s->objects[k].get(), static_cast<int>(k), &progress, &moves(k), contact, {std::max(1 - t, t - c.clear_until), true}};
+      if (moves(k).length > 0) broadphase_->distance(s->objects[k].get(), &q, advance_against);  // else it stands still: free as at its start
+      progressing = c.record(t, q.advance.fraction, q.advance.both_sides);
     }
-    until = clear < 0 ? -1 : std::min(until, clear);
+    next = std::min(next, c.next);
   }
-  for (size_t p = 0; p < moving_pairs_.size() && until >= 0; ++p) {
-    double& clear = progress.pair_clear_until[p];
-    if (clear <= t) {
+  for (size_t p = 0; p < moving_pairs_.size() && progressing; ++p) {
+    Coverage& c = progress.pairs[p];
+    if (c.next <= t) {
       const MovingPair& pair = moving_pairs_[p];
       const Displacement &a = moves(pair.a), &b = moves(pair.b);
       Displacement both{a.length + b.length, a.along_axes + b.along_axes, {}};
@@ -471,13 +498,14 @@ double CollisionWorld::free_until(const std::vector<RobotState>& states, double 
         both.length = a.by_joints[pair.joints_a] + b.by_joints[pair.joints_b];
         both.along_axes.setConstant(both.length);
       }
-      const double fraction = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, progress.in_contact(static_cast<int>(p)), contact, 1 - t);
-      clear = fraction < 0 ? -1 : t + fraction;
+      const Advance advance = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, progress.in_contact(static_cast<int>(p)), contact,
+                                            std::max(1 - t, t - c.clear_until));
+      progressing = c.record(t, advance.fraction, advance.both_sides);
     }
-    until = clear < 0 ? -1 : std::min(until, clear);
+    next = std::min(next, c.next);
   }
   return_scratch(std::move(s));
-  return until;
+  return progressing ? next : -1;
 }
 
 double CollisionWorld::clearance(const std::vector<RobotState>& states, double cap) const {

@@ -54,17 +54,30 @@ class PlacedObject : public fcl::CollisionObjectd {
   Eigen::Vector3d box_centre_, box_half_;  // the local box, its centre in the world
 };
 
-// A motion being checked (CollisionWorld::free_until): the pairs in contact at its ends, and up to
-// which fraction of it each moving part is known clear of the standing obstacles and each pair of
-// moving parts of each other.
+// How far along a motion a moving part (or a pair of them) is known clear, and where it is to be
+// measured next. A distance certifies the motion on both sides of where it is measured, so the
+// next measurement is aimed one step past the known-clear end: where the clearance changes slowly,
+// half as many measurements as steps from the end. When its step back falls short of that end, the
+// gap is measured from the end. An exact check (a pair in contact) certifies only ahead of it.
+struct Coverage {
+  double clear_until = 0, next = 0;
+  // A measurement at t: clear for `fraction` of the motion ahead (and behind, when both_sides).
+  // false: no progress (a collision, or no step).
+  bool record(double t, double fraction, bool both_sides);
+};
+
+// A motion being checked (CollisionWorld::free_until): the pairs in contact at its ends, and how far
+// each moving part is known clear of the standing obstacles and each pair of moving parts of each
+// other.
 struct MotionProgress {
   std::vector<std::pair<int, const void*>> standing_contacts;  // a moving part and a standing obstacle's FCL object
   std::vector<int> moving_contacts;                            // pairs of moving parts, by index
-  std::vector<double> part_clear_until, pair_clear_until;
+  std::vector<Coverage> parts, pairs;
   bool in_contact(int part, const void* standing) const {
     return std::find(standing_contacts.begin(), standing_contacts.end(), std::pair<int, const void*>{part, standing}) != standing_contacts.end();
   }
   bool in_contact(int pair) const { return std::find(moving_contacts.begin(), moving_contacts.end(), pair) != moving_contacts.end(); }
+  double clear_until() const;  // of the whole motion: every state before it is certified free
 };
 
 // A shape where it is now, for pictures.
@@ -114,13 +127,14 @@ class CollisionWorld {
   // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends
   // (a grasp, an object on its support, a base on the floor) may stay in contact along it.
   void begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, MotionProgress& progress) const;
-  // The robots at `states`, fraction t of the motion: how far along it everything is known clear,
-  // when each link's points move at most link_moves[robot][link] over the whole motion
-  // (MotionBound::link_displacements). What is not known clear at t is measured again: a pair is
-  // clear for its distance over the sum of its displacements (conservative advancement), or to the
-  // end when its boxes cannot meet along some axis. A pair in contact at an end and closer than
-  // `contact` is checked exactly instead, and clear for `contact` over its displacement.
-  // -1 when that exact check finds a collision, or another pair is closer than `contact`.
+  // The robots at `states`, fraction t of the motion, when each link's points move at most
+  // link_moves[robot][link] over the whole motion (MotionBound::link_displacements): what is due
+  // at t is measured (see Coverage), and the fraction where something is due next is returned
+  // (infinity: everything is clear to the end). A pair is clear for its distance over the sum of
+  // its displacements (conservative advancement), or everywhere when its boxes cannot meet along
+  // some axis. A pair in contact at an end and near is checked exactly instead, and clear for
+  // `contact` over its displacement. -1 when that exact check finds a collision, when another pair
+  // is closer than `contact`, or when nothing can progress.
   double free_until(const std::vector<RobotState>& states, double t, const std::vector<std::vector<Displacement>>& link_moves, double contact,
                     MotionProgress& progress) const;
   // The smallest distance between two things checked against each other at `states`, up to `cap`

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <vector>
 
 namespace kautham {
@@ -47,15 +48,25 @@ double first_collision_on_segment(const Scene& scene, const double* from, const 
   scene.states_from_controls(from, states);
   scene.states_from_controls(to, end_states);
   scene.world().begin_motion(states, end_states, contact, progress);
-  double free_until = 0;  // the last state reached, free
-  for (double t = 0; t < 1;) {
+  // Measured where something is due next, until all is clear to the end; a measurement ahead of
+  // what is known clear may send the next one back (see Coverage). What is before the first
+  // collision: the last state measured inside what is known clear and free itself (the end of what
+  // is known clear may touch; a pair in contact may touch between its exact checks).
+  thread_local std::vector<double> measured;
+  measured.clear();
+  auto last_free = [&] {
+    std::sort(measured.begin(), measured.end(), std::greater<double>());
+    for (const double t : measured)
+      if (t <= progress.clear_until() && scene.check(at(t)).free) return t;
+    return 0.0;
+  };
+  for (double t = 0; t <= 1;) {
+    measured.push_back(t);
     scene.states_from_controls(at(t), states);
-    const double clear_until = scene.world().free_until(states, t, link_moves, contact, progress);
-    if (clear_until <= t) return from_start ? free_until : t;  // a collision at t (or no progress: refused)
-    free_until = t;
-    t = clear_until;
+    t = scene.world().free_until(states, t, link_moves, contact, progress);
+    if (t < 0) return from_start ? last_free() : measured.back();  // a collision, or no progress: refused
   }
-  return end_free ? -1 : (from_start ? free_until : 1.0);
+  return end_free ? -1 : (from_start ? last_free() : 1.0);
 }
 
 // OMPL's valid_ and invalid_ counters are not kept: they would be a data race under a parallel planner.

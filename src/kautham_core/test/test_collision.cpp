@@ -1,12 +1,15 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <random>
 
 #include "fixtures.h"
 #include "geometry.h"
 #include "robot_model.h"
 #include "problem.h"
 #include "motion_validator.h"
+#include "planner.h"
 #include "scene.h"
 #include "session.h"
 
@@ -292,5 +295,45 @@ TEST(Collision, ThinMeshRobotDoesNotJumpAThinWall) {
     const double from[2] = {control_for_x(start), 0.5}, to[2] = {control_for_x(-start), 0.5};
     ASSERT_TRUE(scene.check(from).free && scene.check(to).free);
     EXPECT_GE(first_collision_on_segment(scene, from, to, resolution, false), 0) << "from x " << start;
+  }
+}
+
+// The motion check against a dense exact re-check, on random motions of up to 0.15 in control space
+// from free states: every motion it certifies is free at 2,000 states along it, and what it gives
+// as the free part of a refused motion (what RRT keeps of it) is free at 400 states. Also: refused
+// or certified alike whether or not the free part is asked for.
+TEST(Collision, MotionCheckAgreesWithADenseRecheck) {
+  for (const std::string& problem : {demo_file("tiago_kitchen_arm_A.xml"), std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/freeflyer/lshape_through_hole.xml"}) {
+    Scene scene(read_problem(problem));
+    const double resolution = MotionPlanner(scene).resolution();
+    const int n = scene.num_controls();
+    std::mt19937 rng(9);
+    std::uniform_real_distribution<double> u(0, 1);
+    std::vector<double> a(n), b(n), c(n);
+    auto free_along = [&](double until, int states) {
+      for (int s = 0; s <= states; ++s) {
+        for (int i = 0; i < n; ++i) c[i] = a[i] + (b[i] - a[i]) * until * s / states;
+        if (!scene.check(c.data()).free) return false;
+      }
+      return true;
+    };
+    int certified = 0, refused = 0;
+    while (certified + refused < 300) {
+      for (double& x : a) x = u(rng);
+      if (!scene.check(a.data()).free) continue;
+      for (int i = 0; i < n; ++i) b[i] = std::clamp(a[i] + (u(rng) - 0.5) * 0.3, 0.0, 1.0);
+      const double whole = first_collision_on_segment(scene, a.data(), b.data(), resolution, false);
+      const double free_part = first_collision_on_segment(scene, a.data(), b.data(), resolution, true);
+      ASSERT_EQ(whole < 0, free_part < 0) << problem;
+      if (whole < 0) {
+        ++certified;
+        EXPECT_TRUE(free_along(1, 2000)) << problem << ": a certified motion collides";
+      } else {
+        ++refused;
+        EXPECT_TRUE(free_along(free_part, 400)) << problem << ": the free part (to " << free_part << ") of a refused motion collides";
+      }
+    }
+    EXPECT_GT(certified, 30) << problem;
+    EXPECT_GT(refused, 30) << problem;
   }
 }
