@@ -9,9 +9,11 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -187,12 +189,22 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   ss.setStartAndGoalStates(start, target, 1e-9);
   const auto started = std::chrono::steady_clock::now();
   auto seconds_left = [&] { return max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
-  // Whether every motion of the path certifies within the time left (not: the time is up).
+  // Whether every motion of the path certifies within the time left (not: the time is up). The
+  // motions are independent: they are certified on every core (the checks are thread-safe).
   auto certified = [&](const og::PathGeometric& p) {
     if (!impl_->certify) return true;
-    for (size_t k = 1; k < p.getStateCount(); ++k)
-      if (seconds_left() <= 0 || !impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) return false;
-    return true;
+    std::atomic<size_t> next{1};
+    std::atomic<bool> all{true};
+    auto work = [&] {
+      for (size_t k; all && (k = next++) < p.getStateCount();)
+        if (seconds_left() <= 0 || !impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) all = false;
+    };
+    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), p.getStateCount());
+    std::vector<std::thread> helpers;
+    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
+    work();
+    for (std::thread& t : helpers) t.join();
+    return all.load();
   };
   // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
   // of each: OMPL's simplifyMax repeats until nothing changes, at many times the cost). A step
