@@ -156,14 +156,19 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline,
                                     const Progress& progress) {
   SearchResult result;
+  // The plan to the best state reached (latest agenda entry, then lowest h), kept when giving up:
+  // the fallback search starts from its states.
+  std::vector<int> best_plan;
+  std::pair<size_t, int> best_progress{0, Evaluation::kInfinity};
   auto give_up = [&](std::string why) {
     result.status = SearchResult::Status::GaveUp;
     result.why_gave_up = std::move(why);
+    result.plan = std::move(best_plan);
     return result;
   };
-  auto report = [&](int goal_distance, size_t entry) {
+  auto report = [&](const std::string& what, int goal_distance, size_t entry) {
     if (progress)
-      progress("EHC: goal distance " + std::to_string(goal_distance) + " (agenda entry " + std::to_string(entry + 1) + " of " +
+      progress("EHC: " + what + std::to_string(goal_distance) + " (agenda entry " + std::to_string(entry + 1) + " of " +
                std::to_string(agenda.size()) + "; states evaluated: " + std::to_string(h.evaluations()) + ")");
   };
   StateRegistry registry(static_cast<int>(task.facts.size()));
@@ -175,24 +180,37 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
   HelpfulActionOrder helpful_order(task);
   std::vector<int> added;
   std::vector<int> visited_in(1, -1);  // per state id: the breadth-first search that saw it
+  // Per state id: in a region a plateau search exhausted (no better state through helpful
+  // actions), for the current agenda entry. Searches from earlier states go around it.
+  std::vector<char> exhausted;
+  long backtrack_evaluations = 0;
   int bfs_count = 0;
   for (size_t entry = 0; entry < agenda.size(); ++entry) {
     const std::vector<int>& goal = agenda[entry];
     h.evaluate(registry.get(current), goal, added, eval);
     if (eval.h == Evaluation::kInfinity) return give_up("agenda entry " + std::to_string(entry + 1) + " is a dead end");
-    report(eval.h, entry);
+    report("goal distance ", eval.h, entry);
     helpful_order.order(goal, -1, eval);
-    int current_h = eval.h;
-    std::vector<int> current_helpful = eval.preferred;
+    // The states hill-climbing committed to in this entry, each with its h, helpful actions and
+    // the plan length that reached it: where it backs up to from an exhausted plateau.
+    struct Step { int state, h; std::vector<int> helpful; size_t plan_length; };
+    std::vector<Step> path{{current, eval.h, eval.preferred, result.plan.size()}};
+    std::fill(exhausted.begin(), exhausted.end(), 0);
     std::vector<char> is_goal(task.facts.size(), 0);
     for (int g : goal) is_goal[g] = 1;
-    while (current_h > 0) {
+    while (path.back().h > 0) {
+      const int current_h = path.back().h;
+      current = path.back().state;
+      if (std::make_pair(entry, -current_h) > std::make_pair(best_progress.first, -best_progress.second)) {
+        best_progress = {entry, current_h};
+        best_plan = result.plan;
+      }
       // Breadth-first search from current for a state of strictly better h.
       ++bfs_count;
       struct Node { int state, parent, action; std::vector<int> helpful; };
       std::vector<Node> nodes;
       std::deque<int> queue;
-      nodes.push_back({current, -1, -1, std::move(current_helpful)});
+      nodes.push_back({current, -1, -1, path.back().helpful});
       queue.push_back(0);
       if (visited_in.size() < registry.size()) visited_in.resize(registry.size() * 2, -1);
       visited_in[current] = bfs_count;
@@ -213,6 +231,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
           if (visited_in.size() <= static_cast<size_t>(child)) visited_in.resize(registry.size() * 2, -1);
           if (visited_in[child] == bfs_count) continue;
           visited_in[child] = bfs_count;
+          if (static_cast<size_t>(child) < exhausted.size() && exhausted[child]) continue;
           added.clear();
           const Word* child_state = registry.get(child);
           parent_state = registry.get(nodes[node].state);
@@ -227,51 +246,82 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
           if (eval.h < current_h) {
             found = static_cast<int>(nodes.size()) - 1;
             found_h = eval.h;
-            current_helpful = eval.preferred;
             break;
           }
           nodes.back().helpful = eval.preferred;
           queue.push_back(static_cast<int>(nodes.size()) - 1);
         }
       }
-      if (found < 0) return give_up("every state reachable from goal distance " + std::to_string(current_h) + " is worse");
+      if (found < 0) {
+        // Exhausted: no helpful path from current leads below current_h. Unlike FF, which gives up
+        // here, back up to the state before and search on from it around this region: a
+        // commitment the relaxation could not see through (a resource used up, an object consumed
+        // that was needed twice) is undone. Bounded by kMaxBacktrackEvaluations.
+        backtrack_evaluations += plateau_evaluations;
+        if (path.size() == 1 || backtrack_evaluations > kMaxBacktrackEvaluations)
+          return give_up("every state reachable from goal distance " + std::to_string(current_h) + " is worse");
+        if (exhausted.size() < registry.size()) exhausted.resize(registry.size() * 2, 0);
+        for (const Node& n : nodes) exhausted[n.state] = 1;
+        path.pop_back();
+        result.plan.resize(path.back().plan_length);
+        report("dead end at goal distance " + std::to_string(current_h) + ", back to goal distance ", path.back().h, entry);
+        continue;
+      }
       std::vector<int> steps;
       for (int n = found; nodes[n].parent >= 0; n = nodes[n].parent) steps.push_back(nodes[n].action);
       result.plan.insert(result.plan.end(), steps.rbegin(), steps.rend());
-      current = nodes[found].state;
-      current_h = found_h;
+      path.push_back({nodes[found].state, found_h, eval.preferred, result.plan.size()});
       added.clear();
-      if (current_h > 0) report(current_h, entry);
+      if (found_h > 0) report("goal distance ", found_h, entry);
     }
+    current = path.back().state;
   }
   result.status = SearchResult::Status::Solved;
   return result;
 }
 
-// FF's weighted A* uses 5; with our lazy evaluation 10 solves Freecell p19 (12 s, FF 30 s) where 5
-// times out, and the five fallback-heavy domains as a whole: 156 of 157 solved against 155.
-constexpr int kHeuristicWeight = 10;
-
-SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
-                               size_t memory_limit_bytes, const Progress& progress) {
+SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSettings& settings, const Deadline& deadline,
+                        size_t memory_limit_bytes, const Progress& progress) {
   SearchResult result;
   StateRegistry registry(static_cast<int>(task.facts.size()));
   const int words = registry.words();
   std::vector<Word> buffer(words);
   bool is_new;
-  const int start = registry.insert(initial_state(task, words).data(), is_new);
   struct Parent { int state, action, depth; };
-  std::vector<Parent> parents{{-1, -1, 0}};  // per state id
-  std::vector<char> expanded{0};
-  // Entries (h of the parent, insertion order, state): lazy evaluation at expansion.
-  using Entry = std::tuple<int, long, int>;
+  std::vector<Parent> parents;  // per state id
+  std::vector<char> expanded;
+  // Entries (key, insertion order, state): lazy evaluation, the key from the parent's h.
+  using Entry = std::tuple<long, long, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_all, open_preferred;
   long order = 0;
-  open_all.push({0, order++, start});
-  int best_h = Evaluation::kInfinity, boost = 0;
-  bool pick_preferred = false;
+  auto key = [&](int parent_h, int depth) { return settings.heuristic_weight == 0 ? long(parent_h) : long(settings.heuristic_weight) * parent_h + depth; };
   Evaluation eval;
   const std::vector<int> no_added;
+  // The initial state and the states along start_plan, each queued by its own h: the search goes
+  // on from the deepest of them first, and from the initial state when that leads nowhere.
+  std::vector<Word> state = initial_state(task, words);
+  int previous = -1;
+  for (size_t i = 0; i <= settings.start_plan.size(); ++i) {
+    const int action = i == 0 ? -1 : settings.start_plan[i - 1];
+    if (action >= 0) {
+      apply_action(task.actions[action], state.data(), buffer.data(), words);
+      state.swap(buffer);
+    }
+    const int id = registry.insert(state.data(), is_new);
+    if (is_new) {
+      parents.push_back({previous, action, previous < 0 ? 0 : parents[previous].depth + 1});
+      expanded.push_back(0);
+      int seed_h = 0;
+      if (!settings.start_plan.empty()) {
+        h.evaluate(state.data(), task.goal, no_added, eval);
+        seed_h = eval.h;
+      }
+      if (seed_h != Evaluation::kInfinity) open_all.push({key(seed_h, parents[id].depth), -static_cast<long>(i), id});
+    }
+    previous = id;
+  }
+  int best_h = Evaluation::kInfinity, boost = 0;
+  bool pick_preferred = false;
   std::vector<char> preferred_mark(task.actions.size(), 0);
   while (!open_all.empty() || !open_preferred.empty()) {
     if (deadline.passed()) { result.status = SearchResult::Status::TimeLimit; return result; }
@@ -283,13 +333,13 @@ SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Dea
     pick_preferred = !pick_preferred;
     if (boost > 0 && from_preferred) --boost;
     auto& open = from_preferred ? open_preferred : open_all;
-    const int state = std::get<2>(open.top());
+    const int s = std::get<2>(open.top());
     open.pop();
-    if (expanded[state]) continue;
-    expanded[state] = 1;
-    h.evaluate(registry.get(state), task.goal, no_added, eval);
+    if (expanded[s]) continue;
+    expanded[s] = 1;
+    h.evaluate(registry.get(s), task.goal, no_added, eval);
     if (eval.h == 0) {
-      for (int s = state; parents[s].state >= 0; s = parents[s].state) result.plan.push_back(parents[s].action);
+      for (int t = s; parents[t].state >= 0; t = parents[t].state) result.plan.push_back(parents[t].action);
       std::reverse(result.plan.begin(), result.plan.end());
       result.status = SearchResult::Status::Solved;
       return result;
@@ -297,22 +347,21 @@ SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Dea
     if (eval.h == Evaluation::kInfinity) continue;
     if (eval.h < best_h) {
       best_h = eval.h;
-      boost += 1000;
+      boost += kPreferredBoost;
       if (progress)
-        progress("BFS: best goal distance " + std::to_string(best_h) + " at depth " + std::to_string(parents[state].depth) +
+        progress("BFS: best goal distance " + std::to_string(best_h) + " at depth " + std::to_string(parents[s].depth) +
                  " (states evaluated: " + std::to_string(h.evaluations()) + ")");
     }
     for (int a : eval.preferred) preferred_mark[a] = 1;
     for (int a : eval.applicable) {
-      apply_action(task.actions[a], registry.get(state), buffer.data(), words);
+      apply_action(task.actions[a], registry.get(s), buffer.data(), words);
       const int child = registry.insert(buffer.data(), is_new);
       if (!is_new) continue;
-      const int depth = parents[state].depth + 1;
-      parents.push_back({state, a, depth});
-      const int key = kHeuristicWeight * eval.h + depth;  // g + 10 h
+      const int depth = parents[s].depth + 1;
+      parents.push_back({s, a, depth});
       expanded.push_back(0);
-      open_all.push({key, order, child});
-      if (preferred_mark[a]) open_preferred.push({key, order, child});
+      open_all.push({key(eval.h, depth), order, child});
+      if (preferred_mark[a]) open_preferred.push({key(eval.h, depth), order, child});
       ++order;
     }
     for (int a : eval.preferred) preferred_mark[a] = 0;

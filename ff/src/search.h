@@ -45,20 +45,35 @@ class HelpfulActionOrder {
 };
 
 // Enforced hill-climbing over preferred actions in HelpfulActionOrder, with breadth-first search out of plateaus and
-// added-goal deletion, run on each agenda entry in turn. GaveUp when a breadth-first search
-// exhausts its space or evaluates more than kMaxPlateauEvaluations states (FF would search the
-// plateau to its end; in Blocksworld that takes minutes where best-first search takes
-// milliseconds): the caller then falls back to a complete search.
+// added-goal deletion, run on each agenda entry in turn. When a breadth-first search exhausts its
+// space (no helpful path leads to a better state), hill-climbing backs up to the state it came from
+// and searches on from there around the exhausted region (FF gives up here), until the
+// plateau searches that ended so have evaluated kMaxBacktrackEvaluations states. GaveUp when
+// backing up is not possible or over that budget, or when a breadth-first search evaluates more than
+// kMaxPlateauEvaluations states (FF would search the plateau to its end; in Blocksworld that takes
+// minutes where best-first search takes milliseconds): the caller then falls back to a complete
+// search. On GaveUp, plan leads to the best state reached (latest agenda entry, then lowest h).
 constexpr long kMaxPlateauEvaluations = 2000;
+constexpr long kMaxBacktrackEvaluations = 10000;
 SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
                                     const std::vector<std::vector<int>>& agenda, const Deadline& deadline,
                                     const Progress& progress = {});
 
-// Complete best-first search ordered by g + 10 h (FF's weighted A* uses 5), with lazy evaluation and two
-// open lists (all successors, successors by preferred actions), the preferred one boosted after each
-// progress in h.
+// Complete best-first search with lazy evaluation (a state is queued by its parent's h and
+// evaluated when expanded) and two open lists, all successors and successors by preferred actions;
+// the preferred one is taken every other time, and kPreferredBoost times in a row after each new
+// best h (as Fast Downward's lazy search with preferred operators).
+constexpr int kPreferredBoost = 1000;
+struct BestFirstSettings {
+  // Open-list key: heuristic_weight * h + g, or h alone (greedy best-first search) when 0.
+  int heuristic_weight = 0;
+  // Actions from the initial state (what hill-climbing reached): the states along them are queued
+  // by their own h before the search starts, so it goes on from the best of them first. The initial
+  // state is always queued, so the search stays complete.
+  std::vector<int> start_plan;
+};
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
-SearchResult weighted_best_first(const GroundTask& task, Evaluator& h, const Deadline& deadline,
-                               size_t memory_limit_bytes = 0, const Progress& progress = {});
+SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSettings& settings, const Deadline& deadline,
+                        size_t memory_limit_bytes = 0, const Progress& progress = {});
 
 }  // namespace ff

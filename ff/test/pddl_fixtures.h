@@ -1,6 +1,8 @@
 // Small PDDL tasks with hand-checked properties, shared by the task planner's tests.
 #pragma once
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace ff::test {
 
@@ -114,6 +116,108 @@ inline std::string corridor_adl_problem(int rooms, int boxes) {
   for (int i = 4; i <= rooms; i += 5) init += " (locked r" + std::to_string(i) + ")";
   return "(define (problem corridor) (:domain corridor-adl) (:objects" + objects + ") (:init " + init + ") (:goal (and" +
          goal + ")))";
+}
+
+
+// Compiled ADL in the shape of issue 23: an item is chosen at most once ((not (chosen ?x)) in the
+// precondition, (chosen ?x) in the effect) and each choice steps a counter down ((num ?l2)
+// (next ?l1 ?l2) -> (num ?l1), not (num ?l2)), so only a few items can be chosen; combine makes an
+// item of two available ones and deletes them; the goal is a disjunction of products (compiled to
+// a goal atom). The relaxation sees neither the counter (a level once reached stays) nor that an
+// item is consumed: a product needing one item twice, or more items than can be chosen, looks
+// reachable.
+inline const std::string kCraftDomain = R"(
+(define (domain craft) (:requirements :adl :typing)
+ (:types item level)
+ (:predicates (raw ?x - item) (chosen ?x - item) (available ?x - item)
+              (num ?l - level) (next ?l1 ?l2 - level) (recipe ?a ?b ?c - item))
+ (:action choose :parameters (?x - item ?l1 ?l2 - level)
+   :precondition (and (raw ?x) (not (chosen ?x)) (num ?l2) (next ?l1 ?l2))
+   :effect (and (chosen ?x) (available ?x) (num ?l1) (not (num ?l2))))
+ (:action combine :parameters (?a ?b ?c - item)
+   :precondition (and (recipe ?a ?b ?c) (available ?a) (available ?b))
+   :effect (and (available ?c) (not (available ?a)) (not (available ?b)))))
+)";
+
+struct CraftTask {
+  struct Recipe { int a, b, c; };
+  int choices = 0;              // how many raw items can be chosen (levels l0..l<choices>)
+  int raw = 0, base = 0;        // items 0..raw-1 are raw (r<i>), then base items (b<i>, available initially)
+  int items = 0;                // then made items (m<i>)
+  std::vector<Recipe> recipes;
+  std::vector<int> products;    // the goal: any one of them available
+
+  std::string item(int i) const {
+    if (i < raw) return "r" + std::to_string(i);
+    if (i < raw + base) return "b" + std::to_string(i - raw);
+    return "m" + std::to_string(i - raw - base);
+  }
+  std::string problem() const {
+    std::string objects, init = "(num l" + std::to_string(choices) + ")", goal;
+    for (int i = 0; i < items; ++i) objects += " " + item(i);
+    objects += " - item";
+    for (int l = 0; l <= choices; ++l) objects += " l" + std::to_string(l);
+    for (int l = 0; l < choices; ++l) init += " (next l" + std::to_string(l) + " l" + std::to_string(l + 1) + ")";
+    for (int i = 0; i < raw; ++i) init += " (raw " + item(i) + ")";
+    for (int i = raw; i < raw + base; ++i) init += " (available " + item(i) + ")";
+    for (const Recipe& r : recipes) init += " (recipe " + item(r.a) + " " + item(r.b) + " " + item(r.c) + ")";
+    for (int p : products) goal += " (available " + item(p) + ")";
+    return "(define (problem craft) (:domain craft) (:objects" + objects + " - level) (:init " + init + ") (:goal (or" + goal +
+           ")))";
+  }
+};
+
+// 2 * choices raw items and 4 base items; `real` products each of choices - slack distinct raw
+// items and up to 3 base items, and `traps` products of trap_raw raw items one of which is needed
+// twice (unreachable, but relaxed as cheap), each made by combining its inputs pairwise in a random
+// order. Deterministic in seed.
+inline CraftTask craft_task(int choices, int slack, int real, int traps, int trap_raw, unsigned seed) {
+  CraftTask t;
+  t.choices = choices;
+  t.raw = 2 * choices;
+  t.base = 4;
+  t.items = t.raw + t.base;
+  unsigned long long state = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+  auto next = [&](int n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((state >> 33) % static_cast<unsigned long long>(n));
+  };
+  auto sample = [&](int from, int count, int n) {  // count distinct items of from..from+n-1
+    std::vector<int> pool(n);
+    for (int i = 0; i < n; ++i) pool[i] = from + i;
+    for (int i = 0; i < count; ++i) std::swap(pool[i], pool[i + next(n - i)]);
+    pool.resize(count);
+    return pool;
+  };
+  auto take = [&](std::vector<int>& inputs) {
+    const int i = next(static_cast<int>(inputs.size())), item = inputs[i];
+    inputs.erase(inputs.begin() + i);
+    return item;
+  };
+  auto make = [&](std::vector<int> inputs) {  // distinct inputs
+    while (inputs.size() > 1) {
+      const int a = take(inputs), b = take(inputs);
+      t.recipes.push_back({a, b, t.items});
+      inputs.push_back(t.items++);
+    }
+    return inputs[0];
+  };
+  for (int i = 0; i < real; ++i) {
+    std::vector<int> inputs = sample(0, choices - slack, t.raw), extra = sample(t.raw, next(4), t.base);
+    inputs.insert(inputs.end(), extra.begin(), extra.end());
+    t.products.push_back(make(inputs));
+  }
+  for (int i = 0; i < traps; ++i) {
+    std::vector<int> inputs = sample(0, trap_raw, t.raw);
+    const int twice = inputs.back();
+    inputs.pop_back();
+    std::vector<int> left(inputs.begin(), inputs.begin() + inputs.size() / 2), right(inputs.begin() + inputs.size() / 2, inputs.end());
+    left.push_back(twice);
+    right.push_back(twice);
+    t.recipes.push_back({make(left), make(right), t.items});
+    t.products.push_back(t.items++);
+  }
+  return t;
 }
 
 }  // namespace ff::test

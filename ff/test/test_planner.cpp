@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <limits>
 #include <fstream>
@@ -45,7 +47,8 @@ std::string toggles(int n, std::string& problem) {
 }  // namespace
 
 TEST(Planner, SolvesStripsAndAdlTasksWithValidPlans) {
-  for (SearchMode mode : {SearchMode::EhcThenBestFirst, SearchMode::BestFirst}) {
+  for (const SearchName& search : search_names()) {
+    const SearchMode mode = search.mode;
     PlanOptions o;
     o.mode = mode;
     PlanResult sussman = plan_and_validate(test::kBlocksDomain, test::kSussman, o);
@@ -101,7 +104,8 @@ TEST(Planner, AnAtomAddedAndDeletedUnderOtherConditionsKeepsItsComplementTheNega
     (:action prep :parameters () :precondition (p) :effect (ready))
     (:action use :parameters () :precondition (and (not (p)) (ready)) :effect (done))))";
   const std::string problem = "(define (problem x) (:domain flip) (:init) (:goal (done)))";
-  for (SearchMode mode : {SearchMode::EhcThenBestFirst, SearchMode::BestFirst}) {
+  for (const SearchName& search : search_names()) {
+    const SearchMode mode = search.mode;
     PlanOptions o;
     o.mode = mode;
     PlanResult r = plan_and_validate(domain, problem, o);
@@ -167,6 +171,78 @@ TEST(Planner, CompiledAdlLiftAgreesWithAnIndependentPlanner) {
     EXPECT_LE(r.plan.size(), std::stoul(optimal) * 3 / 2) << name;
   }
   EXPECT_EQ(problems, 16);
+}
+
+// The optimal plan length of a craft task, by breadth-first search over its own states (items
+// available, items chosen, choices left) as the domain's text defines them: independent of the
+// parser, the grounding and the searches. -1: unsolvable.
+int craft_optimal_length(const test::CraftTask& t) {
+  // A state: one byte per item (available), one per raw item (chosen), then the choices left.
+  std::string start(t.items + t.raw + 1, 0);
+  for (int i = t.raw; i < t.raw + t.base; ++i) start[i] = 1;
+  start.back() = static_cast<char>(t.choices);
+  std::map<std::string, int> depth{{start, 0}};
+  std::deque<std::string> queue{start};
+  while (!queue.empty()) {
+    const std::string s = queue.front();
+    queue.pop_front();
+    const int d = depth[s];
+    for (int p : t.products)
+      if (s[p]) return d;
+    std::vector<std::string> next;
+    for (int x = 0; x < t.raw && s.back() > 0; ++x)
+      if (!s[t.items + x]) {
+        std::string n = s;
+        n[t.items + x] = n[x] = 1;
+        --n.back();
+        next.push_back(n);
+      }
+    for (const test::CraftTask::Recipe& r : t.recipes)
+      if (s[r.a] && s[r.b]) {
+        std::string n = s;
+        n[r.a] = n[r.b] = 0;
+        n[r.c] = 1;
+        next.push_back(n);
+      }
+    for (const std::string& n : next)
+      if (depth.emplace(n, d + 1).second) queue.push_back(n);
+  }
+  return -1;
+}
+
+TEST(Planner, HillClimbingBacksOutOfDeadEndsOfChosenOnceItems) {
+  // Issue 23's shape: hill-climbing heads for a product the relaxation finds cheap, chooses its
+  // items until no choice is left, and the plateau search there finds only worse states. It backs
+  // up and searches on from the states before. Plans are valid, no shorter than the optimum of an
+  // independent search and at most half as long again; unsolvable tasks are proven so.
+  int solvable = 0, unsolvable = 0, by_hill_climbing = 0, backed_up = 0;
+  for (unsigned seed = 1; seed <= 44; ++seed) {
+    // Seeds past 40: traps only.
+    const test::CraftTask task = test::craft_task(5, 0, seed <= 40 ? 2 : 0, 3, 4, seed);
+    const int optimal = craft_optimal_length(task);
+    PlanOptions o;
+    bool backs_up = false;
+    o.progress = [&](const std::string& line) { backs_up = backs_up || line.find("EHC: dead end at goal distance") == 0; };
+    const PlanResult r = plan_and_validate(test::kCraftDomain, task.problem(), o);
+    if (optimal < 0) {
+      EXPECT_EQ(r.status, PlanStatus::Unsolvable) << seed;
+      ++unsolvable;
+      continue;
+    }
+    ASSERT_EQ(r.status, PlanStatus::Solved) << seed << ": " << r.message;
+    EXPECT_GE(r.plan.size(), static_cast<size_t>(optimal)) << seed;
+    EXPECT_LE(r.plan.size(), static_cast<size_t>(optimal) * 3 / 2) << seed;
+    ++solvable;
+    by_hill_climbing += r.search == "EHC";
+    backed_up += backs_up && r.search == "EHC";
+  }
+  std::printf("craft: %d solvable, %d unsolvable, %d by hill-climbing (%d after backing up)\n", solvable, unsolvable,
+              by_hill_climbing, backed_up);
+  EXPECT_EQ(solvable, 40);
+  EXPECT_EQ(unsolvable, 4);
+  // Giving up at the first exhausted plateau, as FF does: 21 by hill-climbing.
+  EXPECT_GE(by_hill_climbing, 25);
+  EXPECT_GE(backed_up, 4);
 }
 
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {

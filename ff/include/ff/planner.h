@@ -7,8 +7,10 @@
 namespace ff {
 
 enum class SearchMode {
-  EhcThenBestFirst,  // FF's default: enforced hill-climbing, complete best-first search if it fails
-  BestFirst,         // greedy best-first search only
+  EhcThenGreedy,    // enforced hill-climbing; if it gives up, greedy best-first search that goes on from the states it reached
+  EhcThenWeighted,  // enforced hill-climbing; if it gives up, best-first search on g + 10 h from the initial state (as FF)
+  Greedy,           // greedy best-first search only
+  Weighted,         // best-first search on g + 10 h only
 };
 
 // The searches by the names the command line (-s) and the node (search) take; the first is the default.
@@ -19,11 +21,11 @@ struct SearchName {
 };
 const std::vector<SearchName>& search_names();
 const SearchName* find_search(const std::string& name);  // nullptr when unknown
-std::string known_search_names();                          // "'ehc' or 'bfs'", for messages
+std::string known_search_names();                          // "'ehc', 'bfs' or ...", for messages
 
 struct PlanOptions {
   double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
-  SearchMode mode = SearchMode::EhcThenBestFirst;
+  SearchMode mode = SearchMode::EhcThenGreedy;  // search_names()[0]
   bool goal_agenda = true;
   double memory_limit_mb = 1536;  // for the best-first search's states and open lists; <= 0: none
   // Called with a line (no newline) when a search's best goal distance improves and when enforced
