@@ -164,13 +164,15 @@ PlanResult plan_text(const std::string& domain_text, const std::string& problem_
 }
 
 const std::vector<SearchName>& search_names() {
+  // The default (first) solves most of the suite: of the 27 instances where hill-climbing gives
+  // up, the greedy fallback is faster on 19 but loses Freecell p18 (docs/benchmarks.md).
   static const std::vector<SearchName> names = {
-      {"ehc", SearchMode::EhcThenGreedy,
+      {"ehc", SearchMode::EhcThenWeighted,
+       "enforced hill-climbing, then best-first search on g + 10 h from the initial state if it gives up"},
+      {"ehc-gbfs", SearchMode::EhcThenGreedy,
        "enforced hill-climbing, then greedy best-first search from the states it reached if it gives up"},
-      {"ehc-wbfs", SearchMode::EhcThenWeighted,
-       "enforced hill-climbing, then best-first search on g + 10 h from the initial state if it gives up (as FF)"},
-      {"bfs", SearchMode::Greedy, "greedy best-first search only"},
-      {"wbfs", SearchMode::Weighted, "best-first search on g + 10 h only"},
+      {"bfs", SearchMode::Weighted, "best-first search on g + 10 h only"},
+      {"gbfs", SearchMode::Greedy, "greedy best-first search only"},
   };
   return names;
 }

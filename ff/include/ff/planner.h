@@ -25,7 +25,7 @@ std::string known_search_names();                          // "'ehc', 'bfs' or .
 
 struct PlanOptions {
   double time_limit = 0;  // seconds of wall time for the whole call; <= 0: none
-  SearchMode mode = SearchMode::EhcThenGreedy;  // search_names()[0]
+  SearchMode mode = SearchMode::EhcThenWeighted;  // search_names()[0]
   bool goal_agenda = true;
   double memory_limit_mb = 1536;  // for the best-first search's states and open lists; <= 0: none
   // Called with a line (no newline) when a search's best goal distance improves and when enforced
