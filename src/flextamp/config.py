@@ -19,6 +19,9 @@ from flextamp.feedback import FeedbackRule, read_rules
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
 FLOAT32_MAX = 3.4028234663852886e38
+# No DTD is loaded and no entity resolved, from files or the network: an entity naming
+# file:///etc/passwd would otherwise be quoted back in an error or sent to a server.
+PARSER = etree.XMLParser(resolve_entities=False, load_dtd=False, no_network=True)
 
 
 @dataclass
@@ -90,6 +93,30 @@ def not_regular(path) -> Optional[str]:
     kinds = [(stat.S_ISDIR, "a directory"), (stat.S_ISFIFO, "a FIFO"), (stat.S_ISCHR, "a character device"),
              (stat.S_ISBLK, "a block device"), (stat.S_ISSOCK, "a socket")]
     return next((name for test, name in kinds if test(mode)), None if stat.S_ISREG(mode) else "not a regular file")
+
+
+def _refuse_entities(path):
+    """A ConfigError when the file declares entities, at the first declaration's line."""
+    with open(path, "rb") as f:
+        text = f.read()
+    at = text.find(b"<!ENTITY")
+    if at >= 0:
+        line = text.count(b"\n", 0, at) + 1
+        raise ConfigError(f"{path}:{line}: declares an entity (<!ENTITY ...>): entities and "
+                          "DTDs are not read (they could name other files or expand without end); write the text out")
+
+
+def parse_xml(path):
+    """The lxml document of a user's XML file; entity declarations are refused, naming their line,
+    and malformed XML names the line."""
+    try:
+        doc = etree.parse(path, PARSER)
+    except etree.XMLSyntaxError as e:
+        _refuse_entities(path)  # libxml2 names an entity's effect ("entity reference loop"), not its cause
+        raise ConfigError(f"{path}:{e.lineno}: malformed XML: {e.msg}")
+    if doc.docinfo.internalDTD is not None:
+        _refuse_entities(path)
+    return doc
 
 
 def excerpt(text, limit=40):
@@ -269,10 +296,7 @@ def read_config(path: str) -> Config:
         raise ConfigError(f"{path}: is {what}, not a configuration file")
     if not os.path.exists(path):
         raise ConfigError(f"{path}: no such configuration file")
-    try:
-        doc = etree.parse(path)
-    except etree.XMLSyntaxError as e:
-        raise ConfigError(f"{path}:{e.lineno}: malformed XML: {e.msg}")
+    doc = parse_xml(path)
     schema_doc = etree.parse(SCHEMA)
     schema = etree.RelaxNG(schema_doc)
     if not schema.validate(doc):

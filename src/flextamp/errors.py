@@ -23,6 +23,18 @@ class ServerLost(Exception):
     """A server did not answer or stopped answering (exit 4)."""
 
 
+class ServerBusy(ServerLost):
+    """The motion server's scene is held by another client (exit 4)."""
+
+
+class SceneLost(ServerLost):
+    """Another caller changed the motion server's scene during the run: no result of it stands (exit 4)."""
+
+
+class OutputError(Exception):
+    """The task file or the report could not be written (exit 5), naming the file and why."""
+
+
 @dataclass(frozen=True)
 class Collision:
     """What CheckCollision found: its message ("redcan (attached) collides with counterA") and the

@@ -6,8 +6,8 @@ from typing import List, Optional
 
 from lxml import etree
 
-from flextamp.config import not_regular
-from flextamp.errors import ConfigError
+from flextamp.config import not_regular, parse_xml
+from flextamp.errors import ConfigError, OutputError
 
 
 @dataclass
@@ -24,14 +24,37 @@ def _numbers(values):
 
 
 def check_destination(path):
-    """A task file can be written at path: its folder exists, and no directory, device or FIFO is
-    in the way (a rename would replace it). Checked before any planning."""
+    """A task file can be written at path: its folder exists and takes new files (not read-only),
+    and no directory, device or FIFO is in the way (a rename would replace it). Checked before any
+    planning."""
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
         raise ConfigError(f"--out {path}: the folder {folder} does not exist")
     what = not_regular(path)
     if what:
         raise ConfigError(f"--out {path}: is {what}; name a file (the task file is written whole, replacing it)")
+    try:  # as the writing will: permissions alone do not tell (root, read-only mounts)
+        fd, probe = tempfile.mkstemp(prefix=".flextamp-", dir=folder)
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as e:
+        raise ConfigError(f"--out {path}: cannot write in {folder}: {e.strerror}")
+
+
+def _same_file(a, b):
+    if os.path.realpath(a) == os.path.realpath(b):
+        return True
+    try:
+        return os.path.samefile(a, b)  # hard links
+    except OSError:
+        return False
+
+
+def check_not_an_input(path, inputs, what):
+    """An output is none of the files the run reads: they would be overwritten."""
+    for given in inputs:
+        if given and _same_file(path, given):
+            raise ConfigError(f"--out: {path} is {given}, {what}: it would be overwritten; name another file")
 
 
 def write_task(path, kautham_problem, objects, segments):
@@ -49,22 +72,32 @@ def write_task(path, kautham_problem, objects, segments):
     write_whole(path, etree.tostring(root, pretty_print=True, xml_declaration=True, encoding="UTF-8"))
 
 
-def write_whole(path, data: bytes):
-    """Written to a temporary file in the same folder, then renamed: a reader never sees half a file."""
+def write_whole(path, data: bytes, what="the task file"):
+    """Written to a temporary file in the same folder, then renamed: a reader never sees half a
+    file. Its mode is the umask's (mkstemp's own is 0600), as other programs write. OutputError
+    says which file could not be written and why (a full disk)."""
     folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".flextamp-", suffix=os.path.splitext(path)[1], dir=folder)
     try:
+        fd, tmp = tempfile.mkstemp(prefix=".flextamp-", suffix=os.path.splitext(path)[1], dir=folder)
+    except OSError as e:
+        raise OutputError(f"{what} {path}: {e.strerror}") from None
+    try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)
         with os.fdopen(fd, "wb") as f:
             f.write(data)
         os.replace(tmp, path)
-    except BaseException:
+    except BaseException as e:
         os.unlink(tmp)
+        if isinstance(e, OSError):
+            raise OutputError(f"{what} {path}: {e.strerror}") from None
         raise
 
 
 def read_task(path):
     """(objects, segments) of a task file, for checks and pictures."""
-    root = etree.parse(path).getroot()
+    root = parse_xml(path).getroot()
     objects = [(o.get("object"), [float(x) for x in o.text.split()]) for o in root.find("Initialstate").iterfind("Object")]
     segments = []
     for e in root:

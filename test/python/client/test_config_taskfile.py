@@ -120,3 +120,67 @@ def test_a_broken_pddl_file_is_a_configuration_error_with_the_parse_error():
     assert isinstance(e, ConfigError) and str(e).startswith("/a/domain.pddl:6:19: predicate 'at'")
     e = planning_failure("goal unreachable", "/a/domain.pddl", "/a/p.pddl")
     assert isinstance(e, TaskPlanningError) and "no plan for /a/p.pddl: goal unreachable" in str(e)
+
+
+# Entities (issue 24, items 4 and 14): none is read, whichever kind, and the refusal names the cause.
+EXTERNAL_GENERAL = '<!DOCTYPE Config [<!ENTITY x SYSTEM "file:///etc/passwd">]>\n'
+BILLION_LAUGHS = ('<!DOCTYPE Config [<!ENTITY a "aaaaaaaaaa">' + "".join(
+    f'<!ENTITY {n} "{("&" + p + ";") * 10}">' for p, n in zip("abcdefgh", "bcdefghi")) + "]>\n")
+
+
+def external_parameter(tmp_path):
+    """The DTD defines an entity from another file, reached through a parameter entity."""
+    (tmp_path / "evil.dtd").write_text('<!ENTITY % f SYSTEM "file:///etc/passwd"><!ENTITY % e "<!ENTITY x \'%f;\'>"> %e;')
+    return f'<!DOCTYPE Config [<!ENTITY % p SYSTEM "file://{tmp_path}/evil.dtd"> %p;]>\n'
+
+
+@pytest.mark.parametrize("doctype", ["general", "parameter", "laughs"])
+def test_entities_are_not_read_and_the_refusal_names_them(config_file, tmp_path, doctype):
+    declaration = {"general": EXTERNAL_GENERAL, "laughs": BILLION_LAUGHS}.get(doctype) or external_parameter(tmp_path)
+    use = "&i;" if doctype == "laughs" else "&x;"
+    text = PAPER_STYLE.replace('<?xml version="1.0"?>\n', '<?xml version="1.0"?>\n' + declaration)
+    config_file.write_text(text.replace('kthname="can"', f'kthname="{use}"'))
+    with pytest.raises(ConfigError) as e:
+        read_config(str(config_file))
+    assert str(e.value).startswith(f"{config_file}:2: declares an entity (<!ENTITY ...>)")
+    assert "root:" not in str(e.value)
+
+
+def test_an_output_that_is_an_input_is_refused(tmp_path):
+    from flextamp.taskfile import check_not_an_input
+    config = tmp_path / "config.xml"
+    config.write_text("x")
+    os.link(config, tmp_path / "hard.xml")
+    for same in (config, tmp_path / "." / "config.xml", tmp_path / "hard.xml"):
+        with pytest.raises(ConfigError, match=rf"--out: {same} is {config}, an input of the run: it would be overwritten"):
+            check_not_an_input(str(same), [str(config)], "an input of the run")
+    check_not_an_input(str(tmp_path / "task.xml"), [str(config)], "an input of the run")
+
+
+def test_a_folder_that_takes_no_new_file_is_refused_before_planning():
+    from flextamp.taskfile import check_destination
+    with pytest.raises(ConfigError, match=r"--out /proc/task.xml: cannot write in /proc: "):
+        check_destination("/proc/task.xml")  # as root too: permissions alone would say yes
+
+
+def test_a_failed_write_says_which_file_and_why_and_leaves_nothing(tmp_path, monkeypatch):
+    from flextamp.errors import OutputError
+    from flextamp.taskfile import write_whole
+
+    def full(*_):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(os, "replace", full)
+    with pytest.raises(OutputError, match=r"the report .*t.json: No space left on device"):
+        write_whole(str(tmp_path / "t.json"), b"{}", "the report")
+    assert list(tmp_path.iterdir()) == []
+
+
+@pytest.mark.parametrize("umask, mode", [(0o022, 0o644), (0o077, 0o600), (0o002, 0o664)])
+def test_files_written_have_the_umasks_mode(tmp_path, umask, mode):
+    from flextamp.taskfile import write_whole
+    previous = os.umask(umask)
+    try:
+        write_whole(str(tmp_path / "task.xml"), b"<Task/>")
+    finally:
+        os.umask(previous)
+    assert (tmp_path / "task.xml").stat().st_mode & 0o777 == mode
