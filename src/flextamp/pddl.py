@@ -1,6 +1,6 @@
 """Just enough PDDL for binding: each action's parameters (name, type) in order, read from the
-domain. The planner is the judge of the domain's syntax; what this reader cannot follow it skips."""
-import copy
+domain. The planner is the judge of the domain's syntax; what this reader cannot follow it skips.
+Trees are walked without recursion: formulas nest as deep as the planner accepts (1000)."""
 import re
 from typing import Dict, List, Tuple
 
@@ -70,7 +70,26 @@ def parse(text):
 
 
 def dump(tree):
-    return tree if isinstance(tree, str) else "(" + " ".join(dump(t) for t in tree) + ")"
+    if isinstance(tree, str):
+        return tree
+    parts, stack = ["("], [iter(tree)]
+    first = [True]              # per open list: nothing written in it yet
+    while stack:
+        item = next(stack[-1], None)
+        if item is None:
+            stack.pop()
+            first.pop()
+            parts.append(")")
+            continue
+        parts.append("" if first[-1] else " ")
+        first[-1] = False
+        if isinstance(item, str):
+            parts.append(item)
+        else:
+            parts.append("(")
+            stack.append(iter(item))
+            first.append(True)
+    return "".join(parts)
 
 
 def ground_fact(text):
@@ -94,10 +113,22 @@ def _substitute(tree, mapping):
     """The formula with parameters replaced by objects; a quantifier's own variables are left."""
     if isinstance(tree, str):
         return mapping.get(tree.lower(), tree)
-    if len(tree) == 3 and isinstance(tree[0], str) and tree[0].lower() in ("forall", "exists"):
-        bound = {t.lower() for t in tree[1] if t.startswith("?")}
-        return [tree[0], tree[1], _substitute(tree[2], {k: v for k, v in mapping.items() if k not in bound})]
-    return [_substitute(t, mapping) for t in tree]
+    result = []
+    pending = [(tree, result, mapping)]    # (source list, its copy being filled, mapping in force)
+    while pending:
+        source, target, names = pending.pop()
+        children = source
+        if len(source) == 3 and isinstance(source[0], str) and source[0].lower() in ("forall", "exists"):
+            bound = {t.lower() for t in source[1] if t.startswith("?")}
+            target += [source[0], source[1]]
+            children, names = source[2:], {k: v for k, v in names.items() if k not in bound}
+        for t in children:
+            if isinstance(t, str):
+                target.append(names.get(t.lower(), t))
+            else:
+                target.append([])
+                pending.append((t, target[-1], names))
+    return result
 
 
 def _conjunction(*parts):
@@ -111,7 +142,7 @@ def replanning_task(domain_text, problem_text, prefix, facts):
     gives)."""
     domain, problem = parse(domain_text), parse(problem_text)
     actions = {t[1].lower(): t for t in domain if isinstance(t, list) and len(t) > 1 and str(t[0]).lower() == ":action"}
-    originals = {name: copy.deepcopy(_slots(action)) for name, action in actions.items()}
+    originals = {name: _slots(action) for name, action in actions.items()}  # below, actions get new slots; none is changed
     n = len(prefix)
     stage = lambda k: [f"{_STAGE}{k}"]  # noqa: E731
     predicates = _section(domain, ":predicates")
@@ -122,8 +153,8 @@ def replanning_task(domain_text, problem_text, prefix, facts):
     for action in actions.values() if n else ():
         slots = _slots(action)
         precondition = _conjunction(stage(n), slots.get(":precondition") or None)
-        if ":precondition" in slots:
-            action[action.index(slots[":precondition"], 2)] = precondition
+        if ":precondition" in slots:  # by position: comparing formulas would recurse through them
+            action[next(i for i in range(2, len(action) - 1, 2) if action[i].lower() == ":precondition") + 1] = precondition
         else:
             action += [":precondition", precondition]
     learned = {}

@@ -236,6 +236,18 @@ def test_the_replanning_task_forces_the_prefix_and_asserts_facts_where_they_were
         without_prefix(["PICK A", "FLEXTAMP-PREFIX-0"], 1)
 
 
+def test_replanning_takes_formulas_nested_as_deep_as_the_planner_accepts():
+    """ff reads nesting up to 1000; the replanning task of such a domain is written, not a RecursionError."""
+    depth = 990
+    deep = "(and " * depth + "(at ?rob ?to)" + ")" * depth
+    domain = ("(define (domain d) (:requirements :strips) (:predicates (at ?r ?l))\n"
+              f"  (:action move :parameters (?rob ?from ?to) :precondition {deep} :effect (at ?rob ?to)))")
+    problem = "(define (problem p) (:domain d) (:objects r a b) (:init (at r a)) (:goal (at r b)))"
+    d, p = replanning_task(domain, problem, ["MOVE R A B"], [])
+    assert d.count("(and") == 2 * depth + 3 and "(at r b)" in d  # the action, its prefix copy and the goal, each with a stage
+    assert parse(d)[-1][1] == "flextamp-prefix-0"
+
+
 def test_the_scene_puts_back_attachments_where_they_were_made():
     motion = FakeMotion()
     scene = Scene(motion)
