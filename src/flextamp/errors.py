@@ -31,6 +31,10 @@ class SceneLost(ServerLost):
     """Another caller changed the motion server's scene during the run: no result of it stands (exit 4)."""
 
 
+class BudgetSpent(Exception):
+    """The run's budget (--max-steps, --time-budget) cannot hold, or held, the plan (exit 1)."""
+
+
 class OutputError(Exception):
     """The task file or the report could not be written (exit 5), naming the file and why."""
 

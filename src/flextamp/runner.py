@@ -10,7 +10,9 @@ failure met deepest becomes knowledge: the facts the configuration's <Feedback> 
 else (no rule, or nothing new) the exclusion of its ground action, and the task planner is asked
 again from the state that failure's prefix reached (flextamp.pddl.replanning_task). The steps of
 that prefix are kept: the task file is one continuous sequence. With feedback off, the first step
-that fails ends the run, as in the paper.
+that fails ends the run, as in the paper. The budget bounds the run as a whole: a plan with more
+steps to plan than --max-steps is refused before any of them, and the time is checked before
+every step is tried, not only after a failure.
 """
 import random
 import time
@@ -21,7 +23,7 @@ from flextamp import actions
 from flextamp.actions import Step, StepReport
 from flextamp.binding import bind, role_order, unbound_tags
 from flextamp.config import Config
-from flextamp.errors import ConfigError, MotionError, StepFailure, TaskPlanningError
+from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
 from flextamp.pddl import action_parameters, ground_fact, predicates, replanning_task, without_prefix
 from flextamp.scene import Scene
@@ -254,13 +256,22 @@ class TampRunner:
 
     def _search(self, steps, first) -> Optional[_Failure]:
         """Plans steps[first:] by depth-first search over their choices: None when every step is
-        planned, else the failure met deepest, with the state, paths and reports of its prefix."""
+        planned, else the failure met deepest, with the state, paths and reports of its prefix.
+        BudgetSpent when the plan cannot be planned within the budget, or the time ran out."""
+        if len(steps) - first > self.budget.steps_per_plan:
+            raise BudgetSpent(f"the task plan has {len(steps) - first} steps to plan, more than the {self.budget.steps_per_plan} "
+                              f"step attempts a plan may take (--max-steps): none was planned")
         frames: List[_Frame] = []
         deepest: Optional[_Failure] = None
         tried_here = 0
         i, backing_from = first, None
         while i < len(steps):
             step = steps[i]
+            if time.monotonic() > self.deadline:
+                for f in frames:
+                    f.choices.close()
+                raise BudgetSpent(f"the time budget of {self.budget.seconds:g} s (--time-budget) is spent at step {i + 1} of "
+                                  f"{len(steps)} ({step.step.text}), {self.steps_tried} steps tried")
             if len(frames) == i - first:
                 frames.append(_Frame(step.choices(), self._state()))
             tried_here += 1

@@ -3,13 +3,14 @@ backtracking over grasps and placements with the scene undone, replanning with <
 or with the failed ground action excluded, the executed prefix kept, the paper's stop at the first
 failure, the budget, and the rewritten PDDL."""
 import shutil
+import time
 from pathlib import Path
 
 import pytest
 
 from fake_motion import FakeMotion
 from flextamp.config import read_config
-from flextamp.errors import ConfigError, StepFailure
+from flextamp.errors import BudgetSpent, ConfigError, StepFailure
 from flextamp.pddl import parse, replanning_task, without_prefix
 from flextamp.runner import Budget, TampRunner
 from flextamp.scene import Scene
@@ -275,3 +276,28 @@ def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_de
         run.run()
     assert "search budget spent on plan 1 (3 steps tried)" in lines and run.backtracks == 0
     assert planner.requests[1][2] == ["PLACE TIAGO REDCAN COUNTERB"]
+
+
+class SlowMotion(FakeMotion):
+    def path(self, start, goal):
+        time.sleep(0.01)
+        return super().path(start, goal)
+
+
+LONG_PLAN = ["MOVE TIAGO COUNTERA COUNTERB", "MOVE TIAGO COUNTERB COUNTERA"] * 500 + ["MOVE TIAGO COUNTERA COUNTERB"]
+
+
+def test_a_plan_longer_than_the_step_budget_is_refused_before_any_motion(tmp_path):
+    motion = SlowMotion()
+    run, _ = runner(write(tmp_path), motion, Planner(LONG_PLAN), budget=Budget(steps_per_plan=60))
+    with pytest.raises(BudgetSpent, match=r"the task plan has 1001 steps to plan, more than the 60 step attempts"):
+        run.run()
+    assert not [c for c in motion.calls if c[0] == "path"] and run.segments == []
+
+
+def test_the_time_budget_bounds_a_plan_whose_steps_all_succeed(tmp_path):
+    run, _ = runner(write(tmp_path), SlowMotion(), Planner(LONG_PLAN), budget=Budget(steps_per_plan=2000, seconds=0.3))
+    start = time.monotonic()
+    with pytest.raises(BudgetSpent, match=r"the time budget of 0.3 s \(--time-budget\) is spent at step \d+ of 1001"):
+        run.run()
+    assert time.monotonic() - start < 2 and len(run.segments) < 100
