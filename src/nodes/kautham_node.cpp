@@ -3,8 +3,10 @@
 // or empty), logs the reason at ERROR and keeps it for ~GetLastError. The node never dies on a request.
 // Parameters: ~planner_time_limit (s; used when the problem sets no _Max Planning Time), ~seed
 // (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
-// ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10). What RViz
-// shows is published by ScenePublisher after every service that changes the scene or the robots.
+// ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10),
+// ~max_time_limit (s, default 60: the most one IK or planning request may take), ~lease_idle_time
+// and ~max_lease_idle_time (s, default 60 and 600: LeaseScene). What RViz shows is published by
+// ScenePublisher after every service that changes the scene or the robots.
 #include <ros/console.h>
 #include <ros/ros.h>
 
@@ -39,6 +41,7 @@
 #include "flextamp/GetLastError.h"
 #include "flextamp/GetLastPlanComputationTime.h"
 #include "flextamp/GetLinkPose.h"
+#include "flextamp/LeaseScene.h"
 #include "flextamp/GetObstaclesNames.h"
 #include "flextamp/GetPath.h"
 #include "flextamp/ObsPos.h"
@@ -58,8 +61,10 @@
 #include "flextamp/SetRobotsConfig.h"
 #include "flextamp/Solve.h"
 #include "pose.h"
+#include "scene_lease.h"
 #include "scene_publisher.h"
 #include "session.h"
+#include "xml_input.h"
 
 namespace {
 
@@ -96,6 +101,15 @@ template <class Values>
 std::vector<float> floats(const Values& v) { return std::vector<float>(std::begin(v), std::end(v)); }
 
 // The services after which the scene markers, joint states and base tf are published again.
+// The services that change nothing a client has set up (served to anyone while another holds the scene).
+const std::set<std::string> kReadsOnly = {
+    "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
+    "FindLinkIK", "GetLinkPose", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
+    "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene"};
+const size_t kCallersRemembered = 256;
+
+using flextamp_nodes::SceneLease;
+
 const std::set<std::string> kChangesWhatRVizShows = {
     "OpenProblem", "OpenProblemStream", "CloseProblem", "SetRobotsConfig", "SetObsControls", "SetObsControlsStream",
     "SetInitObs", "SetObstaclesConfig", "SetFixedObsControls", "SetObstaclePos", "SetRobotPos", "AttachObstacle2RobotLink",
@@ -121,30 +135,44 @@ class KauthamNode {
  private:
   template <class Srv, class Body>
   void serve(const std::string& name, Body body) {
+    using Event = ros::ServiceEvent<typename Srv::Request, typename Srv::Response>;
     const bool republish = kChangesWhatRVizShows.count(name) > 0;
-    servers_.push_back(nh_.advertiseService<typename Srv::Request, typename Srv::Response>(
-        name, [this, name, body, republish](typename Srv::Request& req, typename Srv::Response& res) {
-          try {
-            body(req, res);
-          } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
-            last_error_ = name + ": " + e.what();
-            mark_failure(res, last_error_);
-            ROS_ERROR("kautham_node: %s", last_error_.c_str());
-          }
-          for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());
-          if (republish) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
-          return true;
-        }));
+    const bool changes = kReadsOnly.count(name) == 0;
+    const boost::function<bool(Event&)> callback = [this, name, body, republish, changes](Event& event) {
+      caller_ = event.getCallerName();
+      typename Srv::Response& res = event.getResponse();
+      try {
+        if (name != "GetLastError" && name != "LeaseScene") lease_.admit(caller_, name, changes, SceneLease::Clock::now());
+        body(event.getRequest(), res);
+      } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
+        const std::string error = name + ": " + e.what();
+        remember_error(error);
+        mark_failure(res, error);
+        ROS_ERROR("kautham_node: %s (caller %s)", error.c_str(), kautham::excerpt(caller_, 64).c_str());
+      }
+      lease_.served(caller_, SceneLease::Clock::now());
+      for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());
+      if (republish) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
+      return true;
+    };
+    servers_.push_back(nh_.advertiseService<Event>(name, callback));
+  }
+
+  // The last error of each caller, for its GetLastError (another caller's failure does not hide it).
+  void remember_error(const std::string& error) {
+    if (last_errors_.size() >= kCallersRemembered && !last_errors_.count(caller_)) last_errors_.erase(last_errors_.begin());
+    last_errors_[caller_] = error;
   }
 
   // Refused with the reason, as every failure is.
   template <class Srv>
   void refuse(const std::string& name, const std::string& why = "a problem's robots are fixed when it opens: give them in the problem file") {
-    serve<Srv>(name, [why](typename Srv::Request&, typename Srv::Response&) { throw kautham::Error("not supported: " + why); });
+    serve<Srv>(name, [why](const typename Srv::Request&, typename Srv::Response&) { throw kautham::Error("not supported: " + why); });
   }
 
   void opened() {
     apply_default_time_limit();
+    cap_planning_time();
     publisher_.opened();
     ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", session_.scene().spec().file.c_str(),
              session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
@@ -159,98 +187,100 @@ class KauthamNode {
 
   void advertise() {
     using namespace flextamp;
-    serve<OpenProblem>("OpenProblem", [this](OpenProblem::Request& req, OpenProblem::Response& res) {
+    serve<OpenProblem>("OpenProblem", [this](const OpenProblem::Request& req, OpenProblem::Response& res) {
       session_.open(kautham::read_problem(req.problem, req.dir));
       opened();
       res.response = true;
     });
-    serve<OpenProblemStream>("OpenProblemStream", [this](OpenProblemStream::Request& req, OpenProblemStream::Response& res) {
+    serve<OpenProblemStream>("OpenProblemStream", [this](const OpenProblemStream::Request& req, OpenProblemStream::Response& res) {
       session_.open(kautham::read_problem_text(req.problem, {}));
       opened();
       res.response = true;
     });
-    serve<CloseProblem>("CloseProblem", [this](CloseProblem::Request&, CloseProblem::Response&) { session_.close(); });
-    serve<ProblemOpened>("ProblemOpened", [this](ProblemOpened::Request&, ProblemOpened::Response& res) { res.response = session_.is_open(); });
-    serve<SetPlannerByName>("SetPlannerByName", [this](SetPlannerByName::Request& req, SetPlannerByName::Response& res) {
+    serve<CloseProblem>("CloseProblem", [this](const CloseProblem::Request&, CloseProblem::Response&) { session_.close(); });
+    serve<ProblemOpened>("ProblemOpened", [this](const ProblemOpened::Request&, ProblemOpened::Response& res) { res.response = session_.is_open(); });
+    serve<SetPlannerByName>("SetPlannerByName", [this](const SetPlannerByName::Request& req, SetPlannerByName::Response& res) {
       session_.set_planner(req.name);
+      cap_planning_time();
       res.response = true;
     });
-    serve<SetPlannerParameter>("SetPlannerParameter", [this](SetPlannerParameter::Request& req, SetPlannerParameter::Response& res) {
+    serve<SetPlannerParameter>("SetPlannerParameter", [this](const SetPlannerParameter::Request& req, SetPlannerParameter::Response& res) {
       session_.set_parameter(req.parameter, req.value);
+      cap_planning_time();
       res.response = true;
     });
-    serve<SetQuery>("SetQuery", [this](SetQuery::Request& req, SetQuery::Response& res) {
+    serve<SetQuery>("SetQuery", [this](const SetQuery::Request& req, SetQuery::Response& res) {
       session_.set_query(doubles(req.init, "init"), doubles(req.goal, "goal"));
       res.response = true;
     });
-    serve<SetInit>("SetInit", [this](SetInit::Request& req, SetInit::Response& res) {
+    serve<SetInit>("SetInit", [this](const SetInit::Request& req, SetInit::Response& res) {
       session_.set_init(doubles(req.init, "init"));
       res.response = true;
     });
-    serve<SetGoal>("SetGoal", [this](SetGoal::Request& req, SetGoal::Response& res) {
+    serve<SetGoal>("SetGoal", [this](const SetGoal::Request& req, SetGoal::Response& res) {
       session_.set_goal(doubles(req.goal, "goal"));
       res.response = true;
     });
-    serve<Solve>("Solve", [this](Solve::Request&, Solve::Response& res) {
+    serve<Solve>("Solve", [this](const Solve::Request&, Solve::Response& res) {
       const kautham::PlanOutcome& out = session_.solve();
       ROS_INFO("kautham_node: %s", out.message.c_str());
       res.response = true;
     });
-    serve<GetPath>("GetPath", [this](GetPath::Request&, GetPath::Response& res) {
+    serve<GetPath>("GetPath", [this](const GetPath::Request&, GetPath::Response& res) {
       for (const std::vector<double>& row : session_.path_rows()) {
         fVector v;
         v.v = floats(row);
         res.response.push_back(v);
       }
     });
-    serve<PathDofNames>("PathDofNames", [this](PathDofNames::Request&, PathDofNames::Response& res) {
+    serve<PathDofNames>("PathDofNames", [this](const PathDofNames::Request&, PathDofNames::Response& res) {
       res.dofnames = session_.scene().row_names();
     });
-    serve<SetRobotsConfig>("SetRobotsConfig", [this](SetRobotsConfig::Request& req, SetRobotsConfig::Response& res) {
+    serve<SetRobotsConfig>("SetRobotsConfig", [this](const SetRobotsConfig::Request& req, SetRobotsConfig::Response& res) {
       for (const kautham::RobotState& s : session_.set_robots_config(doubles(req.controls, "controls"))) res.config.push_back(robconf_of(s));
       res.response = true;
     });
-    serve<SetRobControls>("SetRobControls", [this](SetRobControls::Request& req, SetRobControls::Response& res) {
+    serve<SetRobControls>("SetRobControls", [this](const SetRobControls::Request& req, SetRobControls::Response& res) {
       const std::vector<double> init = doubles(req.init, "init"), goal = doubles(req.goal, "goal");
       session_.use_controls(session_.robot_controls_file(req.controls), &init, &goal);
       res.response = true;
     });
-    serve<SetRobControlsNoQuery>("SetRobControlsNoQuery", [this](SetRobControlsNoQuery::Request& req, SetRobControlsNoQuery::Response& res) {
+    serve<SetRobControlsNoQuery>("SetRobControlsNoQuery", [this](const SetRobControlsNoQuery::Request& req, SetRobControlsNoQuery::Response& res) {
       session_.use_controls(session_.robot_controls_file(req.controls), nullptr, nullptr);
       res.response = true;
     });
-    serve<SetRobControls>("SetRobControlsStream", [this](SetRobControls::Request& req, SetRobControls::Response& res) {
+    serve<SetRobControls>("SetRobControlsStream", [this](const SetRobControls::Request& req, SetRobControls::Response& res) {
       const std::vector<double> init = doubles(req.init, "init"), goal = doubles(req.goal, "goal");
       session_.use_controls(session_.robot_controls_text(req.controls), &init, &goal);
       res.response = true;
     });
-    serve<SetDefaultRobControls>("SetDefaultRobControls", [this](SetDefaultRobControls::Request& req, SetDefaultRobControls::Response& res) {
+    serve<SetDefaultRobControls>("SetDefaultRobControls", [this](const SetDefaultRobControls::Request& req, SetDefaultRobControls::Response& res) {
       session_.use_default_controls(doubles(req.init, "init"), doubles(req.goal, "goal"));
       res.response = true;
     });
-    serve<SetObsControls>("SetObsControls", [this](SetObsControls::Request& req, SetObsControls::Response& res) {
+    serve<SetObsControls>("SetObsControls", [this](const SetObsControls::Request& req, SetObsControls::Response& res) {
       const std::vector<double> values = doubles(req.initObs, "initObs");
       session_.use_obstacle_controls(session_.obstacle_controls_file(req.controls), values.empty() ? nullptr : &values);
       res.response = true;
     });
-    serve<SetObsControls>("SetObsControlsStream", [this](SetObsControls::Request& req, SetObsControls::Response& res) {
+    serve<SetObsControls>("SetObsControlsStream", [this](const SetObsControls::Request& req, SetObsControls::Response& res) {
       const std::vector<double> values = doubles(req.initObs, "initObs");
       session_.use_obstacle_controls(session_.obstacle_controls_text(req.controls), values.empty() ? nullptr : &values);
       res.response = true;
     });
-    serve<SetInitObs>("SetInitObs", [this](SetInitObs::Request& req, SetInitObs::Response& res) {
+    serve<SetInitObs>("SetInitObs", [this](const SetInitObs::Request& req, SetInitObs::Response& res) {
       session_.set_obstacle_controls(doubles(req.initObs, "initObs"));
       res.response = true;
     });
-    serve<SetObstaclesConfig>("SetObstaclesConfig", [this](SetObstaclesConfig::Request& req, SetObstaclesConfig::Response& res) {
+    serve<SetObstaclesConfig>("SetObstaclesConfig", [this](const SetObstaclesConfig::Request& req, SetObstaclesConfig::Response& res) {
       session_.set_obstacle_controls(doubles(req.config, "config"));
       res.response = true;
     });
-    serve<SetFixedObsControls>("SetFixedObsControls", [this](SetFixedObsControls::Request&, SetFixedObsControls::Response& res) {
+    serve<SetFixedObsControls>("SetFixedObsControls", [this](const SetFixedObsControls::Request&, SetFixedObsControls::Response& res) {
       session_.use_obstacle_controls(session_.scene().obstacle_parametrisation().no_controls(), nullptr);
       res.response = true;
     });
-    serve<CheckCollision>("CheckCollision", [this](CheckCollision::Request& req, CheckCollision::Response& res) {
+    serve<CheckCollision>("CheckCollision", [this](const CheckCollision::Request& req, CheckCollision::Response& res) {
       const kautham::CollisionReport c = session_.check(doubles(req.config, "config"));
       res.response = true;
       res.collisionFree = c.free;
@@ -258,42 +288,42 @@ class KauthamNode {
       res.collidingRob = c.free ? 0 : static_cast<uint32_t>(c.robot);
       res.collidedObs = c.other;
     });
-    serve<ObsPos>("SetObstaclePos", [this](ObsPos::Request& req, ObsPos::Response& res) {
+    serve<ObsPos>("SetObstaclePos", [this](const ObsPos::Request& req, ObsPos::Response& res) {
       session_.set_obstacle_pose(req.obsname, kautham::pose_from_axis_angle(doubles(req.setPos, "setPos"), "setPos"));
       res.getPos = floats(kautham::axis_angle_of(session_.obstacle_pose(req.obsname)));
       res.response = true;
     });
-    serve<ObsPos>("GetObstaclePos", [this](ObsPos::Request& req, ObsPos::Response& res) {
+    serve<ObsPos>("GetObstaclePos", [this](const ObsPos::Request& req, ObsPos::Response& res) {
       res.getPos = floats(kautham::axis_angle_of(session_.obstacle_pose(req.obsname)));
       res.response = true;
     });
-    serve<RobPos>("SetRobotPos", [this](RobPos::Request& req, RobPos::Response& res) {
+    serve<RobPos>("SetRobotPos", [this](const RobPos::Request& req, RobPos::Response& res) {
       const int r = session_.robot(req.index);
       session_.set_robot_home(r, kautham::pose_from_quaternion(doubles(req.setPos, "setPos"), "setPos"));
       res.getPos = robot_pose(r);
       res.response = true;
     });
-    serve<RobPos>("GetRobotPos", [this](RobPos::Request& req, RobPos::Response& res) {
+    serve<RobPos>("GetRobotPos", [this](const RobPos::Request& req, RobPos::Response& res) {
       res.getPos = robot_pose(session_.robot(req.index));
       res.response = true;
     });
-    serve<RobPos>("GetRobotHomePos", [this](RobPos::Request& req, RobPos::Response& res) {
+    serve<RobPos>("GetRobotHomePos", [this](const RobPos::Request& req, RobPos::Response& res) {
       res.getPos = floats(kautham::quaternion_of(session_.scene().robot_home(session_.robot(req.index))));
       res.response = true;
     });
-    serve<AttachObstacle2RobotLink>("AttachObstacle2RobotLink", [this](AttachObstacle2RobotLink::Request& req, AttachObstacle2RobotLink::Response& res) {
+    serve<AttachObstacle2RobotLink>("AttachObstacle2RobotLink", [this](const AttachObstacle2RobotLink::Request& req, AttachObstacle2RobotLink::Response& res) {
       const int robot = session_.robot(req.robot);
       session_.attach(robot, session_.link(robot, static_cast<long long>(req.link)), req.obs);
       res.response = true;
     });
-    serve<DetachObstacle>("DetachObstacle", [this](DetachObstacle::Request& req, DetachObstacle::Response& res) {
+    serve<DetachObstacle>("DetachObstacle", [this](const DetachObstacle::Request& req, DetachObstacle::Response& res) {
       session_.detach(req.obsname);
       res.response = true;
     });
-    serve<AddObstacle>("AddObstacle", [this](AddObstacle::Request& req, AddObstacle::Response& res) {
+    serve<AddObstacle>("AddObstacle", [this](const AddObstacle::Request& req, AddObstacle::Response& res) {
       res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
     });
-    serve<LoadObstacles>("LoadObstacles", [this](LoadObstacles::Request& req, LoadObstacles::Response& res) {
+    serve<LoadObstacles>("LoadObstacles", [this](const LoadObstacles::Request& req, LoadObstacles::Response& res) {
       if (req.obstaclesnames.size() != req.obstaclesfiles.size() || req.obstacletransforms.size() != req.obstaclesfiles.size())
         throw kautham::Error("obstaclesfiles, obstaclesnames and obstacletransforms need one entry per obstacle");
       for (size_t i = 0; i < req.obstaclesfiles.size(); ++i) {
@@ -305,73 +335,108 @@ class KauthamNode {
       }
       res.response = true;
     });
-    serve<RemoveObstacle>("RemoveObstacle", [this](RemoveObstacle::Request& req, RemoveObstacle::Response& res) {
+    serve<RemoveObstacle>("RemoveObstacle", [this](const RemoveObstacle::Request& req, RemoveObstacle::Response& res) {
       session_.remove_obstacle(req.obsname);
       res.response = true;
     });
-    serve<FindIK>("FindIK", [this](FindIK::Request& req, FindIK::Response& res) {
+    serve<FindIK>("FindIK", [this](const FindIK::Request& req, FindIK::Response& res) {
       const kautham::IKResult r = session_.find_ik(session_.robot(req.robIndx), -1, kautham::pose_from_quaternion(doubles(req.pos, "pos"), "pos"),
                                                    doubles(req.conf, "conf"), ik_time());
       res.conf = floats(r.controls);
       res.response = true;
     });
-    serve<FindLinkIK>("FindLinkIK", [this](FindLinkIK::Request& req, FindLinkIK::Response& res) {
+    serve<FindLinkIK>("FindLinkIK", [this](const FindLinkIK::Request& req, FindLinkIK::Response& res) {
       const int robot = session_.robot(req.robIndx);
       const int link = req.link.empty() ? session_.ik_link(robot) : session_.link(robot, req.link);
       if (!(req.time_limit >= 0)) throw kautham::Error("time_limit must be a number >= 0 (0: ~ik_time)");
       res.link = session_.scene().robot(robot).links[link].name;  // told on failure too
       const kautham::IKResult r = session_.find_ik(robot, link, kautham::pose_from_quaternion(doubles(req.pos, "pos"), "pos"),
-                                                   doubles(req.conf, "conf"), req.time_limit > 0 ? req.time_limit : ik_time());
+                                                   doubles(req.conf, "conf"), ik_time(req.time_limit));
       res.conf = floats(r.controls);
       res.message = r.message;
       res.response = true;
     });
-    serve<GetLinkPose>("GetLinkPose", [this](GetLinkPose::Request& req, GetLinkPose::Response& res) {
+    serve<GetLinkPose>("GetLinkPose", [this](const GetLinkPose::Request& req, GetLinkPose::Response& res) {
       const int robot = session_.robot(req.robot);
       res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, session_.link(robot, req.link), doubles(req.config, "config"))));
       res.response = true;
     });
     serve<GetLastPlanComputationTime>("GetLastPlanComputationTime",
-                                      [this](GetLastPlanComputationTime::Request&, GetLastPlanComputationTime::Response& res) {
+                                      [this](const GetLastPlanComputationTime::Request&, GetLastPlanComputationTime::Response& res) {
                                         res.time = session_.last_planning_time();
                                       });
-    serve<Connect>("Connect", [this](Connect::Request& req, Connect::Response& res) {
+    serve<Connect>("Connect", [this](const Connect::Request& req, Connect::Response& res) {
       res.response = session_.connects(doubles(req.sample1, "sample1"), doubles(req.sample2, "sample2"));
     });
-    serve<GetNumVertices>("GetNumVertices", [this](GetNumVertices::Request&, GetNumVertices::Response& res) {
+    serve<GetNumVertices>("GetNumVertices", [this](const GetNumVertices::Request&, GetNumVertices::Response& res) {
       res.num = static_cast<int32_t>(session_.planner_graph_size().first);
     });
-    serve<GetNumEdges>("GetNumEdges", [this](GetNumEdges::Request&, GetNumEdges::Response& res) {
+    serve<GetNumEdges>("GetNumEdges", [this](const GetNumEdges::Request&, GetNumEdges::Response& res) {
       res.num = static_cast<int32_t>(session_.planner_graph_size().second);
     });
-    serve<ClearSampleSet>("ClearSampleSet", [this](ClearSampleSet::Request&, ClearSampleSet::Response& res) {
+    serve<ClearSampleSet>("ClearSampleSet", [this](const ClearSampleSet::Request&, ClearSampleSet::Response& res) {
       session_.clear_planner_data();
       res.response = true;
     });
     for (const char* name : {"SetPlanner", "SetPlannerStream"})
-      serve<SetPlanner>(name, [this](SetPlanner::Request& req, SetPlanner::Response& res) {
+      serve<SetPlanner>(name, [this](const SetPlanner::Request& req, SetPlanner::Response& res) {
         session_.set_planner(kautham::read_planner(req.planner, session_.scene().spec().search_dirs));
+        cap_planning_time();
         res.response = true;
       });
     refuse<AddRobot>("AddRobot");
     refuse<RemoveRobot>("RemoveRobot");
     refuse<LoadRobots>("LoadRobots");
-    serve<VisualizeScene>("VisualizeScene", [this](VisualizeScene::Request& req, VisualizeScene::Response& res) {
+    serve<VisualizeScene>("VisualizeScene", [this](const VisualizeScene::Request& req, VisualizeScene::Response& res) {
       session_.scene();  // a problem is open
       if (req.guisliders) ROS_WARN("kautham_node: VisualizeScene: no sliders here; move the robots with SetRobotsConfig");
       if (!req.rvizfile.empty()) ROS_INFO("kautham_node: rviz -d %s", flextamp_nodes::rviz_config(req.rvizfile).c_str());
       res.response = true;
     });
-    serve<GetObstaclesNames>("GetObstaclesNames", [this](GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {
+    serve<GetObstaclesNames>("GetObstaclesNames", [this](const GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {
       for (int i = 0; i < session_.scene().num_obstacles(); ++i) res.obsnames.push_back(session_.scene().obstacle_name(i));
     });
-    serve<GetLastError>("GetLastError", [this](GetLastError::Request&, GetLastError::Response& res) { res.message = last_error_; });
+    serve<GetLastError>("GetLastError", [this](const GetLastError::Request&, GetLastError::Response& res) {
+      const auto error = last_errors_.find(caller_);
+      res.message = error == last_errors_.end() ? "" : error->second;
+    });
+    serve<LeaseScene>("LeaseScene", [this](const LeaseScene::Request& req, LeaseScene::Response& res) {
+      const SceneLease::Clock::time_point now = SceneLease::Clock::now();
+      res.idle_time = std::min(req.idle_time > 0 ? req.idle_time : param("lease_idle_time", 60.0), param("max_lease_idle_time", 600.0));
+      if (!(res.idle_time > 0)) throw kautham::Error("idle_time must be a number of seconds > 0 (0: ~lease_idle_time)");
+      try {
+        if (req.release) lease_.release(caller_, now);
+        else lease_.take(caller_, res.idle_time, now);
+      } catch (const kautham::Error&) {
+        res.holder = lease_.holder();
+        throw;
+      }
+      res.holder = lease_.holder();
+      res.response = true;
+    });
   }
 
-  double ik_time() const {
-    double time = 1;
-    nh_.param("ik_time", time, 1.0);
-    return time;
+  double param(const std::string& name, double fallback) const {
+    double value = fallback;
+    nh_.param(name, value, fallback);
+    return value;
+  }
+
+  // The most time one request may take (IK, planning), so that no caller blocks the node's one
+  // thread longer: ~max_time_limit (s, default 60). A request asking more is given the cap, with a warning.
+  double capped(double seconds, const std::string& what) {
+    const double cap = param("max_time_limit", 60.0);
+    if (seconds <= cap) return seconds;
+    ROS_WARN("kautham_node: %s %g s is more than ~max_time_limit: %g s used", what.c_str(), seconds, cap);
+    return cap;
+  }
+
+  double ik_time(double requested = 0) { return capped(requested > 0 ? requested : param("ik_time", 1.0), "IK time_limit"); }
+
+  // After the planner or its parameters change: its _Max Planning Time within the cap.
+  void cap_planning_time() {
+    const double limit = session_.planner().max_time(), cap = capped(limit, "_Max Planning Time");
+    if (cap < limit) session_.set_parameter("_Max Planning Time", std::to_string(cap));
   }
 
   // The root link's pose with the quaternion of the rows (the control mapping's sign).
@@ -398,7 +463,9 @@ class KauthamNode {
   kautham::Session session_;
   flextamp_nodes::ScenePublisher publisher_;
   std::vector<ros::ServiceServer> servers_;
-  std::string last_error_;
+  SceneLease lease_;
+  std::string caller_;  // of the request being served (one at a time)
+  std::map<std::string, std::string> last_errors_;
 };
 
 }  // namespace

@@ -1,14 +1,21 @@
 #!/usr/bin/python3
 """rostest of kautham_node: every group of services through rospy against the real node."""
+import json
 import math
 import os
+import subprocess
+import sys
+import threading
+import time
 import unittest
 
 import rospkg
 import rospy
 import rostest
 
-from flextamp import srv
+from roslib.packages import find_node
+
+from flextamp import deadline, srv
 
 PKG = rospkg.RosPack().get_path("flextamp")
 DEMO = os.path.join(PKG, "demo/tiago_kitchen")
@@ -26,8 +33,27 @@ SERVICES = {
     "DetachObstacle": srv.DetachObstacle, "AddObstacle": srv.AddObstacle, "RemoveObstacle": srv.RemoveObstacle,
     "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
     "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
-    "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose,
+    "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
 }
+# Another client, a node of its own: makes the calls given as (service, type name, request), prints
+# each answer's (response, message or GetLastError).
+OTHER_CALLER = """
+import json, sys, rospy
+from flextamp import srv
+rospy.init_node("other_caller")
+answers = []
+for name, kind, request in json.loads(sys.argv[1]):
+    r = rospy.ServiceProxy("/kautham_node/" + name, getattr(srv, kind))(**request)
+    ok = getattr(r, "response", True)
+    answers.append((bool(ok), getattr(r, "message", "") or rospy.ServiceProxy("/kautham_node/GetLastError", srv.GetLastError)().message))
+print(json.dumps(answers))
+"""
+
+
+def other_caller(*calls):
+    out = subprocess.run([sys.executable, "-c", OTHER_CALLER, json.dumps(calls)], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    return json.loads(out.stdout)
 ARM_INIT = [0, 0.0208, 0.0854, 0.6807, 0.9973, 0.3884, 0.2707, 0.5, 0.5]
 BASE_A = [0.541667, 0.5, 0.0]           # base at counter A
 BASE_B = [0.5, 0.641667, 0.25]          # at counter B, turned to face it
@@ -281,6 +307,90 @@ class KauthamNodeTest(unittest.TestCase):
         res = proxy(Request(config=ARM_INIT))
         self.assertTrue(res.response)
         self.assertTrue(res.collisionFree, res.msg)
+
+    # Issue 24, item 1: two clients on one node.
+    def test_a_scene_lease_refuses_other_callers_changes_and_a_lapsed_one_is_never_taken_for_held(self):
+        self.open(ARM)
+        self.addCleanup(lambda: self.call["LeaseScene"](release=True, idle_time=0))
+        lease = self.call["LeaseScene"](release=False, idle_time=1.5)
+        self.assertTrue(lease.response, lease.message)
+        self.assertEqual((lease.holder, lease.idle_time), ("/test_kautham_node", 1.5))
+        pose = list(self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos)
+        moved = pose[:2] + [pose[2] + 0.3] + pose[3:]
+        self.assert_fails(self.call["SetObstaclePos"](obsname="nothing", setPos=pose).response, "unknown obstacle 'nothing'")
+        (refused, why), (read, _) = other_caller(("SetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": moved}),
+                                                 ("GetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": []}))
+        self.assertFalse(refused)
+        self.assertRegex(why, r"^SetObstaclePos: scene lease: the scene is leased to /test_kautham_node \(LeaseScene\): changes "
+                              r"from other callers are refused until it gives it back or makes no request for 1.5 s")
+        self.assertTrue(read)
+        self.assertIn("unknown obstacle 'nothing'", self.last_error())  # the other caller's failure is its own
+        self.assertEqual(list(self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos), pose)
+        time.sleep(2)  # the lease lapses; another caller changes the scene
+        [(changed, why)] = other_caller(("SetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": moved}))
+        self.assertTrue(changed, why)
+        self.assert_fails(self.call["CheckCollision"](config=ARM_INIT).response,
+                          "CheckCollision: scene lease: the scene is no longer yours: your lease lapsed after 1.5 s without "
+                          "a request and /other_caller called SetObstaclePos")
+        gone = self.call["LeaseScene"](release=True, idle_time=0)
+        self.assertFalse(gone.response)
+        self.assertIn("scene lease: the scene was not yours throughout: your lease lapsed", gone.message)
+        self.assertTrue(self.call["LeaseScene"](release=False, idle_time=5).response)  # starting again works
+        self.assertTrue(self.call["CheckCollision"](config=ARM_INIT).response, self.last_error())
+        self.assertTrue(self.call["LeaseScene"](release=True, idle_time=0).response)
+        [(changed, why)] = other_caller(("SetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": pose}))
+        self.assertTrue(changed, why)  # no lease held: every caller is served, as in Kautham
+
+    def test_a_lapsed_lease_nobody_else_used_is_still_the_holders(self):
+        self.open(ARM)
+        self.addCleanup(lambda: self.call["LeaseScene"](release=True, idle_time=0))
+        self.assertTrue(self.call["LeaseScene"](release=False, idle_time=0.5).response)
+        time.sleep(1)
+        self.assertTrue(self.call["SetRobotsConfig"](controls=ARM_INIT).response, self.last_error())
+        done = threading.Event()
+        busy = rospy.ServiceProxy(NS + "CheckCollision", srv.CheckCollision, persistent=True)
+
+        def keep_calling():  # requests closer than the idle time keep the lease
+            while not done.wait(0.1):
+                busy(config=ARM_INIT)
+        thread = threading.Thread(target=keep_calling)
+        thread.start()
+        try:
+            [(refused, why)] = other_caller(("SetRobotsConfig", "SetRobotsConfig", {"controls": ARM_INIT}))
+        finally:
+            done.set()
+            thread.join()
+        self.assertFalse(refused)
+        self.assertIn("scene lease: the scene is leased to /test_kautham_node", why)
+        self.assertTrue(self.call["LeaseScene"](release=True, idle_time=0).response)
+
+    # Issue 24, item 3: no request holds the node longer than ~max_time_limit.
+    def test_an_unbounded_ik_time_limit_is_capped_and_other_callers_are_answered(self):
+        node = subprocess.Popen([find_node("flextamp", "kautham_node")[0], "__name:=capped_kautham", "_max_time_limit:=1.5"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        self.addCleanup(node.kill)
+        rospy.wait_for_service("/capped_kautham/FindLinkIK", timeout=30)
+        call = {name: rospy.ServiceProxy("/capped_kautham/" + name, kind) for name, kind in SERVICES.items()}
+        self.assertTrue(call["OpenProblem"](problem=ARM, dir=[]).response)
+        waited = []
+
+        def another_caller():
+            time.sleep(0.3)
+            start = time.monotonic()
+            call["ProblemOpened"]()
+            waited.append(time.monotonic() - start)
+        for limit in (math.inf, 1e300):
+            thread = threading.Thread(target=another_caller)
+            thread.start()
+            start = time.monotonic()
+            res = deadline.call(call["FindLinkIK"], 20, pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, link="arm_tool_link", conf=[],
+                                time_limit=limit)
+            elapsed = time.monotonic() - start
+            thread.join()
+            self.assertFalse(res.response)
+            self.assertLess(elapsed, 3, f"time_limit {limit}")
+            self.assertLess(waited[-1], 3)
+            self.assertIn("no solution within 1.5", res.message)
 
 
 if __name__ == "__main__":
