@@ -8,6 +8,7 @@
 #include <cstring>
 #include <set>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "ff/pddl.h"
 #include "sexpr.h"
@@ -340,7 +341,10 @@ class Parser {
   std::vector<int> variable_list(const SExpr& list, std::vector<Variable>& slots) {
     if (!list.is_list) throw Error(list.where(), "expected a list of variables such as (?x - type)");
     std::vector<int> bound;
+    std::unordered_set<std::string> names;
     typed_list(list, 0, [&](const SExpr& var, const std::vector<int>& types) {
+      if (!names.insert(var.atom).second)  // (?a ?b ?a): which ?a an atom means would be a guess
+        throw Error(var.where(), "variable " + quoted(var.atom) + " is declared twice in one list");
       bound.push_back(declare_variable(var, types, slots));
     });
     return bound;

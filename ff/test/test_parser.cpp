@@ -77,6 +77,14 @@ TEST(Parser, ErrorsNameFileLineAndColumn) {
   EXPECT_NE(parse_error(domain, "(define (problem p) (:domain d) (:init))").find("problem has no (:goal ...)"), std::string::npos);
 }
 
+// Issue 24, item 14: a variable twice in one list is refused where it stands.
+TEST(Parser, AVariableDeclaredTwiceInOneListIsRefused) {
+  const std::string twice = "(define (domain d) (:predicates (p ?x ?y))\n (:action a :parameters (?a ?b ?a) :precondition (p ?a ?b) :effect ()))";
+  EXPECT_EQ(parse_error(twice, kTinyProblem), "d.pddl:2:32: variable '?a' is declared twice in one list");
+  const std::string quantified = "(define (domain d) (:predicates (p ?x ?y))\n (:action a :parameters () :precondition (forall (?x ?x) (p ?x ?x)) :effect ()))";
+  EXPECT_EQ(parse_error(quantified, kTinyProblem), "d.pddl:2:54: variable '?x' is declared twice in one list");
+}
+
 TEST(Parser, RefusesUnsupportedFeaturesByName) {
   EXPECT_NE(parse_error("(define (domain d) (:requirements :fluents))", kTinyProblem).find("requirement :fluents is not supported"), std::string::npos);
   EXPECT_NE(parse_error("(define (domain d) (:requirements :durative-actions))", kTinyProblem).find(":durative-actions"), std::string::npos);
