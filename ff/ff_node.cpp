@@ -56,23 +56,28 @@ class FFNode {
 
   ff::PlanOptions options(double time_limit, const std::string& search, std::string& error) const {
     ff::PlanOptions o;
+    if (!(time_limit >= 0))  // NaN or negative: a mistake, not "the default" (ff -t NaN is a usage error too)
+      error = "time_limit must be a number of seconds >= 0 (0: ~time_limit), got " + std::to_string(time_limit);
     // A request may ask less time than the node allows, not more (1e300 and inf included).
     o.time_limit = std::min(time_limit > 0 ? time_limit : default_time_limit_, max_time_limit_);
     o.memory_limit_mb = memory_limit_mb_;
     o.progress = [](const std::string& line) { ROS_DEBUG("ff_node: %s", line.c_str()); };
     const std::string mode = search.empty() ? default_search_ : search;
     if (const ff::SearchName* s = ff::find_search(mode)) o.mode = s->mode;
-    else error = "unknown search " + ff::quoted(mode) + ": expected " + ff::known_search_names();
+    else if (error.empty()) error = "unknown search " + ff::quoted(mode) + ": expected " + ff::known_search_names();
     return o;
   }
 
+  // Messages name request paths and text: printable and at most this long in answers and logs.
+  static constexpr size_t kMessageLength = 1000;
+
   static void log(const ff::PlanResult& r) {
-    for (const std::string& w : r.warnings) ROS_WARN("ff_node: %s", w.c_str());
+    for (const std::string& w : r.warnings) ROS_WARN("ff_node: %s", ff::printable(w, kMessageLength).c_str());
     if (r.status == ff::PlanStatus::Solved)
-      ROS_INFO("ff_node: %s (%zu facts, %zu actions, %ld states, %.3f s)", r.message.c_str(), r.facts, r.actions,
+      ROS_INFO("ff_node: %s (%zu facts, %zu actions, %ld states, %.3f s)", ff::printable(r.message, kMessageLength).c_str(), r.facts, r.actions,
                r.evaluated_states, r.parse_time + r.ground_time + r.search_time);
     else
-      ROS_ERROR("ff_node: %s: %s", ff::to_string(r.status), r.message.c_str());
+      ROS_ERROR("ff_node: %s: %s", ff::to_string(r.status), ff::printable(r.message, kMessageLength).c_str());
   }
 
   static bool is_text(const std::string& s) { return s.find("(define") != std::string::npos || s.find("(DEFINE") != std::string::npos; }
@@ -129,7 +134,7 @@ class FFNode {
     res.success = r.status == ff::PlanStatus::Solved;
     res.status = ff::to_string(r.status);
     res.plan = r.plan;
-    res.message = r.message;
+    res.message = ff::printable(r.message, kMessageLength);
     res.parse_time = r.parse_time;
     res.ground_time = r.ground_time;
     res.search_time = r.search_time;

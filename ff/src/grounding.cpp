@@ -670,15 +670,24 @@ class Grounder {
     // Ground actions the caller excludes (a TAMP client's geometrically infeasible steps) are
     // dropped before relevance, as if their schema had no such binding.
     if (!excluded_.empty()) {
-      std::vector<char> used(excluded_.size(), 0);
+      std::unordered_map<std::string, bool> matched;  // excluded name -> some ground action has it
+      for (const std::string& name : excluded_) matched.emplace(name, false);
       actions.erase(std::remove_if(actions.begin(), actions.end(), [&](const GroundAction& a) {
-        auto it = std::find(excluded_.begin(), excluded_.end(), a.name);
-        if (a.schema < 0 || it == excluded_.end()) return false;
-        used[it - excluded_.begin()] = 1;
+        const auto it = a.schema < 0 ? matched.end() : matched.find(a.name);
+        if (it == matched.end()) return false;
+        it->second = true;
         return true;
       }), actions.end());
-      for (size_t i = 0; i < excluded_.size(); ++i)
-        if (!used[i]) g.warnings.push_back("no ground action '" + excluded_[i] + "' to exclude");
+      // A few names, then a count: 200,000 names that match nothing are one warning, not 200,000.
+      constexpr size_t kShown = 5;
+      size_t unmatched = 0;
+      for (const std::string& name : excluded_) {
+        bool& seen = matched[name];
+        if (seen) continue;
+        seen = true;  // each name once
+        if (unmatched++ < kShown) g.warnings.push_back("no ground action " + quoted(name) + " to exclude");
+      }
+      if (unmatched > kShown) g.warnings.push_back(std::to_string(unmatched - kShown) + " more excluded names match no ground action");
     }
     g.actions = std::move(actions);
     prune_irrelevant(g);

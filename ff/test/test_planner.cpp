@@ -381,3 +381,21 @@ TEST(Planner, ExcludedGroundActionsAreNotUsed) {
   EXPECT_EQ(none.status, PlanStatus::Unsolvable) << none.message;
   EXPECT_NE(std::find(none.warnings.begin(), none.warnings.end(), "no ground action 'FLY A B' to exclude"), none.warnings.end());
 }
+
+// Issue 24, item 5: names that match nothing give a few short warnings and a count, quickly.
+TEST(Planner, ManyOrHugeExcludedNamesGiveAFewShortWarnings) {
+  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  PlanOptions o;
+  o.excluded_actions.push_back("FLY " + std::string(10'000'000, 'X') + "\x1b[2J");
+  for (int i = 0; i < 200'000; ++i) o.excluded_actions.push_back("FLY A" + std::to_string(i));
+  o.excluded_actions.push_back("FLY A7");  // twice: one warning at most
+  const PlanResult r = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(r.plan, std::vector<std::string>{"DRIVE A B"});
+  ASSERT_EQ(r.warnings.size(), 6u);
+  for (const std::string& w : r.warnings) EXPECT_LT(w.size(), 200u) << w.substr(0, 200);
+  EXPECT_EQ(r.warnings[0].rfind("no ground action 'FLY XXXXXXX", 0), 0u) << r.warnings[0].substr(0, 200);
+  EXPECT_EQ(r.warnings[5], "199996 more excluded names match no ground action");
+}

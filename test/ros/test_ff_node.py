@@ -39,6 +39,23 @@ def validate(domain, problem, plan):
 
 
 class FFNodeTest(unittest.TestCase):
+    # Issue 24, items 5 and 14.
+    def test_a_time_limit_that_is_not_a_number_of_seconds_is_refused(self):
+        for limit in (float("nan"), -1.0):
+            res = self.plan_pddl(domain=DOMAIN, problem=PROBLEM, time_limit=limit)
+            self.assertFalse(res.success)
+            self.assertEqual(res.status, "input-error")
+            self.assertIn("time_limit must be a number of seconds >= 0", res.message)
+        self.assertTrue(self.plan_pddl(domain=DOMAIN, problem=PROBLEM, time_limit=0).success)
+
+    def test_huge_and_unprintable_caller_text_is_quoted_short(self):
+        res = self.plan_pddl(domain="/nonexistent/\x1b[2J" + "d" * 10_000_000, problem=PROBLEM)
+        self.assertFalse(res.success)
+        self.assertLess(len(res.message), 1100)
+        self.assertNotIn("\x1b", res.message)
+        self.assertIn("/nonexistent/?[2Jddd", res.message)
+
+
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_ff_node")

@@ -15,11 +15,11 @@ struct Location {
 // printable ASCII shown as '?', so that a message never carries a file's contents (the PDDL lexer
 // admits only printable ASCII into tokens; plan files and node requests may hold anything).
 constexpr size_t kExcerptLength = 40;
-inline std::string printable(const std::string& text) {
-  std::string out = text.substr(0, kExcerptLength);
+inline std::string printable(const std::string& text, size_t length = kExcerptLength) {
+  std::string out = text.substr(0, length);
   for (char& c : out)
     if (c < ' ' || c > '~') c = '?';
-  return text.size() > kExcerptLength ? out + "..." : out;
+  return text.size() > length ? out + "..." : out;
 }
 
 // 'abc', or 'abcd...' (100001 characters) when cut.
