@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -130,7 +131,12 @@ int main(int argc, char** argv) {
     return kOutputError;
   }
   if (!plan_file.empty()) {
-    const std::string problem_with_it = plan_file_problem(plan_file);
+    std::string problem_with_it = plan_file_problem(plan_file);
+    for (const std::string& input : {domain, problem}) {
+      std::error_code error;
+      if (problem_with_it.empty() && std::filesystem::equivalent(plan_file, input, error))
+        problem_with_it = "is " + input + ", an input: it would be overwritten; name another file";
+    }
     if (!problem_with_it.empty()) {
       std::fprintf(stderr, "ff: error: --plan-file %s: %s\n", plan_file.c_str(), problem_with_it.c_str());
       return kUsage;

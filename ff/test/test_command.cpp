@@ -110,6 +110,19 @@ TEST_F(Command, PlanFileIsWrittenWholeOnlyAsARegularFileOrANewPath) {
   EXPECT_TRUE(S_ISDIR(st.st_mode));
 }
 
+// Issue 24, item 7: the plan file is never one of the inputs.
+TEST_F(Command, APlanFileThatIsAnInputIsRefusedAndTheInputLeftAlone) {
+  const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);
+  for (const std::string& target : {d, p, (dir_ / "." / "d.pddl").string()}) {
+    Outcome bad = ff("-q -o " + d + " -f " + p + " --plan-file " + target);
+    EXPECT_EQ(bad.exit, 64) << target;
+    EXPECT_NE(bad.err.find("ff: error: --plan-file " + target + ": is "), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find(", an input: it would be overwritten"), std::string::npos) << bad.err;
+  }
+  EXPECT_EQ(slurp(d), ff::test::kBlocksDomain);
+  EXPECT_EQ(slurp(p), ff::test::kSussman);
+}
+
 TEST_F(Command, DevicesFifosAndDirectoriesAreNotReadAsPddl) {
   const std::string d = write("d.pddl", ff::test::kBlocksDomain);
   Outcome zero = ff("-o " + d + " -f /dev/zero");
