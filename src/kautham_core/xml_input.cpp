@@ -1,6 +1,8 @@
 #include "xml_input.h"
 
+#include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,11 +16,30 @@ std::string where(const tinyxml2::XMLElement* e) { return "line " + std::to_stri
 
 std::string text_of(const tinyxml2::XMLElement* e) { return e->GetText() ? e->GetText() : ""; }
 
+namespace {
+std::atomic<std::uintmax_t> max_file_size_{kDefaultMaxFileSize};
+
+std::string size_text(std::uintmax_t bytes) {
+  if (bytes < (1u << 20)) return std::to_string(bytes) + " bytes";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MiB", static_cast<double>(bytes) / (1 << 20));
+  return text;
+}
+}  // namespace
+
+void set_max_file_size(std::uintmax_t bytes) { max_file_size_ = bytes; }
+std::uintmax_t max_file_size() { return max_file_size_; }
+
 void require_regular_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code error;
   const fs::file_status status = fs::status(path, error);
-  if (status.type() == fs::file_type::regular) return;
+  if (status.type() == fs::file_type::regular) {
+    const std::uintmax_t size = fs::file_size(path, error);
+    if (!error && size > max_file_size_)
+      throw Error(path, "", "is " + size_text(size) + ", more than the " + size_text(max_file_size_) + " a file may have (the size limit, ~max_file_size_mb)");
+    return;
+  }
   const char* what = status.type() == fs::file_type::not_found ? "no such file"
                      : status.type() == fs::file_type::directory ? "a directory, not a file"
                      : status.type() == fs::file_type::fifo ? "a FIFO, not a regular file"

@@ -3,6 +3,7 @@
 #pragma once
 #include <tinyxml2.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,14 @@ double number_attribute(const tinyxml2::XMLElement* e, const char* name, const s
 // Text of an element, "" when it has none.
 std::string text_of(const tinyxml2::XMLElement* e);
 // Files are read only when they are regular files: a FIFO would block the reader for ever and a
-// device never end. Throws kautham::Error saying what the path is otherwise.
+// device never end; and only up to max_file_size() bytes, refused before reading (a 2 GB URDF or
+// mesh would hold the reader for minutes and gigabytes). Throws kautham::Error saying why not.
 void require_regular_file(const std::string& path);
+// The size limit of every file read (problems, URDFs, meshes, control sets, task files),
+// process-wide: default 256 MiB (kautham_node's ~max_file_size_mb).
+constexpr std::uintmax_t kDefaultMaxFileSize = 256u << 20;
+void set_max_file_size(std::uintmax_t bytes);
+std::uintmax_t max_file_size();
 // The whole text of a regular file.
 std::string read_text_file(const std::string& path);
 // Input quoted in a message: at most a short printable excerpt, so that no file is disclosed

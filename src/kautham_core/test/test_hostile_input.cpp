@@ -2,8 +2,12 @@
 // the limits, invalid URDF geometry, huge limits, memory held by removed obstacles.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "error.h"
@@ -13,6 +17,7 @@
 #include "problem.h"
 #include "scene.h"
 #include "session.h"
+#include "xml_input.h"
 
 using namespace kautham;
 using namespace kautham::test;
@@ -40,6 +45,28 @@ TEST(HostileInput, OnlyRegularFilesAreRead) {
   session.open(dir.write("q.xml", planar_problem("robot.urdf", 0, 1, {})), {});
   EXPECT_NE(error_of([&] { session.robot_controls_file("pipe.cntr"); }).find("a FIFO, not a regular file"), std::string::npos);
   EXPECT_TRUE(session.is_open()) << "the session stays usable";
+}
+
+// Issue 24, item 9: a file past the size limit is refused before it is read, quickly.
+TEST(HostileInput, FilesPastTheSizeLimitAreRefusedBeforeReading) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  const std::string problem = dir.write("p.xml", planar_problem("huge.urdf", 0, 1, {}));
+  const std::string huge = dir.path("huge.urdf");
+  { std::ofstream(huge) << ""; }
+  ASSERT_EQ(truncate(huge.c_str(), 2048ll << 20), 0);  // 2 GiB, sparse: nothing to read but its size
+  const auto start = std::chrono::steady_clock::now();
+  Session session;
+  const std::string error = error_of([&] { session.open(problem, {}); });
+  EXPECT_NE(error.find("huge.urdf: is 2048.0 MiB, more than the 256.0 MiB a file may have"), std::string::npos) << error;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  set_max_file_size(100);  // smaller than the problem file itself
+  const std::string small = error_of([&] { session.open(dir.write("q.xml", planar_problem("robot.urdf", 0, 1, {})), {}); });
+  EXPECT_NE(small.find("q.xml: is " + std::to_string(std::filesystem::file_size(dir.path("q.xml"))) + " bytes, more than the 100 bytes"),
+            std::string::npos) << small;
+  set_max_file_size(kDefaultMaxFileSize);
+  session.open(dir.path("q.xml"), {});
+  EXPECT_TRUE(session.is_open());
 }
 
 TEST(HostileInput, MessagesQuoteNoMoreThanAShortPrintableExcerpt) {
