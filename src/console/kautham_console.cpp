@@ -21,6 +21,17 @@ void usage(FILE* out) {
                     "exit status: 0 path found, 1 no path, 2 problem error, 64 usage error\n");
 }
 
+// The path is written over none of the files the problem was read from.
+void refuse_an_input(const std::string& out, const kautham::ProblemSpec& spec) {
+  std::vector<std::string> inputs = {spec.file, spec.robot_controls, spec.obstacle_controls};
+  for (const auto* bodies : {&spec.robots, &spec.obstacles})
+    for (const kautham::BodySpec& b : *bodies) inputs.push_back(b.urdf);
+  std::error_code error;
+  for (const std::string& input : inputs)
+    if (!input.empty() && std::filesystem::equivalent(out, input, error))
+      throw kautham::Error("--out " + out, "", "is " + input + ", which the problem reads: it would be overwritten; name another file");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -50,6 +61,7 @@ int main(int argc, char** argv) {
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
     kautham::Session session;
     session.open(problem, dirs);
+    if (!out.empty()) refuse_an_input(out, session.scene().spec());
     if (!planner.empty()) session.set_planner(planner);
     if (time > 0) session.set_parameter("_Max Planning Time", std::to_string(time));
     const double loading = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

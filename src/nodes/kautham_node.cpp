@@ -5,7 +5,8 @@
 // (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
 // ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10),
 // ~max_time_limit (s, default 60: the most one IK or planning request may take), ~lease_idle_time
-// and ~max_lease_idle_time (s, default 60 and 600: LeaseScene). What RViz shows is published by
+// and ~max_lease_idle_time (s, default 60 and 600: LeaseScene), ~max_file_size_mb (MiB, default
+// 256: larger files are refused before they are read). What RViz shows is published by
 // ScenePublisher after every service that changes the scene or the robots.
 #include <ros/console.h>
 #include <ros/ros.h>
@@ -107,6 +108,10 @@ const std::set<std::string> kReadsOnly = {
     "FindLinkIK", "GetLinkPose", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
     "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene"};
 const size_t kCallersRemembered = 256;
+// Messages quote what callers send through kautham::excerpt: printable and at most this long
+// (a 10 MB planner name gives a short error, not a 10 MB log line).
+const size_t kMessageLength = 1000;
+const size_t kWarningsShown = 5;
 
 using flextamp_nodes::SceneLease;
 
@@ -128,6 +133,8 @@ class KauthamNode {
     int seed = -1;
     nh_.param("seed", seed, -1);
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
+    const double max_file_size_mb = param("max_file_size_mb", kautham::kDefaultMaxFileSize / double(1 << 20));
+    if (max_file_size_mb > 0) kautham::set_max_file_size(static_cast<std::uintmax_t>(max_file_size_mb * (1 << 20)));
     advertise();
     ROS_INFO("kautham_node: %zu services under %s", servers_.size(), nh_.getNamespace().c_str());
   }
@@ -145,17 +152,26 @@ class KauthamNode {
         if (name != "GetLastError" && name != "LeaseScene") lease_.admit(caller_, name, changes, SceneLease::Clock::now());
         body(event.getRequest(), res);
       } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
-        const std::string error = name + ": " + e.what();
+        const std::string error = kautham::excerpt(name + ": " + e.what(), kMessageLength);
         remember_error(error);
         mark_failure(res, error);
         ROS_ERROR("kautham_node: %s (caller %s)", error.c_str(), kautham::excerpt(caller_, 64).c_str());
       }
       lease_.served(caller_, SceneLease::Clock::now());
-      for (const std::string& warning : session_.take_warnings()) ROS_WARN("kautham_node: %s: %s", name.c_str(), warning.c_str());
+      log_warnings(name, session_.take_warnings());
       if (republish) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
       return true;
     };
     servers_.push_back(nh_.advertiseService<Event>(name, callback));
+  }
+
+  // The first few of a request's warnings, then how many more: a request naming 200,000 things
+  // gives a few lines, not 200,000.
+  static void log_warnings(const std::string& service, const std::vector<std::string>& warnings) {
+    for (size_t i = 0; i < warnings.size() && i < kWarningsShown; ++i)
+      ROS_WARN("kautham_node: %s: %s", service.c_str(), kautham::excerpt(warnings[i], kMessageLength).c_str());
+    if (warnings.size() > kWarningsShown)
+      ROS_WARN("kautham_node: %s: %zu more warnings (not shown)", service.c_str(), warnings.size() - kWarningsShown);
   }
 
   // The last error of each caller, for its GetLastError (another caller's failure does not hide it).
@@ -174,7 +190,7 @@ class KauthamNode {
     apply_default_time_limit();
     cap_planning_time();
     publisher_.opened();
-    ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", session_.scene().spec().file.c_str(),
+    ROS_INFO("kautham_node: opened %s (%d robot(s), %d obstacle(s), %d controls)", kautham::excerpt(session_.scene().spec().file, kMessageLength).c_str(),
              session_.scene().num_robots(), session_.scene().num_obstacles(), session_.scene().num_controls());
   }
 
@@ -390,7 +406,7 @@ class KauthamNode {
     serve<VisualizeScene>("VisualizeScene", [this](const VisualizeScene::Request& req, VisualizeScene::Response& res) {
       session_.scene();  // a problem is open
       if (req.guisliders) ROS_WARN("kautham_node: VisualizeScene: no sliders here; move the robots with SetRobotsConfig");
-      if (!req.rvizfile.empty()) ROS_INFO("kautham_node: rviz -d %s", flextamp_nodes::rviz_config(req.rvizfile).c_str());
+      if (!req.rvizfile.empty()) ROS_INFO("kautham_node: rviz -d %s", kautham::excerpt(flextamp_nodes::rviz_config(req.rvizfile), kMessageLength).c_str());
       res.response = true;
     });
     serve<GetObstaclesNames>("GetObstaclesNames", [this](const GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {

@@ -393,5 +393,48 @@ class KauthamNodeTest(unittest.TestCase):
             self.assertIn("no solution within 1.5", res.message)
 
 
+    # Issue 24, item 5: what callers send is quoted short and printable, in answers and in the log.
+    def test_caller_text_is_quoted_short_and_printable(self):
+        from rosgraph_msgs.msg import Log
+        logged = []
+        subscriber = rospy.Subscriber("/rosout", Log, lambda m: m.name == "/kautham_node" and logged.append(m.msg))
+        self.addCleanup(subscriber.unregister)
+        time.sleep(1)
+        self.open(ARM)
+        huge = "\x1b[2J" + "n" * 10_000_000
+        self.call["SetPlannerParameter"](parameter=huge, value="1")
+        for name, request in (("SetPlannerParameter", dict(parameter="Range", value=huge)),
+                              ("SetPlannerByName", dict(name=huge)), ("DetachObstacle", dict(obsname=huge)),
+                              ("SetRobControlsNoQuery", dict(controls=huge))):
+            self.assertFalse(self.call[name](**request).response, name)
+            error = self.last_error()
+            self.assertTrue(error.startswith(name + ": "), error[:200])
+            self.assertLess(len(error), 1100, name)
+            self.assertNotIn("\x1b", error)
+        deadline_at = time.monotonic() + 5
+        while len([m for m in logged if "SetRobControlsNoQuery" in m]) < 1 and time.monotonic() < deadline_at:
+            time.sleep(0.1)
+        self.assertTrue([m for m in logged if m.startswith("kautham_node: SetPlannerByName: ")], logged[-5:])
+        for m in logged:
+            self.assertLess(len(m), 1200, m[:200])
+            self.assertNotIn("\x1b", m)
+
+    # Issue 24, item 7: kautham_console writes no path over a file the problem reads.
+    def test_the_console_refuses_an_out_that_is_an_input(self):
+        import shutil
+        import tempfile
+        with tempfile.TemporaryDirectory() as tmp:
+            problem = shutil.copy(ARM, os.path.join(tmp, "P.xml"))
+            with open(problem) as f:
+                text = f.read()
+            console = find_node("flextamp", "kautham_console")[0]
+            result = subprocess.run([console, problem, "--dir", DEMO, "--out", problem, "--time", "5"],
+                                    capture_output=True, text=True, timeout=120)
+            self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+            self.assertIn(f"kautham_console: error: --out {problem}: is {problem}, which the problem reads: it would be "
+                          "overwritten", result.stderr)
+            with open(problem) as f:
+                self.assertEqual(f.read(), text)
+
 if __name__ == "__main__":
     rostest.rosrun("flextamp", "test_kautham_node", KauthamNodeTest)
