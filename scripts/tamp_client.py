@@ -11,7 +11,9 @@ Besides the task file, TASKFILE.json reports the plans tried.
 
 Exit status: 0 task file written; 1 a plan step found no feasible motion (each candidate and why
 is printed); 2 configuration error (file and line); 3 the task planner found no plan; 4 a server
-did not answer.
+did not answer within --timeout, died, is held by another client or had its scene changed by
+another caller; 5 the task file or the report could not be written (why is printed; a failed run
+keeps its own status); 130 and 143 interrupted by SIGINT and SIGTERM.
 """
 import argparse
 import json
@@ -22,41 +24,65 @@ import time
 import rosgraph
 import rospy
 
-from flextamp import actions
+from flextamp import actions, deadline
 from flextamp.config import read_config
-from flextamp.errors import ConfigError, MotionError, ServerLost, StepFailure, TaskPlanningError
+from flextamp.errors import (BudgetSpent, ConfigError, MotionError, OutputError, SceneLost, ServerBusy, ServerLost,
+                             StepFailure, TaskPlanningError)
 from flextamp.motion import MotionServer
 from flextamp.runner import Budget, TampRunner
-from flextamp.taskfile import check_destination, write_task, write_whole
+from flextamp.taskfile import check_destination, check_not_an_input, write_task, write_whole
 from flextamp.taskplanner import TaskPlanner
 
-EXIT = {StepFailure: 1, MotionError: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4}
+EXIT = {StepFailure: 1, MotionError: 1, BudgetSpent: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4, OutputError: 5}
+KIND = {BudgetSpent: "budget spent: ", ConfigError: "configuration error: ", ServerBusy: "server busy: ", SceneLost: "scene lost: ",
+        ServerLost: "server lost: ", MotionError: "motion server refused: ", OutputError: "cannot write: "}
 
 
 def run(args):
     for module in args.actions:
         actions.load(module)
+    report = report_path(args.out)
     check_destination(args.out)
-    check_destination(report_path(args.out))
+    check_destination(report)
+    check_not_an_input(report, [args.out], "the task file (the report is written beside it, named after it)")
     config = read_config(args.config)
     for w in config.warnings:
         print(f"warning: {w}")
+    inputs = [config.file, config.domain, config.problem, config.kautham, *args.actions,
+              *(r.control_file for r in config.robots), *(a.control_file for a in config.actions)]
+    for output in (args.out, report):
+        check_not_an_input(output, inputs, "an input of the run")
     if not rosgraph.is_master_online():  # init_node would wait for it forever
         raise ServerLost(f"no ROS master at {rosgraph.get_master_uri()}")
-    rospy.init_node("tamp_client", anonymous=True)
+    rospy.init_node("tamp_client", anonymous=True, disable_signals=True)  # our handlers end the run at once
     try:
         task_planner = TaskPlanner(args.planner, timeout=args.timeout)
         motion = MotionServer(args.motion, timeout=args.timeout)
     except rospy.ROSException as e:
         raise ServerLost(f"{e} (are ff_node and kautham_node running?)")
+    # Task planning leaves the motion server idle for up to --timeout: the lease outlasts it.
+    motion.take_scene(idle_time=2 * args.timeout + 10, wait=args.timeout)
     start = time.monotonic()
     runner = TampRunner(config, motion, task_planner, seed=args.seed, feedback=args.feedback,
                         budget=Budget(args.max_steps, args.max_replans, args.time_budget))
+    failure, written = None, False
     try:
         result = runner.run()
+        motion.give_back_scene()  # never a task file from a scene another caller changed
         write_task(args.out, config.kautham, result.objects, result.segments)
+        written = True
+    except BaseException as e:
+        failure = e
+        raise
     finally:
-        write_report(report_path(args.out), args, runner, time.monotonic() - start)
+        if not written:
+            give_back_quietly(motion)
+        try:
+            write_report(report, args, runner, time.monotonic() - start, written, failure)
+        except OutputError as e:
+            if failure is None:
+                raise
+            print(f"tamp_client: also, {e}", file=sys.stderr)  # the run's own failure keeps its status
     motion_time = sum(r.planning_time for r in result.reports)
     wall = time.monotonic() - start
     print(f"summary: {len(result.plan)} steps, {len(result.segments)} paths, "
@@ -66,18 +92,28 @@ def run(args):
     print(f"task file: {os.path.abspath(args.out)}")
 
 
+def give_back_quietly(motion):
+    """After a failed or interrupted run: the lease is given back, waiting a second at most; that
+    the server is gone or the scene was lost adds nothing to the failure being reported."""
+    try:
+        motion.give_back_scene(seconds=1)
+    except ServerLost:
+        pass
+
+
 def report_path(task_file):
     return os.path.splitext(task_file)[0] + ".json"
 
 
-def write_report(path, args, runner, wall):
+def write_report(path, args, runner, wall, written, failure):
     """The plans tried, what each was told and how it ended, and the counts; written whole, also
-    when the run failed."""
+    when the run failed. `solved` means the task file was written."""
     report = {"config": os.path.abspath(args.config), "task_file": os.path.abspath(args.out),
-              "solved": bool(runner.plans) and runner.plans[-1].outcome == "solved", "feedback": args.feedback,
+              "solved": written, "feedback": args.feedback,
+              "error": None if failure is None else f"{type(failure).__name__}: {failure}",
               "backtracks": runner.backtracks, "replans": runner.replans, "steps_tried": runner.steps_tried,
               "wall_time": round(wall, 3), "plans": [vars(p) for p in runner.plans], "failures": runner.history}
-    write_whole(path, (json.dumps(report, indent=1) + "\n").encode())
+    write_whole(path, (json.dumps(report, indent=1) + "\n").encode(), "the report")
 
 
 def main():
@@ -85,7 +121,8 @@ def main():
     parser.add_argument("config")
     parser.add_argument("--out", help="task file (default: <config>_task.xml next to the configuration)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the pose-region sampling")
-    parser.add_argument("--timeout", type=float, default=30, help="seconds to wait for the servers")
+    parser.add_argument("--timeout", type=float, default=60,
+                        help="seconds to wait for the servers, for each answer, and for a task plan (exit 4 past it)")
     parser.add_argument("--motion", default="/kautham_node", help="namespace of the motion server's services")
     parser.add_argument("--planner", default="/ff_node", help="namespace of the task planner's PlanPDDL")
     parser.add_argument("--actions", action="append", default=[], metavar="MODULE",
@@ -98,15 +135,21 @@ def main():
     parser.add_argument("--max-replans", type=int, default=defaults.replans)
     parser.add_argument("--time-budget", type=float, default=defaults.seconds, help="seconds for the whole search")
     args = parser.parse_args(rospy.myargv()[1:])
+    deadline.raise_on_interrupts()
     args.out = args.out or os.path.splitext(args.config)[0] + "_task.xml"
+    if not args.timeout > 0:
+        parser.error("--timeout must be a number of seconds > 0")
     try:
         run(args)
+    except deadline.Interrupted as e:
+        print(f"tamp_client: interrupted by {e}: no task file written", file=sys.stderr)
+        return 128 + e.signum
     except tuple(EXIT) as e:
-        cause = next(c for c in EXIT if isinstance(e, c))
-        kind = {ConfigError: "configuration error: ", ServerLost: "server lost: ",
-                MotionError: "motion server refused: "}.get(cause, "")
+        kind = next((k for c, k in KIND.items() if isinstance(e, c)), "")  # the most specific first
         print(f"tamp_client: {kind}{e}", file=sys.stderr)
-        return EXIT[cause]
+        return next(status for c, status in EXIT.items() if isinstance(e, c))
+    finally:
+        rospy.signal_shutdown("tamp_client done")
     return 0
 
 

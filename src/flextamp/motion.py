@@ -1,14 +1,27 @@
 """The motion planning server seen from the client: persistent proxies to /kautham_node/*, each
-failure raised with the reason the server gives (GetLastError), a lost server as ServerLost.
+failure raised with the reason the server gives (GetLastError), a lost server as ServerLost. Each
+call has a deadline (the client's --timeout). The client holds the node's scene for the run
+(LeaseScene), so that another client on the node is refused rather than moving its objects.
 
 FindLinkIK and GetLinkPose are ours, beside Kautham's services: against a server without them
 (Kautham's own) IK falls back to FindIK (the server's link) and grasps are not checked for reach,
 each with one warning.
 """
+import time
+
 import rospy
 
-from flextamp import srv
-from flextamp.errors import Collision, MotionError, ServerLost
+from flextamp import deadline, srv
+from flextamp.errors import Collision, MotionError, SceneLost, ServerBusy, ServerLost
+
+LEASE_REFUSAL = "scene lease: "   # how the node's LeaseScene refusals begin, after "SERVICE: "
+
+
+def _lease_refusal(name, message):
+    """What a refusal for the lease says, or None when the message is no such refusal."""
+    head = f"{name}: {LEASE_REFUSAL}"
+    return message[len(head):] if message.startswith(head) else None
+
 
 SERVICES = {
     "OpenProblem": srv.OpenProblem, "SetRobControlsNoQuery": srv.SetRobControlsNoQuery, "SetQuery": srv.SetQuery,
@@ -20,12 +33,13 @@ SERVICES = {
 }
 
 
-OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose}
+OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene}
 
 
 class MotionServer:
     def __init__(self, namespace="/kautham_node", timeout=30.0, warn=print):
-        self._namespace, self._warn, self._warned = namespace, warn, set()
+        self._namespace, self._warn, self._warned, self._timeout = namespace, warn, set(), timeout
+        self._lost = False
         self._proxies = {}
         for name, kind in SERVICES.items():
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
@@ -45,16 +59,55 @@ class MotionServer:
             self._warned.add(text)
             self._warn(f"warning: {text}")
 
-    def _call(self, name, **request):
+    def _answer(self, name, seconds=None, **request):
+        """The response, within the deadline (default: the timeout); a server that does not answer is ServerLost."""
+        seconds = seconds or self._timeout
         try:
-            response = self._proxies[name](**request)
-            ok = getattr(response, "response", True)
-            if ok is False or (name == "GetPath" and not response.response):
-                reason = getattr(response, "message", "") or self._proxies["GetLastError"]().message
-                raise MotionError(reason or f"{name} failed")
+            return deadline.call(self._proxies[name], seconds, **request)
+        except deadline.DeadlinePassed:
+            self._lost = True
+            raise ServerLost(f"the motion server did not answer {self._namespace}/{name} within {seconds:g} s (--timeout)") from None
         except rospy.ServiceException as e:  # the node answers every request: this is a lost connection
-            raise ServerLost(f"the motion server stopped answering ({self._namespace}/{name}: {e})")
+            self._lost = True
+            raise ServerLost(f"the motion server stopped answering ({self._namespace}/{name}: {e})") from None
+
+    def _call(self, name, **request):
+        response = self._answer(name, **request)
+        ok = getattr(response, "response", True)
+        if ok is False or (name == "GetPath" and not response.response):
+            reason = getattr(response, "message", "") or self._answer("GetLastError").message
+            refusal = _lease_refusal(name, reason)
+            if refusal is not None:
+                raise SceneLost(f"{self._namespace}/{name}: {refusal}")
+            raise MotionError(reason or f"{name} failed")
         return response
+
+    def take_scene(self, idle_time, wait, log=print):
+        """Holds the node's scene for this client (LeaseScene; it lapses after idle_time seconds
+        without a request), waiting up to `wait` seconds while another client holds it."""
+        if not self.has("LeaseScene"):
+            self._warn_once(f"the motion server has no {self._namespace}/LeaseScene: another client on it would go unnoticed")
+            return
+        give_up = time.monotonic() + wait
+        waiting = False
+        while True:
+            r = self._answer("LeaseScene", release=False, idle_time=idle_time)
+            if r.response:
+                return
+            if time.monotonic() + 0.5 > give_up:
+                raise ServerBusy(f"{self._namespace}: {_lease_refusal('LeaseScene', r.message) or r.message}")
+            if not waiting:
+                log(f"waiting up to {wait:g} s for the motion server: {_lease_refusal('LeaseScene', r.message) or r.message}")
+                waiting = True
+            time.sleep(0.5)
+
+    def give_back_scene(self, seconds=None):
+        """Ends the lease; SceneLost when another caller changed the scene during the run."""
+        if not self.has("LeaseScene") or self._lost:
+            return
+        r = self._answer("LeaseScene", seconds, release=True, idle_time=0)
+        if not r.response:
+            raise SceneLost(f"{self._namespace}: {_lease_refusal('LeaseScene', r.message) or r.message}")
 
     def open(self, problem, dirs=()):
         self._call("OpenProblem", problem=problem, dir=list(dirs))

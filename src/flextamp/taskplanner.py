@@ -3,18 +3,20 @@ else the original /FFPlan (which only says that it failed).
 
 domain and problem are file names, or PDDL text (replanning): PlanPDDL takes either; /FFPlan is
 given the text in temporary files. `excludes` says whether the planner can be told ground actions
-to leave out (PlanPDDL's `exclude`; /FFPlan cannot): replanning excludes a failed step only then."""
+to leave out (PlanPDDL's `exclude`; /FFPlan cannot): replanning excludes a failed step only then.
+Each call has a deadline (`timeout`), and PlanPDDL is given that much time to plan."""
 import os
 import tempfile
 
 import rospy
 
-from flextamp import srv
+from flextamp import deadline, srv
 from flextamp.errors import ServerLost, TaskPlanningError, planning_failure
 
 
 class TaskPlanner:
-    def __init__(self, namespace="/ff_node", timeout=30.0):
+    def __init__(self, namespace="/ff_node", timeout=60.0):
+        self._timeout = timeout
         try:
             rospy.wait_for_service(f"{namespace}/PlanPDDL", timeout=min(timeout, 2.0))
             self._rich = rospy.ServiceProxy(f"{namespace}/PlanPDDL", srv.PlanPDDL, persistent=True)
@@ -30,10 +32,12 @@ class TaskPlanner:
         try:
             if self._rich is None:
                 return self._plain_plan(problem, domain)
-            request = dict(domain=domain, problem=problem, time_limit=0, search="")
+            request = dict(domain=domain, problem=problem, time_limit=self._timeout, search="")
             if self.excludes:
                 request["exclude"] = list(exclude)
-            response = self._rich(**request)
+            response = deadline.call(self._rich, self._answer_time(), **request)
+        except deadline.DeadlinePassed:
+            raise ServerLost(f"the task planner did not answer within {self._answer_time():g} s (--timeout, and 2 s to answer)") from None
         except rospy.ServiceException as e:
             raise ServerLost(f"the task planner stopped answering ({e})")
         status = getattr(response, "status", "solved" if response.success else "")
@@ -47,6 +51,10 @@ class TaskPlanner:
             raise failure
         return list(response.plan)
 
+    def _answer_time(self):
+        """PlanPDDL plans for `timeout` seconds, then answers: a little longer to wait for it."""
+        return self._timeout + 2 if self._timeout else 0
+
     def _plain_plan(self, problem, domain):
         with tempfile.TemporaryDirectory(prefix="flextamp-pddl-") as folder:
             files = []
@@ -57,7 +65,7 @@ class TaskPlanner:
                         f.write(text)
                     text = path
                 files.append(text)
-            response = self._plain(problem=files[1], domain=files[0])
+            response = deadline.call(self._plain, self._answer_time(), problem=files[1], domain=files[0])
         if not response.response:
             raise TaskPlanningError(f"the task planner found no plan for {problem if '(define' not in problem else 'the replanning task'} "
                                     "(see the ff_node log)")

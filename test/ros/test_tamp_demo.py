@@ -10,6 +10,7 @@ import glob
 import json
 import os
 import re
+import resource
 import shutil
 import signal
 import subprocess
@@ -40,8 +41,13 @@ COUNTER_TOP = 0.9
 STEP = 0.02  # largest change of any value between consecutive configurations
 
 
-def run_client(config, out, *options):
-    return subprocess.run(CLIENT + [config, "--out", out, *options], capture_output=True, text=True, timeout=120)
+def run_client(config, out, *options, file_size_limit=None):
+    """file_size_limit: bytes a file may grow to (beyond: EFBIG, as a full disk gives ENOSPC)."""
+    def limited():
+        resource.setrlimit(resource.RLIMIT_FSIZE, (file_size_limit, file_size_limit))
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # a write that does not fit fails instead of killing
+    return subprocess.run(CLIENT + [config, "--out", out, *options], capture_output=True, text=True, timeout=120,
+                          preexec_fn=limited if file_size_limit else None)
 
 
 def steps_and_choices(stdout):
@@ -82,7 +88,7 @@ actions.register("inspect", Inspect)
 class ClientErrorTests:
     """Each class of bad configuration: the stated message and exit status, nothing written."""
 
-    def bad(self, edit, expected, status=2, out="task.xml", planned=True):
+    def bad(self, edit, expected, status=2, out="task.xml", planned=True, **options):
         """expected: a regular expression the error must match."""
         with open(CONFIGS[0]) as f:
             text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
@@ -91,12 +97,13 @@ class ClientErrorTests:
             with open(config, "w") as f:
                 f.write(edit(text))
             out = os.path.join(tmp, out)
-            result = run_client(config, out)
+            result = run_client(config, out, **options)
             self.assertEqual(result.returncode, status, result.stdout + result.stderr)
             self.assertRegex(result.stderr, expected)
             self.assertFalse(os.path.isfile(out))
             if not planned:  # found before any motion was planned
                 self.assertNotIn("[1/", result.stdout)
+            return result
 
     def test_missing_file(self):
         self.bad(lambda t: t.replace("redcan_a_to_b.pddl", "nothing.pddl"), "<pddlproblem> names 'pddl/nothing.pddl', not found")
@@ -148,6 +155,51 @@ class ClientErrorTests:
     def test_out_in_a_missing_folder_or_naming_a_directory_is_found_before_planning(self):
         self.bad(lambda t: t, r"--out .*nowhere/task.xml: the folder .*nowhere does not exist", out="nowhere/task.xml", planned=False)
         self.bad(lambda t: t, r"--out .*: is a directory", out=".", planned=False)
+
+    # Issue 24, items 6 and 7: outputs.
+    def test_an_output_that_is_an_input_or_the_report_is_refused_and_left_alone(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            config = os.path.join(tmp, "c.xml")
+            with open(CONFIGS[0]) as f:
+                text = f.read().replace('name="..', f'name="{os.path.join(PKG, "demo/tiago_kitchen")}')
+            with open(config, "w") as f:
+                f.write(text)
+            domain = read_config(config).domain
+            with open(domain, "rb") as f:
+                domain_text = f.read()
+            for out, expected in ((config, rf"--out: {re.escape(config)} is {re.escape(config)}, an input of the run"),
+                                  (domain, r"is .*domain.pddl, an input of the run"),
+                                  (os.path.join(tmp, "t.json"), r"t.json is .*t.json, the task file \(the report is written beside it")):
+                result = run_client(config, out)
+                self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+                self.assertRegex(result.stderr, expected)
+                self.assertNotIn("task plan", result.stdout)
+            with open(config) as f:
+                self.assertEqual(f.read(), text)
+            with open(domain, "rb") as f:
+                self.assertEqual(f.read(), domain_text)
+            self.assertEqual(sorted(os.listdir(tmp)), ["c.xml"])
+
+    def test_a_folder_that_takes_no_file_is_refused_before_planning(self):
+        self.bad(lambda t: t, r"--out /proc/task.xml: cannot write in /proc: ", out="/proc/task.xml", planned=False)
+
+    def test_a_task_file_that_cannot_be_written_is_exit_5_and_the_report_says_so(self):
+        config = CONFIGS[0]
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(config, out, file_size_limit=64 * 1024)  # the report fits, the task file does not
+            self.assertEqual(result.returncode, 5, result.stdout + result.stderr)
+            self.assertRegex(result.stderr, rf"tamp_client: cannot write: the task file {re.escape(out)}: File too large")
+            self.assertEqual(sorted(os.listdir(tmp)), ["task.json"])
+            with open(os.path.join(tmp, "task.json")) as f:
+                report = json.load(f)
+            self.assertFalse(report["solved"])
+            self.assertIn("File too large", report["error"])
+
+    def test_a_failed_run_keeps_its_status_when_the_report_cannot_be_written(self):
+        result = self.bad(lambda t: t.replace("<Link>14</Link>", "<Link>99</Link>"), r"bad.xml:18: <Pick .*> <Link>99</Link>: ",
+                          planned=False, file_size_limit=200)
+        self.assertRegex(result.stderr, r"tamp_client: also, the report .*task.json: File too large")
 
     def test_broken_domain_reports_the_parse_error(self):
         broken = os.path.join(PKG, "test/data/pddl/malformed_domain.pddl")
@@ -299,6 +351,90 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         out, err = client.communicate(timeout=60)
         self.assertEqual(client.returncode, 4, out + err)
         self.assertIn("the motion server stopped answering (/victim_kautham/", err)
+
+    # Issue 24, item 2: a stalled server; the client's deadline and its interruption.
+    def stalled_run(self, timeout):
+        """A client whose motion server stops (SIGSTOP) once the task plan is found."""
+        victim = self.victim("kautham_node", "stalled_kautham")
+        self.addCleanup(lambda: victim.poll() is None and victim.send_signal(signal.SIGCONT))
+        rospy.wait_for_service("/stalled_kautham/GetLastError", timeout=30)
+        client = self.client(CONFIGS[0], "--motion", "/stalled_kautham", "--timeout", str(timeout))
+        self.addCleanup(lambda: client.poll() is None and client.kill())
+        for line in client.stdout:
+            if line.startswith("task plan"):
+                victim.send_signal(signal.SIGSTOP)
+                break
+        return client
+
+    def test_a_stalled_motion_server_is_exit_4_once_the_timeout_passes(self):
+        client = self.stalled_run(timeout=5)
+        start = time.monotonic()
+        out, err = client.communicate(timeout=60)
+        self.assertEqual(client.returncode, 4, out + err)
+        self.assertLess(time.monotonic() - start, 12)
+        self.assertRegex(err, r"server lost: the motion server did not answer /stalled_kautham/\w+ within 5 s \(--timeout\)")
+
+    def test_sigterm_and_sigint_end_a_waiting_client_at_once(self):
+        for signum, status in ((signal.SIGTERM, 143), (signal.SIGINT, 130)):
+            client = self.stalled_run(timeout=60)
+            time.sleep(1)
+            client.send_signal(signum)
+            start = time.monotonic()
+            out, err = client.communicate(timeout=30)
+            self.assertLess(time.monotonic() - start, 3)
+            self.assertEqual(client.returncode, status, out + err)
+            self.assertIn(f"tamp_client: interrupted by {signal.Signals(signum).name}: no task file written", err)
+            self.assertNotIn("server lost", err)
+
+    # Issue 24, item 1: two clients on one motion server.
+    def paused_after_its_task_plan(self, config, *options):
+        """A client holding the motion server's scene, stopped (SIGSTOP) once its task plan is found."""
+        client = self.client(config, *options)
+        self.addCleanup(lambda: client.poll() is None and (client.send_signal(signal.SIGCONT), client.kill()))
+        for line in client.stdout:
+            if line.startswith("task plan"):
+                client.send_signal(signal.SIGSTOP)
+                return client
+        self.fail(client.communicate()[1])
+
+    def test_a_second_client_waits_for_the_scene_or_is_refused_and_the_first_is_not_disturbed(self):
+        first = self.paused_after_its_task_plan(CONFIGS[0])
+        with tempfile.TemporaryDirectory() as tmp:
+            refused = run_client(CONFIGS[0], os.path.join(tmp, "task.xml"), "--timeout", "3")
+            self.assertEqual(refused.returncode, 4, refused.stdout + refused.stderr)
+            self.assertRegex(refused.stdout, r"waiting up to 3 s for the motion server: the scene is leased to /tamp_client_")
+            self.assertRegex(refused.stderr, r"tamp_client: server busy: /kautham_node: the scene is leased to /tamp_client_\w+ "
+                                             r"\(LeaseScene\): changes from other callers are refused")
+            self.assertNotIn("task plan", refused.stdout)
+            self.assertFalse(os.path.isfile(os.path.join(tmp, "task.xml")))
+            queued = self.client(CONFIGS[2], "--timeout", "60")  # waits its turn
+            time.sleep(3)
+            first.send_signal(signal.SIGCONT)
+            first_out, err = first.communicate(timeout=120)
+            self.assertEqual(first.returncode, 0, first_out + err)
+            out, err = queued.communicate(timeout=180)
+            self.assertEqual(queued.returncode, 0, out + err)
+            self.assertIn("waiting up to 60 s for the motion server: the scene is leased to /tamp_client_", out)
+            self.check_task_file(CONFIGS[0], re.search(r"task file: (\S+)", first_out).group(1))
+            self.check_task_file(CONFIGS[2], re.search(r"task file: (\S+)", out).group(1))
+
+    def test_a_scene_another_caller_changed_after_the_lease_lapsed_is_lost_not_a_failed_step(self):
+        """The client's side: SceneLost (exit 4, no task file) rather than a MotionError a step
+        would take for an infeasible candidate; its lease cannot be given back as held."""
+        from flextamp.errors import SceneLost
+        from flextamp.motion import MotionServer
+        motion = MotionServer(timeout=10)
+        motion.open(read_config(CONFIGS[0]).kautham)
+        motion.take_scene(idle_time=1, wait=10)
+        time.sleep(1.5)
+        subprocess.run(["rosservice", "call", "/kautham_node/SetObstaclePos", "{obsname: redcan, setPos: [0.8, 0.5, 0.905, 0, 0, 1, 0]}"],
+                       check=True, capture_output=True, timeout=30)
+        with self.assertRaisesRegex(SceneLost, r"^/kautham_node/CheckCollision: the scene is no longer yours: your lease lapsed after "
+                                               r"1.0 s without a request and /rosservice_\w+ called SetObstaclePos"):
+            motion.collision([0.541667, 0.5, 0.0])
+        with self.assertRaisesRegex(SceneLost, r"the scene was not yours throughout: your lease lapsed"):
+            motion.give_back_scene()
+        self.assertIsNone(motion.collision([0.541667, 0.5, 0.0]))  # no lease now: served as any caller
 
     def test_task_planner_killed_while_planning_exits_4(self):
         tmp = self.folder()
