@@ -178,7 +178,7 @@ void CollisionWorld::add_robot(const std::string& name, RobotModel model) {
   rebuild();
 }
 
-int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, const Eigen::Isometry3d& pose, bool enabled) {
+int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, const Eigen::Isometry3d& pose, bool enabled, bool rebuild_now) {
   if (obstacle_index(name) >= 0) throw Error("an obstacle named '" + name + "' exists already");
   Obstacle o;
   o.name = name;
@@ -194,7 +194,7 @@ int CollisionWorld::add_obstacle(const std::string& name, RobotModel model, cons
   }
   place(o);
   obstacles_.push_back(std::move(o));
-  rebuild();
+  if (rebuild_now) rebuild();
   return num_obstacles() - 1;
 }
 

@@ -84,7 +84,9 @@ class CollisionWorld {
   CollisionWorld& operator=(const CollisionWorld&) = delete;
 
   void add_robot(const std::string& name, RobotModel model);
-  int add_obstacle(const std::string& name, RobotModel model, const Eigen::Isometry3d& pose, bool enabled);
+  // rebuild_now false: many obstacles at once (a problem's), then rebuild() once, not once each.
+  int add_obstacle(const std::string& name, RobotModel model, const Eigen::Isometry3d& pose, bool enabled, bool rebuild_now = true);
+  void rebuild();  // the broadphase and the moving parts and pairs, after robots, obstacles or attachments change
   void remove_obstacle(int obstacle);  // refused while attached
   void set_obstacle_pose(int obstacle, const Eigen::Isometry3d& pose);  // refused while attached
   // The robots' configuration that attachments, the poses of carried obstacles and pictures refer to.
@@ -167,7 +169,6 @@ class CollisionWorld {
   // Whether Kautham or our rigid-body rule leaves two parts of one robot unchecked (see the README).
   bool self_pair_skipped(const Robot& r, int link_a, int link_b) const;
   void place(Obstacle& o);
-  void rebuild();  // the broadphase and the moving parts and pairs, after robots, obstacles or attachments change
   std::unique_ptr<Scratch> placed(const std::vector<RobotState>& states) const;
   void return_scratch(std::unique_ptr<Scratch> scratch) const;
   std::string name_of(const Moving& m) const;

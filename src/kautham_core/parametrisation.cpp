@@ -14,18 +14,18 @@ void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d
   std::copy(limits, limits + 3, r.limits);
   update_base_range(r);
   r.first_parameter = static_cast<int>(parameter_names_.size());
-  std::vector<double> offsets(default_offsets_.data(), default_offsets_.data() + default_offsets_.size());
-  for (const char* base : {"X", "Y", "Z", "X1", "X2", "X3"}) {
-    parameter_names_.push_back(name + "/" + base);
-    offsets.push_back(0.5);  // Kautham's default for every DOF, X1 X2 X3 included
-  }
+  for (const char* base : {"X", "Y", "Z", "X1", "X2", "X3"}) parameter_names_.push_back(name + "/" + base);
   for (size_t l = 1; l < model.links.size(); ++l) {
     parameter_names_.push_back(name + "/" + model.links[l].name);
-    offsets.push_back(0.5);
     r.joints.push_back({model.links[l].type, model.links[l].lower, model.links[l].upper});
   }
-  default_offsets_ = Eigen::Map<Eigen::VectorXd>(offsets.data(), static_cast<int>(offsets.size()));
   robots_.push_back(std::move(r));
+}
+
+const Eigen::VectorXd& Parametrisation::default_offsets() const {
+  if (default_offsets_.size() != static_cast<Eigen::Index>(parameter_names_.size()))
+    default_offsets_ = Eigen::VectorXd::Constant(static_cast<Eigen::Index>(parameter_names_.size()), 0.5);  // X1 X2 X3 included
+  return default_offsets_;
 }
 
 // The world-frame Limits corners in the Home frame; an axis whose bounds coincide there (or that
@@ -54,17 +54,17 @@ void Parametrisation::set_home(int robot, const Eigen::Isometry3d& home) {
 }
 
 ControlSet Parametrisation::read_controls(const std::string& path) const {
-  return ControlSet::read(path, parameter_names_, default_offsets_);
+  return ControlSet::read(path, parameter_names_, default_offsets());
 }
 
 // One control per moving DOF: every base axis with a range, and every joint that is not fixed.
 // The base orientation is not controlled and keeps Home's (offsets X1 X2 X3 of 0).
 ControlSet Parametrisation::parse_controls(const std::string& xml) const {
-  return ControlSet::parse(xml, parameter_names_, default_offsets_);
+  return ControlSet::parse(xml, parameter_names_, default_offsets());
 }
 
 ControlSet Parametrisation::default_controls() const {
-  Eigen::VectorXd offsets = default_offsets_;
+  Eigen::VectorXd offsets = default_offsets();
   for (const RobotDofs& r : robots_) offsets.segment<3>(r.first_parameter + 3).setZero();
   std::vector<int> controlled;
   for (const RobotDofs& r : robots_) {
@@ -76,7 +76,7 @@ ControlSet Parametrisation::default_controls() const {
   return ControlSet::one_per_parameter(parameter_names_, controlled, offsets);
 }
 
-ControlSet Parametrisation::no_controls() const { return ControlSet::one_per_parameter(parameter_names_, {}, default_offsets_); }
+ControlSet Parametrisation::no_controls() const { return ControlSet::one_per_parameter(parameter_names_, {}, default_offsets()); }
 
 void Parametrisation::states(const double* controls, std::vector<RobotState>& out) const {
   states_from_parameters(controls_.parameters(controls), out);
@@ -109,7 +109,7 @@ void Parametrisation::states_from_parameters(const Eigen::VectorXd& p, std::vect
 }
 
 Eigen::VectorXd Parametrisation::parameters(const std::vector<RobotState>& states) const {
-  Eigen::VectorXd p = default_offsets_;
+  Eigen::VectorXd p = default_offsets();
   for (size_t i = 0; i < robots_.size(); ++i) {
     const RobotDofs& r = robots_[i];
     const int k = r.first_parameter;

@@ -47,9 +47,10 @@ class Parametrisation {
   // The base moves only when the active control set names one of its DOFs X Y Z X1 X2 X3.
   bool base_moves(int r) const;
 
-  // Every DOF parameter ("robot/X", ..., "robot/<child link>") and its offset when a file gives none.
+  // Every DOF parameter ("robot/X", ..., "robot/<child link>") and its offset when a file gives
+  // none: Kautham's 0.5 for every one.
   const std::vector<std::string>& parameter_names() const { return parameter_names_; }
-  const Eigen::VectorXd& default_offsets() const { return default_offsets_; }
+  const Eigen::VectorXd& default_offsets() const;
 
   const ControlSet& controls() const { return controls_; }
   int num_controls() const { return controls_.size(); }
@@ -71,7 +72,7 @@ class Parametrisation {
   void update_base_range(RobotDofs& r) const;
   std::vector<RobotDofs> robots_;
   std::vector<std::string> parameter_names_;
-  Eigen::VectorXd default_offsets_;
+  mutable Eigen::VectorXd default_offsets_;  // made when asked for: adding 20,000 bodies copies it no time
   ControlSet controls_;
 };
 

@@ -9,6 +9,7 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include "error.h"
 #include "problem.h"
@@ -91,13 +92,20 @@ std::vector<LinkElements> links_as_written(const tinyxml2::XMLDocument& doc, con
     if (!parent_of.emplace(child->Attribute("link"), parent->Attribute("link")).second)
       throw Error(path, "line " + std::to_string(j->GetLineNum()) + ", <joint>", "link '" + excerpt(child->Attribute("link")) + "' is the child of two joints");
   }
+  // Each link is walked up once: a walk ends at a root or at a link an earlier walk found to
+  // reach one (a chain of 10,000 links is not walked 10,000 times).
+  std::set<std::string> reaches_root;
   for (const auto& [child, parent] : parent_of) {
-    std::string link = parent;
-    for (size_t steps = 0; parent_of.count(link); ++steps) {
-      if (link == child || steps > parent_of.size()) throw Error(path, "", "the joints make a cycle through link '" + excerpt(child) + "'");
-      link = parent_of.at(link);
+    std::vector<std::string> walked;
+    std::set<std::string> on_walk;
+    for (std::string link = child; !reaches_root.count(link);) {
+      if (!on_walk.insert(link).second) throw Error(path, "", "the joints make a cycle through link '" + excerpt(link) + "'");
+      walked.push_back(link);
+      const auto up = parent_of.find(link);
+      if (up == parent_of.end()) break;
+      link = up->second;
     }
-    if (link == child) throw Error(path, "", "the joints make a cycle through link '" + excerpt(child) + "'");
+    reaches_root.insert(walked.begin(), walked.end());
   }
   return links;
 }

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "error.h"
 #include "pose.h"
@@ -28,22 +30,27 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
     rows_.add_robot(name, model);
     world_.add_robot(name, std::move(model));
   }
+  std::unordered_set<std::string> taken;                 // obstacle names so far
+  std::unordered_map<std::string, int> next_copy;         // name -> the first suffix not yet tried
   for (const BodySpec& b : spec_.obstacles) {
     RobotModel model = load_robot_model(b.urdf, b.scale, spec_.search_dirs);
     spec_.warnings.insert(spec_.warnings.end(), model.warnings.begin(), model.warnings.end());
     std::string name = b.name.empty() ? model.name : b.name;
     // Kautham keeps one obstacle per name (the later ones vanish); here every one stays, renamed.
-    if (obstacle_index(name) >= 0) {
-      int k = 2;
-      while (obstacle_index(name + "_" + std::to_string(k)) >= 0) ++k;
-      const std::string renamed = name + "_" + std::to_string(k);
+    // Hashed, each suffix tried once per name: 20,000 copies are renamed in linear time.
+    if (taken.count(name)) {
+      int& k = next_copy.emplace(name, 2).first->second;
+      while (taken.count(name + "_" + std::to_string(k))) ++k;
+      const std::string renamed = name + "_" + std::to_string(k++);
       spec_.warnings.push_back(spec_.file + ": line " + std::to_string(b.line) + ": a second obstacle named '" + name + "' is named '" +
                                renamed + "' (give it a <KauthamName> to choose)");
       name = renamed;
     }
+    taken.insert(name);
     obstacle_dofs_.add_robot(name, home_pose(b.home), b.limits, model);
-    world_.add_obstacle(name, std::move(model), home_pose(b.home), b.collision_enabled);
+    world_.add_obstacle(name, std::move(model), home_pose(b.home), b.collision_enabled, false);
   }
+  world_.rebuild();
   parametrisation_.set_controls(spec_.robot_controls.empty() ? parametrisation_.default_controls()
                                                              : parametrisation_.read_controls(spec_.robot_controls));
   obstacle_dofs_.set_controls(spec_.obstacle_controls.empty() ? obstacle_dofs_.no_controls() : obstacle_dofs_.read_controls(spec_.obstacle_controls));

@@ -69,6 +69,46 @@ TEST(HostileInput, FilesPastTheSizeLimitAreRefusedBeforeReading) {
   EXPECT_TRUE(session.is_open());
 }
 
+// Issue 24, item 10: thousands of same-named obstacles and of links load in near-linear time
+// (before: 4,000 copies 45-210 s, renaming and rebuilding per copy; 4,000 links 10 s, each link's
+// joints walked to the root).
+namespace {
+std::string chain_urdf(int links, bool cycle) {
+  std::string xml = "<?xml version=\"1.0\"?><robot name=\"chain\">";
+  for (int i = 0; i < links; ++i)
+    xml += "<link name=\"l" + std::to_string(i) + "\"><collision><geometry><box size=\"0.01 0.01 0.01\"/></geometry></collision></link>";
+  for (int i = 1; i <= links - (cycle ? 0 : 1); ++i)
+    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+           std::to_string(i % links) + "\"/><origin xyz=\"0.02 0 0\"/></joint>";
+  return xml + "</robot>";
+}
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST(HostileInput, ThousandsOfSameNamedObstaclesAndOfLinksLoadInNearLinearTime) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("box.urdf", body_urdf("box", "<box size=\"0.01 0.01 0.01\"/>"));
+  std::vector<Placed> copies;
+  for (int i = 0; i < 3000; ++i) copies.push_back({"box.urdf", "box", 2 + 0.02 * (i % 100), 2 + 0.02 * (i / 100), 0});
+  auto start = std::chrono::steady_clock::now();
+  Session session;
+  session.open(dir.write("copies.xml", planar_problem("robot.urdf", 0, 1, copies)), {});
+  EXPECT_LT(seconds_since(start), 10.0);
+  EXPECT_EQ(session.scene().obstacle_name(1), "box_2");
+  EXPECT_EQ(session.scene().obstacle_name(2999), "box_3000");
+  dir.write("chain.urdf", chain_urdf(6000, false));
+  start = std::chrono::steady_clock::now();
+  session.open(dir.write("chain.xml", planar_problem("robot.urdf", 0, 1, {{"chain.urdf", "chain", 3, 3, 0}})), {});
+  EXPECT_LT(seconds_since(start), 8.0);
+  dir.write("cycle.urdf", chain_urdf(50, true));
+  EXPECT_NE(error_of([&] { session.open(dir.write("cycle.xml", planar_problem("robot.urdf", 0, 1, {{"cycle.urdf", "c", 3, 3, 0}})), {}); })
+                .find("cycle.urdf: the joints make a cycle through link 'l"),
+            std::string::npos);
+}
+
 TEST(HostileInput, MessagesQuoteNoMoreThanAShortPrintableExcerpt) {
   TempDir dir;
   const std::string secret(5000, 'S');
