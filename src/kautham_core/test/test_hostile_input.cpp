@@ -2,8 +2,12 @@
 // the limits, invalid URDF geometry, huge limits, memory held by removed obstacles.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <functional>
 
 #include "error.h"
@@ -13,6 +17,7 @@
 #include "problem.h"
 #include "scene.h"
 #include "session.h"
+#include "xml_input.h"
 
 using namespace kautham;
 using namespace kautham::test;
@@ -40,6 +45,68 @@ TEST(HostileInput, OnlyRegularFilesAreRead) {
   session.open(dir.write("q.xml", planar_problem("robot.urdf", 0, 1, {})), {});
   EXPECT_NE(error_of([&] { session.robot_controls_file("pipe.cntr"); }).find("a FIFO, not a regular file"), std::string::npos);
   EXPECT_TRUE(session.is_open()) << "the session stays usable";
+}
+
+// Issue 24, item 9: a file past the size limit is refused before it is read, quickly.
+TEST(HostileInput, FilesPastTheSizeLimitAreRefusedBeforeReading) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  const std::string problem = dir.write("p.xml", planar_problem("huge.urdf", 0, 1, {}));
+  const std::string huge = dir.path("huge.urdf");
+  { std::ofstream(huge) << ""; }
+  ASSERT_EQ(truncate(huge.c_str(), 2048ll << 20), 0);  // 2 GiB, sparse: nothing to read but its size
+  const auto start = std::chrono::steady_clock::now();
+  Session session;
+  const std::string error = error_of([&] { session.open(problem, {}); });
+  EXPECT_NE(error.find("huge.urdf: is 2048.0 MiB, more than the 256.0 MiB a file may have"), std::string::npos) << error;
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 1.0);
+  set_max_file_size(100);  // smaller than the problem file itself
+  const std::string small = error_of([&] { session.open(dir.write("q.xml", planar_problem("robot.urdf", 0, 1, {})), {}); });
+  EXPECT_NE(small.find("q.xml: is " + std::to_string(std::filesystem::file_size(dir.path("q.xml"))) + " bytes, more than the 100 bytes"),
+            std::string::npos) << small;
+  set_max_file_size(kDefaultMaxFileSize);
+  session.open(dir.path("q.xml"), {});
+  EXPECT_TRUE(session.is_open());
+}
+
+// Issue 24, item 10: thousands of same-named obstacles and of links load in near-linear time
+// (before: 4,000 copies 45-210 s, renaming and rebuilding per copy; 4,000 links 10 s, each link's
+// joints walked to the root).
+namespace {
+std::string chain_urdf(int links, bool cycle) {
+  std::string xml = "<?xml version=\"1.0\"?><robot name=\"chain\">";
+  for (int i = 0; i < links; ++i)
+    xml += "<link name=\"l" + std::to_string(i) + "\"><collision><geometry><box size=\"0.01 0.01 0.01\"/></geometry></collision></link>";
+  for (int i = 1; i <= links - (cycle ? 0 : 1); ++i)
+    xml += "<joint name=\"j" + std::to_string(i) + "\" type=\"fixed\"><parent link=\"l" + std::to_string(i - 1) + "\"/><child link=\"l" +
+           std::to_string(i % links) + "\"/><origin xyz=\"0.02 0 0\"/></joint>";
+  return xml + "</robot>";
+}
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+TEST(HostileInput, ThousandsOfSameNamedObstaclesAndOfLinksLoadInNearLinearTime) {
+  TempDir dir;
+  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.1 0.1 0.1\"/>"));
+  dir.write("box.urdf", body_urdf("box", "<box size=\"0.01 0.01 0.01\"/>"));
+  std::vector<Placed> copies;
+  for (int i = 0; i < 3000; ++i) copies.push_back({"box.urdf", "box", 2 + 0.02 * (i % 100), 2 + 0.02 * (i / 100), 0});
+  auto start = std::chrono::steady_clock::now();
+  Session session;
+  session.open(dir.write("copies.xml", planar_problem("robot.urdf", 0, 1, copies)), {});
+  EXPECT_LT(seconds_since(start), 10.0);
+  EXPECT_EQ(session.scene().obstacle_name(1), "box_2");
+  EXPECT_EQ(session.scene().obstacle_name(2999), "box_3000");
+  dir.write("chain.urdf", chain_urdf(6000, false));
+  start = std::chrono::steady_clock::now();
+  session.open(dir.write("chain.xml", planar_problem("robot.urdf", 0, 1, {{"chain.urdf", "chain", 3, 3, 0}})), {});
+  EXPECT_LT(seconds_since(start), 8.0);
+  dir.write("cycle.urdf", chain_urdf(50, true));
+  EXPECT_NE(error_of([&] { session.open(dir.write("cycle.xml", planar_problem("robot.urdf", 0, 1, {{"cycle.urdf", "c", 3, 3, 0}})), {}); })
+                .find("cycle.urdf: the joints make a cycle through link 'l"),
+            std::string::npos);
 }
 
 TEST(HostileInput, MessagesQuoteNoMoreThanAShortPrintableExcerpt) {

@@ -3,13 +3,14 @@ backtracking over grasps and placements with the scene undone, replanning with <
 or with the failed ground action excluded, the executed prefix kept, the paper's stop at the first
 failure, the budget, and the rewritten PDDL."""
 import shutil
+import time
 from pathlib import Path
 
 import pytest
 
 from fake_motion import FakeMotion
 from flextamp.config import read_config
-from flextamp.errors import ConfigError, StepFailure
+from flextamp.errors import BudgetSpent, ConfigError, StepFailure
 from flextamp.pddl import parse, replanning_task, without_prefix
 from flextamp.runner import Budget, TampRunner
 from flextamp.scene import Scene
@@ -236,6 +237,18 @@ def test_the_replanning_task_forces_the_prefix_and_asserts_facts_where_they_were
         without_prefix(["PICK A", "FLEXTAMP-PREFIX-0"], 1)
 
 
+def test_replanning_takes_formulas_nested_as_deep_as_the_planner_accepts():
+    """ff reads nesting up to 1000; the replanning task of such a domain is written, not a RecursionError."""
+    depth = 990
+    deep = "(and " * depth + "(at ?rob ?to)" + ")" * depth
+    domain = ("(define (domain d) (:requirements :strips) (:predicates (at ?r ?l))\n"
+              f"  (:action move :parameters (?rob ?from ?to) :precondition {deep} :effect (at ?rob ?to)))")
+    problem = "(define (problem p) (:domain d) (:objects r a b) (:init (at r a)) (:goal (at r b)))"
+    d, p = replanning_task(domain, problem, ["MOVE R A B"], [])
+    assert d.count("(and") == 2 * depth + 3 and "(at r b)" in d  # the action, its prefix copy and the goal, each with a stage
+    assert parse(d)[-1][1] == "flextamp-prefix-0"
+
+
 def test_the_scene_puts_back_attachments_where_they_were_made():
     motion = FakeMotion()
     scene = Scene(motion)
@@ -263,3 +276,28 @@ def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_de
         run.run()
     assert "search budget spent on plan 1 (3 steps tried)" in lines and run.backtracks == 0
     assert planner.requests[1][2] == ["PLACE TIAGO REDCAN COUNTERB"]
+
+
+class SlowMotion(FakeMotion):
+    def path(self, start, goal):
+        time.sleep(0.01)
+        return super().path(start, goal)
+
+
+LONG_PLAN = ["MOVE TIAGO COUNTERA COUNTERB", "MOVE TIAGO COUNTERB COUNTERA"] * 500 + ["MOVE TIAGO COUNTERA COUNTERB"]
+
+
+def test_a_plan_longer_than_the_step_budget_is_refused_before_any_motion(tmp_path):
+    motion = SlowMotion()
+    run, _ = runner(write(tmp_path), motion, Planner(LONG_PLAN), budget=Budget(steps_per_plan=60))
+    with pytest.raises(BudgetSpent, match=r"the task plan has 1001 steps to plan, more than the 60 step attempts"):
+        run.run()
+    assert not [c for c in motion.calls if c[0] == "path"] and run.segments == []
+
+
+def test_the_time_budget_bounds_a_plan_whose_steps_all_succeed(tmp_path):
+    run, _ = runner(write(tmp_path), SlowMotion(), Planner(LONG_PLAN), budget=Budget(steps_per_plan=2000, seconds=0.3))
+    start = time.monotonic()
+    with pytest.raises(BudgetSpent, match=r"the time budget of 0.3 s \(--time-budget\) is spent at step \d+ of 1001"):
+        run.run()
+    assert time.monotonic() - start < 2 and len(run.segments) < 100
