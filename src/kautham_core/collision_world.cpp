@@ -360,13 +360,13 @@ void CollisionWorld::detach(int obstacle) {
   rebuild();
 }
 
-Eigen::AlignedBox3d CollisionWorld::obstacles_box() const {
+Eigen::AlignedBox3d CollisionWorld::obstacles_box(const Eigen::AlignedBox3d& near) const {
   Eigen::AlignedBox3d box;
   for (const Obstacle& o : obstacles_)
     if (o.carrier < 0)
       for (const auto& object : o.objects) {
-        box.extend(object->getAABB().min_);
-        box.extend(object->getAABB().max_);
+        const Eigen::AlignedBox3d part(object->getAABB().min_, object->getAABB().max_);
+        if (part.intersects(near)) box.extend(part);
       }
   return box;
 }

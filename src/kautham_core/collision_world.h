@@ -121,8 +121,9 @@ class CollisionWorld {
   // Loads the meshes of models about to be added at once, on every core (see GeometryCache).
   void prefetch_geometry(const std::vector<const RobotModel*>& models) { geometry_.prefetch(models); }
   size_t meshes_loaded() const { return geometry_.meshes_loaded(); }
-  // The box holding every obstacle that is not carried (empty when there is none).
-  Eigen::AlignedBox3d obstacles_box() const;
+  // The box holding every part of an obstacle that is not carried and meets `near` (empty when
+  // there is none).
+  Eigen::AlignedBox3d obstacles_box(const Eigen::AlignedBox3d& near) const;
 
   // Every collision of the robots at `states`, what they carry included (the first pair found).
   CollisionReport check(const std::vector<RobotState>& states) const;

@@ -154,7 +154,7 @@ std::vector<RobotState> Scene::states_at(const std::vector<double>& controls) co
 }
 
 double Scene::extent() const {
-  Eigen::AlignedBox3d box = world_.obstacles_box();
+  Eigen::AlignedBox3d reach;
   for (int r = 0; r < num_robots(); ++r) {
     const RobotDofs& dofs = parametrisation_.robot(r);
     const Eigen::Vector3d grow = Eigen::Vector3d::Constant(bound_.reach(r));
@@ -162,10 +162,14 @@ double Scene::extent() const {
       Eigen::Vector3d p;
       for (int a = 0; a < 3; ++a) p[a] = (corner >> a) & 1 ? dofs.base_max[a] : dofs.base_min[a];
       const Eigen::Vector3d world = dofs.home * p;
-      box.extend(world - grow);
-      box.extend(world + grow);
+      reach.extend(world - grow);
+      reach.extend(world + grow);
     }
   }
+  // An obstacle no robot can reach does not widen the scene (1 km away, it made the resolution
+  // coarse enough that an arm found no path).
+  Eigen::AlignedBox3d box = world_.obstacles_box(reach);
+  if (!reach.isEmpty()) box.extend(reach);
   return box.isEmpty() ? 0.0 : box.diagonal().norm();
 }
 

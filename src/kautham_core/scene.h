@@ -52,8 +52,8 @@ class Scene {
   void link_displacements(const double* from, const double* to, std::vector<std::vector<Displacement>>& out) const {
     bound_.link_displacements(parametrisation_, from, to, out);
   }
-  // Diagonal of the box holding the obstacles and every place the robots can reach (their base's
-  // Limits grown by their reach): the scene's size, in its own units.
+  // Diagonal of the box holding every place the robots can reach (their base's Limits grown by
+  // their reach) and the obstacles that meet it: the scene's size, in its own units.
   double extent() const;
 
   std::vector<double> row(const std::vector<RobotState>& states) const { return rows_.row(states); }

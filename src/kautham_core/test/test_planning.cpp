@@ -51,6 +51,23 @@ TEST(Planning, DemoArmSuccessRateOver20Runs) {
   EXPECT_LT(total_time / std::max(solved, 1), 2.0) << "mean planning time (s)";
 }
 
+// The resolution is the robots' workspace's: an obstacle 1 km away that no robot can reach leaves
+// it as it is (it made it 60 times coarser, and an arm query that plans in 0.02 s found no path in
+// 20 s); one that reaches into the workspace from far away widens it.
+TEST(Planning, AnObstacleNoRobotCanReachLeavesTheResolution) {
+  Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
+  const double before = MotionPlanner(scene).resolution();
+  scene.add_obstacle(demo_file("models/wall.urdf"), "far_wall", 1, Eigen::Isometry3d(Eigen::Translation3d(1000, 0, 0)));
+  EXPECT_NEAR(MotionPlanner(scene).resolution(), before, 1e-12);
+  MotionPlanner planner(scene);
+  const Query& q = *scene.robot_query();
+  PlanOutcome path = planner.solve(q.init, q.goal);
+  ASSERT_TRUE(path.solved) << path.message;
+  expect_collision_free(scene, path, planner.resolution());
+  scene.add_obstacle(demo_file("models/wall.urdf"), "long_wall", 60, Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0)));
+  EXPECT_GT(MotionPlanner(scene).resolution(), 2 * before) << "a wall 60 times longer, from the workspace outwards";
+}
+
 // A narrow passage in non-metric units (a scene 300 across): the motion resolution follows the
 // scene's size, so it is solved in well under a second (with an absolute 1 cm it took tens of s).
 TEST(Planning, FreeFlyerThroughAHoleInSceneUnits) {
