@@ -29,9 +29,9 @@
 #include <functional>
 #include <mutex>
 #include <set>
-#include <thread>
 
 #include "error.h"
+#include "on_every_core.h"
 #include "xml_input.h"
 
 namespace kautham {
@@ -335,11 +335,7 @@ void GeometryCache::prefetch(const std::vector<const RobotModel*>& models) {
         failed[k] = std::current_exception();
       }
   };
-  const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), todo.size());
-  std::vector<std::thread> helpers;
-  for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
-  work();
-  for (std::thread& t : helpers) t.join();
+  on_every_core(todo.size(), work);
   for (size_t k = 0; k < todo.size(); ++k) {
     if (failed[k]) std::rethrow_exception(failed[k]);
     prefetched_[todo[k].first] = std::move(built[k]);

@@ -13,12 +13,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <thread>
 #include <utility>
 #include <vector>
 
 #include "error.h"
 #include "motion_validator.h"
+#include "on_every_core.h"
 #include "planner_registry.h"
 
 namespace kautham {
@@ -199,11 +199,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
       for (size_t k; all && (k = next++) < p.getStateCount();)
         if (seconds_left() <= 0 || !impl_->certify->checkMotion(p.getState(k - 1), p.getState(k))) all = false;
     };
-    const size_t threads = std::min<size_t>(std::max(1u, std::thread::hardware_concurrency()), p.getStateCount());
-    std::vector<std::thread> helpers;
-    for (size_t t = 1; t < threads; ++t) helpers.emplace_back(work);
-    work();
-    for (std::thread& t : helpers) t.join();
+    on_every_core(p.getStateCount(), work);
     return all.load();
   };
   // Kautham's _Simplify Solution: 1 B-spline smoothing only; 2 shortening, then smoothing (one pass
