@@ -430,7 +430,7 @@ TEST(BenchmarkSubset, QuickInstancesAreSolvedWithValidPlans) {
     if (solved != "1" || std::stod(seconds) >= 0.5) continue;
     const std::string domain_file = (suite / domain / "domain.pddl").string(), problem_file = (suite / domain / instance).string();
     PlanOptions o;
-    o.time_limit = 20;
+    o.time_limit = 60;  // a safety net, not the speed target (docs/benchmarks.md): Zenotravel p20 takes 13 s idle
     PlanResult r = plan_files(domain_file, problem_file, o);
     ASSERT_EQ(r.status, PlanStatus::Solved) << domain << "/" << instance << ": " << r.message;
     Validation v = validate_plan(pddl::parse(pddl::read_file(domain_file), domain_file, pddl::read_file(problem_file), problem_file), r.plan);

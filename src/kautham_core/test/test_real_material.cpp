@@ -104,7 +104,8 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
 // 0.4 mm from the can's sides at the goal. From the pinch no arm motion is free (RRT-Connect's goal
 // tree cannot grow there, with Kautham's check as with ours), so the arm plans to the grasp pose
 // with the gripper open, then closes it: a motion into contact, accepted, as is opening it again;
-// moving the arm sideways while pinching is refused.
+// moving the arm sideways while pinching is refused. The file allows 30 s: the open-gripper query
+// takes 0.2 to 10 s (median 2.3 s; Kautham's check 1.1 s) on an idle machine, twice that under load.
 TEST(RealMaterial, ArmGraspsACanOnATable) {
   Scene scene(read_problem(real_problem("arm_grasp.xml")));
   ASSERT_EQ(scene.num_controls(), 7);  // six joints, one gripper control for both fingers

@@ -25,7 +25,7 @@
   <Planner>
     <Parameters>
       <Name>omplRRTConnect</Name>
-      <Parameter name="_Max Planning Time">10</Parameter>
+      <Parameter name="_Max Planning Time">30</Parameter>
       <Parameter name="_Speed Factor">1</Parameter>
       <Parameter name="_Simplify Solution">2</Parameter>
       <Parameter name="_Incremental (0/1)">0</Parameter>

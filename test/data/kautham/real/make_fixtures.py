@@ -954,7 +954,7 @@ def arm_problems(can, table):
         "     In contact at the goal: each finger's inner face %.2f mm from the can's side (the planner must\n"
         "     open the fingers to get there). The can stands %.2f mm above the table top (obstacle on obstacle,\n"
         "     not checked). The crate stands between the folded arm and the can." % (FINGER_GAP * 1000, CAN_ON_TABLE * 1000),
-        robot, tables + [crate, can_grasp], "arm.cntr", planner_block("omplRRTConnect", 10, [(folded, grasp)])))
+        robot, tables + [crate, can_grasp], "arm.cntr", planner_block("omplRRTConnect", 30, [(folded, grasp)])))
     tables.append(obstacle("table.urdf", "table2", home(TABLE2[0], TABLE2[1], 0, TABLE2[2])))
     write_text("arm_place.xml", problem(
         "arm_place",
