@@ -339,14 +339,45 @@ void CollisionWorld::attach(int robot, int link, int obstacle) {
   if (o.carrier >= 0) throw Error("obstacle '" + o.name + "' is already attached");
   const Robot& r = robots_[robot];
   if (r.poses.empty()) throw Error("the robots have no configuration yet");
+  carry(o, robot, link, r.poses[link].inverse() * o.pose);
+  rebuild();
+}
+
+void CollisionWorld::carry(Obstacle& o, int robot, int link, const Eigen::Isometry3d& offset) {
+  const RobotModel& m = robots_[robot].model;
   o.carrier = robot;
   o.link = link;
-  o.offset = r.poses[link].inverse() * o.pose;
+  o.offset = offset;
   // Not checked against the body it hangs from, nor what hangs below it (the gripper's fingers).
-  o.ignored_links = r.model.rigid_group(link);
-  for (int l = 0; l < static_cast<int>(r.model.links.size()); ++l)
-    if (r.model.is_descendant(l, link) && std::find(o.ignored_links.begin(), o.ignored_links.end(), l) == o.ignored_links.end())
+  o.ignored_links = m.rigid_group(link);
+  for (int l = 0; l < static_cast<int>(m.links.size()); ++l)
+    if (m.is_descendant(l, link) && std::find(o.ignored_links.begin(), o.ignored_links.end(), l) == o.ignored_links.end())
       o.ignored_links.push_back(l);
+}
+
+std::vector<ObstaclePlacement> CollisionWorld::placements() const {
+  std::vector<ObstaclePlacement> out;
+  out.reserve(obstacles_.size());
+  for (const Obstacle& o : obstacles_) out.push_back({o.name, o.pose, o.carrier, o.link, o.offset});
+  return out;
+}
+
+void CollisionWorld::restore(const std::vector<ObstaclePlacement>& placements) {
+  bool same = placements.size() == obstacles_.size();
+  for (size_t i = 0; same && i < placements.size(); ++i) same = placements[i].name == obstacles_[i].name;
+  if (!same) throw Error("obstacles were added or removed since the checkpoint: it cannot be restored");
+  for (size_t i = 0; i < placements.size(); ++i) {
+    const ObstaclePlacement& p = placements[i];
+    Obstacle& o = obstacles_[i];
+    o.pose = p.pose;
+    if (p.carrier >= 0) {
+      carry(o, p.carrier, p.link, p.offset);
+    } else {
+      o.carrier = o.link = -1;
+      o.ignored_links.clear();
+      place(o);
+    }
+  }
   rebuild();
 }
 

@@ -89,6 +89,14 @@ struct PlacedShape {
   bool attached = false;
 };
 
+// Where an obstacle is and what carries it: what a Session checkpoint keeps of the world.
+struct ObstaclePlacement {
+  std::string name;
+  Eigen::Isometry3d pose;  // when not carried
+  int carrier = -1, link = -1;
+  Eigen::Isometry3d offset = Eigen::Isometry3d::Identity();  // obstacle frame in the link frame, when carried
+};
+
 class CollisionWorld {
  public:
   CollisionWorld();
@@ -107,6 +115,10 @@ class CollisionWorld {
   // At the configuration set last; the obstacle keeps its pose relative to the link.
   void attach(int robot, int link, int obstacle);
   void detach(int obstacle);  // left where the configuration set last puts it
+  std::vector<ObstaclePlacement> placements() const;
+  // Every obstacle back where `placements` says, carried as it says: the same obstacles, in the
+  // same order, or Error (added or removed since).
+  void restore(const std::vector<ObstaclePlacement>& placements);
 
   int num_robots() const { return static_cast<int>(robots_.size()); }
   const RobotModel& robot(int r) const { return robots_[r].model; }
@@ -186,6 +198,7 @@ class CollisionWorld {
   // Whether Kautham or our rigid-body rule leaves two parts of one robot unchecked (see the README).
   bool self_pair_skipped(const Robot& r, int link_a, int link_b) const;
   void place(Obstacle& o);
+  void carry(Obstacle& o, int robot, int link, const Eigen::Isometry3d& offset);
   std::unique_ptr<Scratch> placed(const std::vector<RobotState>& states) const;
   void return_scratch(std::unique_ptr<Scratch> scratch) const;
   std::string name_of(const Moving& m) const;

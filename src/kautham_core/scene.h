@@ -79,6 +79,8 @@ class Scene {
   void set_configuration(const std::vector<RobotState>& states) { world_.set_configuration(states); }
   void attach(int robot, int link, int obstacle);
   void detach(int obstacle);
+  std::vector<ObstaclePlacement> obstacle_placements() const { return world_.placements(); }
+  void restore_obstacles(const std::vector<ObstaclePlacement>& placements) { world_.restore(placements); }
 
  private:
   void resolve_queries();

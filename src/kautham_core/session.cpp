@@ -13,6 +13,11 @@
 
 namespace kautham {
 
+namespace {
+// A client takes one per search step; a bound keeps a runaway one from exhausting memory.
+constexpr size_t kMaxCheckpoints = 100000;
+}  // namespace
+
 void Session::set_seed(unsigned long seed) { ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed)); }
 
 void Session::open(const std::string& problem, const std::vector<std::string>& dirs) { open(read_problem(problem, dirs)); }
@@ -34,6 +39,7 @@ void Session::open(ProblemSpec problem) {
 }
 
 void Session::close() {
+  checkpoints_.clear();
   planner_.reset();
   scene_.reset();
   init_.clear();
@@ -261,6 +267,32 @@ void Session::attach(int r, int l, const std::string& name) {
 
 void Session::detach(const std::string& name) {
   mutable_scene().detach(obstacle(name));
+  scene_changed();
+}
+
+int Session::checkpoint() {
+  const Scene& s = scene();
+  if (checkpoints_.size() >= kMaxCheckpoints)
+    throw Error("too many checkpoints (" + std::to_string(kMaxCheckpoints) + "): open the problem again to drop them");
+  Checkpoint c{s.controls(), s.obstacle_controls(), {}, init_, goal_, current_, s.obstacle_placements()};
+  for (int r = 0; r < s.num_robots(); ++r) c.homes.push_back(s.robot_home(r));
+  checkpoints_.push_back(std::move(c));
+  return static_cast<int>(checkpoints_.size()) - 1;
+}
+
+void Session::rollback(int id) {
+  Scene& s = mutable_scene();
+  if (id < 0 || id >= static_cast<int>(checkpoints_.size()))
+    throw Error("no checkpoint " + std::to_string(id) + " (" +
+                (checkpoints_.empty() ? std::string("none taken since the problem was opened") : "ids 0 to " + std::to_string(checkpoints_.size() - 1)) + ")");
+  const Checkpoint& c = checkpoints_[id];
+  s.restore_obstacles(c.obstacles);  // first: it alone can refuse
+  s.set_controls(c.controls);
+  s.set_obstacle_controls(c.obstacle_controls);
+  for (int r = 0; r < s.num_robots(); ++r) s.set_robot_home(r, c.homes[r]);
+  move_robots(c.current);
+  init_ = c.init;
+  goal_ = c.goal;
   scene_changed();
 }
 

@@ -65,6 +65,14 @@ class Session {
   void detach(const std::string& obstacle);
   void set_robot_home(int robot, const Eigen::Isometry3d& home);
 
+  // Checkpoints, for a client that backtracks: what the robots' control set, Homes, configuration
+  // and query, the obstacle control set and every obstacle's pose and attachment are now. rollback
+  // puts them all back (the checkpoint stays, to roll back to again); it is refused when obstacles
+  // were added or removed since. Opening or closing a problem drops every checkpoint.
+  int checkpoint();
+  void rollback(int id);
+  int num_checkpoints() const { return static_cast<int>(checkpoints_.size()); }
+
   // The robots: controls, or a whole configuration row (as GetPath gives them), told apart by length.
   std::vector<RobotState> set_robots_config(const std::vector<double>& controls_or_row);
   const std::vector<RobotState>& robot_states() const { return current_states_; }
@@ -95,6 +103,13 @@ class Session {
   std::vector<RobotState> states_of(const std::vector<double>& controls_or_row, const std::string& what) const;
   std::vector<double> free_end(const std::vector<double>& controls, const std::string& what) const;
 
+  struct Checkpoint {
+    ControlSet controls, obstacle_controls;
+    std::vector<Eigen::Isometry3d> homes;
+    std::vector<double> init, goal, current;
+    std::vector<ObstaclePlacement> obstacles;
+  };
+  std::vector<Checkpoint> checkpoints_;  // the id is the index
   std::vector<std::string> warnings_;
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<MotionPlanner> planner_;

@@ -35,6 +35,7 @@
 #include "flextamp/VisualizeScene.h"
 #include "flextamp/AttachObstacle2RobotLink.h"
 #include "flextamp/CheckCollision.h"
+#include "flextamp/Checkpoint.h"
 #include "flextamp/CloseProblem.h"
 #include "flextamp/DetachObstacle.h"
 #include "flextamp/FindIK.h"
@@ -51,6 +52,7 @@
 #include "flextamp/ProblemOpened.h"
 #include "flextamp/RemoveObstacle.h"
 #include "flextamp/RobPos.h"
+#include "flextamp/Rollback.h"
 #include "flextamp/SetGoal.h"
 #include "flextamp/SetInit.h"
 #include "flextamp/SetObsControls.h"
@@ -106,7 +108,7 @@ std::vector<float> floats(const Values& v) { return std::vector<float>(std::begi
 const std::set<std::string> kReadsOnly = {
     "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
     "FindLinkIK", "GetLinkPose", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
-    "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene"};
+    "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene", "Checkpoint"};
 const size_t kCallersRemembered = 256;
 // Messages quote what callers send through kautham::excerpt: printable and at most this long
 // (a 10 MB planner name gives a short error, not a 10 MB log line).
@@ -118,7 +120,7 @@ using flextamp_nodes::SceneLease;
 const std::set<std::string> kChangesWhatRVizShows = {
     "OpenProblem", "OpenProblemStream", "CloseProblem", "SetRobotsConfig", "SetObsControls", "SetObsControlsStream",
     "SetInitObs", "SetObstaclesConfig", "SetFixedObsControls", "SetObstaclePos", "SetRobotPos", "AttachObstacle2RobotLink",
-    "DetachObstacle", "AddObstacle", "LoadObstacles", "RemoveObstacle", "VisualizeScene"};
+    "DetachObstacle", "AddObstacle", "LoadObstacles", "RemoveObstacle", "VisualizeScene", "Rollback"};
 
 class KauthamNode {
  public:
@@ -334,6 +336,11 @@ class KauthamNode {
     });
     serve<DetachObstacle>("DetachObstacle", [this](const DetachObstacle::Request& req, DetachObstacle::Response& res) {
       session_.detach(req.obsname);
+      res.response = true;
+    });
+    serve<Checkpoint>("Checkpoint", [this](const Checkpoint::Request&, Checkpoint::Response& res) { res.response = session_.checkpoint(); });
+    serve<Rollback>("Rollback", [this](const Rollback::Request& req, Rollback::Response& res) {
+      session_.rollback(req.id);
       res.response = true;
     });
     serve<AddObstacle>("AddObstacle", [this](const AddObstacle::Request& req, AddObstacle::Response& res) {

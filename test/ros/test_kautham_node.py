@@ -34,6 +34,7 @@ SERVICES = {
     "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
     "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
     "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
+    "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback,
 }
 # Another client, a node of its own: makes the calls given as (service, type name, request), prints
 # each answer's (response, message or GetLastError).
@@ -118,6 +119,32 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertIn("redcan (attached) collides with counterA", res.msg)
         self.assertTrue(self.call["DetachObstacle"](obsname="redcan").response, self.last_error())
         self.assertTrue(self.call["CheckCollision"](config=BASE_A_FORWARD).collisionFree)
+
+    def test_rollback_puts_the_carried_can_and_the_base_back(self):
+        self.open(BASE)
+        can = [0.63, 0.0, 0.7, 0, 0, 1, 0]
+        self.assertTrue(self.call["SetObstaclePos"](obsname="redcan", setPos=can).response, self.last_error())
+        self.assertTrue(self.call["SetRobotsConfig"](controls=BASE_A).response)
+        self.assertTrue(self.call["AttachObstacle2RobotLink"](robot=0, link=0, obs="redcan").response, self.last_error())
+        at_a = self.call["GetRobotPos"](index=0, setPos=[]).getPos
+        carrying = self.call["Checkpoint"]()
+        self.assertGreaterEqual(carrying.response, 0, carrying.message)
+        self.assertTrue(self.call["DetachObstacle"](obsname="redcan").response, self.last_error())
+        self.assertTrue(self.call["SetObstaclePos"](obsname="redcan", setPos=[2.0, 2.0, 0.7, 0, 0, 1, 0]).response)
+        self.assertTrue(self.call["SetRobotsConfig"](controls=BASE_B).response)
+        self.assertTrue(self.call["Rollback"](id=carrying.response).response, self.last_error())
+        got = self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos
+        for a, b in zip(got, can):
+            self.assertAlmostEqual(a, b, delta=1e-5)
+        res = self.call["CheckCollision"](config=BASE_A_FORWARD)  # carried again: it hits the counter
+        self.assertIn("redcan (attached) collides with counterA", res.msg)
+        for a, b in zip(self.call["GetRobotPos"](index=0, setPos=[]).getPos, at_a):
+            self.assertAlmostEqual(a, b, delta=1e-6)
+        r = self.call["Rollback"](id=carrying.response + 1)
+        self.assertFalse(r.response)
+        self.assertEqual(r.message, f"Rollback: no checkpoint {carrying.response + 1} (ids 0 to {carrying.response})")
+        self.open(BASE)
+        self.assert_fails(self.call["Rollback"](id=carrying.response).response, "none taken since the problem was opened")
 
     def test_obstacle_and_robot_pose_round_trips(self):
         self.open(ARM)

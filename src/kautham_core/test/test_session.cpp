@@ -143,3 +143,68 @@ TEST(Session, ObstacleControlsAndTheRobotControlQueryForm) {
   EXPECT_FALSE(session.connects({0.1, 0.75}, {0.9, 0.75})) << "the box stands on the way";
   EXPECT_NO_THROW(session.path_rows());
 }
+
+// A backtracking client's checkpoints, on the arm carrying a can (attached at the grasp, resting
+// 0.2 mm above its table): whatever changed since (the can put down elsewhere and the arm moved,
+// another control set, a new query), rollback puts back the can in the hand as it was held, the
+// arm, the controls and the query; again and again, to any checkpoint taken.
+TEST(Session, RollbackRestoresTheSceneAsCheckpointed) {
+  Session session;
+  session.open(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/real/arm_place.xml", {});
+  const Scene& scene = session.scene();
+  const Query q = *scene.robot_query();
+  const int palm = session.link(0, std::string("gripper_palm"));
+  const Eigen::Isometry3d held = session.link_pose(0, palm, {}).inverse() * session.obstacle_pose("can");
+  const int carrying = session.checkpoint();
+
+  session.detach("can");
+  const Eigen::Isometry3d aside = pose_from_quaternion({0.2, 0.4, 1.2}, Eigen::Quaterniond::Identity());
+  session.set_obstacle_pose("can", aside);
+  session.set_robots_config(q.goal);
+  const int put_down = session.checkpoint();
+  session.use_default_controls(std::vector<double>(scene.parametrisation().default_controls().size(), 0.5),
+                               std::vector<double>(scene.parametrisation().default_controls().size(), 0.5));
+  ASSERT_NE(session.scene().num_controls(), 7);
+
+  for (int round = 0; round < 2; ++round) {
+    SCOPED_TRACE("round " + std::to_string(round));
+    session.rollback(carrying);
+    ASSERT_EQ(session.scene().num_controls(), 7);
+    EXPECT_TRUE(session.scene().world().is_attached(scene.obstacle_index("can")));
+    // Carried as it was held: it follows the palm, at the grasp as at the goal.
+    for (const std::vector<double>* at : {&q.init, &q.goal}) {
+      session.set_robots_config(*at);
+      EXPECT_TRUE(session.obstacle_pose("can").isApprox(session.link_pose(0, palm, {}) * held, 1e-12));
+    }
+    session.rollback(carrying);
+    EXPECT_TRUE(session.robot_states()[0].root.isApprox(scene.states_at(q.init)[0].root, 1e-12));
+    EXPECT_EQ(session.robot_states()[0].joints, scene.states_at(q.init)[0].joints);
+    const std::vector<std::vector<double>> rows = session.path_rows();  // the file's query, carrying the can
+    EXPECT_EQ(rows.front(), scene.row(scene.states_at(q.init)));
+    EXPECT_EQ(rows.back(), scene.row(scene.states_at(q.goal)));
+
+    session.rollback(put_down);
+    EXPECT_FALSE(session.scene().world().is_attached(scene.obstacle_index("can")));
+    EXPECT_TRUE(session.obstacle_pose("can").isApprox(aside, 1e-12));
+    EXPECT_EQ(session.robot_states()[0].joints, scene.states_at(q.goal)[0].joints);
+  }
+}
+
+TEST(Session, RollbackRefusalsSayWhyAndLeaveTheSessionUsable) {
+  TempDir dir;
+  Session session;
+  open_corridor(session, dir);
+  dir.write("cup.urdf", body_urdf("cup", "<sphere radius=\"0.05\"/>"));
+  EXPECT_EQ(error_of([&] { session.rollback(0); }), "no checkpoint 0 (none taken since the problem was opened)");
+  const int id = session.checkpoint();
+  EXPECT_EQ(error_of([&] { session.rollback(id + 1); }), "no checkpoint 1 (ids 0 to 0)");
+  session.set_obstacle_pose("block", at(2, 2));
+  session.add_obstacle(dir.path("cup.urdf"), 1, at(3.8, 3.8));
+  EXPECT_EQ(error_of([&] { session.rollback(id); }), "obstacles were added or removed since the checkpoint: it cannot be restored");
+  EXPECT_TRUE(session.obstacle_pose("block").isApprox(at(2, 2))) << "a refused rollback changes nothing";
+  session.remove_obstacle("cup");
+  session.rollback(id);
+  EXPECT_TRUE(session.obstacle_pose("block").isApprox(at(3.6, 3.6)));
+  session.open(dir.path("p.xml"), {});
+  EXPECT_EQ(error_of([&] { session.rollback(id); }), "no checkpoint 0 (none taken since the problem was opened)");
+}
