@@ -88,7 +88,8 @@ def run(args):
     print(f"summary: {len(result.plan)} steps, {len(result.segments)} paths, "
           f"{sum(len(s.rows) for s in result.segments)} configurations; task planning {result.task_planning_time:.3f} s, "
           f"motion planning {motion_time:.3f} s, wall {wall:.3f} s (ROS and the rest {wall - motion_time - result.task_planning_time:.3f} s); "
-          f"{runner.backtracks} backtracks, {runner.replans} replans, {runner.steps_tried} steps tried")
+          f"{runner.backtracks} backtracks, {runner.replans} replans, {runner.steps_tried} steps tried, "
+          f"{sum(motion.requests.values())} motion server requests")
     print(f"task file: {os.path.abspath(args.out)}")
 
 
@@ -112,7 +113,8 @@ def write_report(path, args, runner, wall, written, failure):
               "solved": written, "feedback": args.feedback,
               "error": None if failure is None else f"{type(failure).__name__}: {failure}",
               "backtracks": runner.backtracks, "replans": runner.replans, "steps_tried": runner.steps_tried,
-              "wall_time": round(wall, 3), "plans": [vars(p) for p in runner.plans], "failures": runner.history}
+              "wall_time": round(wall, 3), "motion_requests": dict(sorted(runner.motion.requests.items())),
+              "plans": [vars(p) for p in runner.plans], "failures": runner.history}
     write_whole(path, (json.dumps(report, indent=1) + "\n").encode(), "the report")
 
 

@@ -3,10 +3,12 @@ failure raised with the reason the server gives (GetLastError), a lost server as
 call has a deadline (the client's --timeout). The client holds the node's scene for the run
 (LeaseScene), so that another client on the node is refused rather than moving its objects.
 
-FindLinkIK and GetLinkPose are ours, beside Kautham's services: against a server without them
-(Kautham's own) IK falls back to FindIK (the server's link) and grasps are not checked for reach,
-each with one warning.
+FindLinkIK, GetLinkPose, Checkpoint and Rollback are ours, beside Kautham's services: against a
+server without them (Kautham's own) IK falls back to FindIK (the server's link), grasps are not
+checked for reach, and steps cannot be undone (the run has no backtracking or replanning), each
+with one warning.
 """
+import collections
 import time
 
 import rospy
@@ -33,7 +35,8 @@ SERVICES = {
 }
 
 
-OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene}
+OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
+            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback}
 
 
 class MotionServer:
@@ -41,6 +44,7 @@ class MotionServer:
         self._namespace, self._warn, self._warned, self._timeout = namespace, warn, set(), timeout
         self._lost = False
         self._proxies = {}
+        self.requests = collections.Counter()   # service name -> requests made, for the run's report
         for name, kind in SERVICES.items():
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
             self._proxies[name] = rospy.ServiceProxy(f"{namespace}/{name}", kind, persistent=True)
@@ -62,6 +66,7 @@ class MotionServer:
     def _answer(self, name, seconds=None, **request):
         """The response, within the deadline (default: the timeout); a server that does not answer is ServerLost."""
         seconds = seconds or self._timeout
+        self.requests[name] += 1
         try:
             return deadline.call(self._proxies[name], seconds, **request)
         except deadline.DeadlinePassed:
@@ -74,7 +79,7 @@ class MotionServer:
     def _call(self, name, **request):
         response = self._answer(name, **request)
         ok = getattr(response, "response", True)
-        if ok is False or (name == "GetPath" and not response.response):
+        if ok is False or (name == "GetPath" and not response.response) or (name == "Checkpoint" and ok < 0):
             reason = getattr(response, "message", "") or self._answer("GetLastError").message
             refusal = _lease_refusal(name, reason)
             if refusal is not None:
@@ -111,6 +116,13 @@ class MotionServer:
 
     def open(self, problem, dirs=()):
         self._call("OpenProblem", problem=problem, dir=list(dirs))
+
+    def checkpoint(self):
+        """An id for the scene as it is now (Checkpoint): rollback(id) puts it back."""
+        return self._call("Checkpoint").response
+
+    def rollback(self, checkpoint):
+        self._call("Rollback", id=checkpoint)
 
     def use_controls(self, control_file):
         self._call("SetRobControlsNoQuery", controls=control_file)

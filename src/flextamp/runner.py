@@ -26,7 +26,6 @@ from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
 from flextamp.pddl import action_parameters, ground_fact, predicates, replanning_task, without_prefix
-from flextamp.scene import Scene
 from flextamp.taskfile import Segment
 
 
@@ -60,7 +59,7 @@ class TampResult:
 @dataclass
 class _State:
     """What undoing back to a point restores."""
-    scene: object
+    checkpoint: Optional[int]    # the motion server's scene (Checkpoint); None: it cannot be undone
     holding: dict
     segments: int
 
@@ -80,13 +79,15 @@ class _Failure:
 
 
 class TampRunner:
-    """The state the action handlers share: the configuration, the motion server (a Scene, which
-    can be put back), what each robot holds, the random numbers of sampling, and the paths planned
-    so far. The counts and the plans tried are kept for the summary and the report."""
+    """The state the action handlers share: the configuration, the motion server (which owns the
+    scene; steps are undone by rolling it back to a checkpoint), what each robot holds, the random
+    numbers of sampling, and the paths planned so far. The counts and the plans tried are kept for
+    the summary and the report."""
 
     def __init__(self, config: Config, motion, task_planner: Callable, seed=0, log=print, handlers=None,
                  feedback=True, budget=None):
-        self.config, self.motion, self.task_planner, self.log = config, Scene(motion), task_planner, log
+        self.config, self.motion, self.task_planner, self.log = config, motion, task_planner, log
+        self.can_undo = motion.has("Checkpoint") and motion.has("Rollback")
         self.handlers = actions.HANDLERS if handlers is None else handlers
         self.feedback, self.budget = feedback, budget or Budget()
         self.random = random.Random(seed)
@@ -170,13 +171,21 @@ class TampRunner:
 
     def run(self) -> TampResult:
         self.task_planning_time = 0.0
-        self.apply_initial_state()
+        if not self.can_undo and self.feedback:
+            self.log("warning: the motion server has no Checkpoint and Rollback: steps cannot be undone, so the first "
+                     "step that fails ends the run (no backtracking or replanning)")
+            self.feedback = False
+        objects = self.apply_initial_state()
+        initial = self._checkpoint()
         if self.config.feedback:
             check_rules(self.config.feedback, self.config.file, self.handlers, action_parameters(self.config.domain),
                         predicates(self.config.domain))
         plan = self._task_plan(self.config.problem, self.config.domain)
         steps = self.bind_plan(plan)
-        objects = self.apply_initial_state()
+        if initial is None:
+            objects = self.apply_initial_state()   # validating the steps moved the robots
+        else:
+            self.motion.rollback(initial)
         self.holding.clear()
         self.deadline = time.monotonic() + self.budget.seconds
         facts, excluded, kept = [], [], 0     # facts: (prefix length, atom text)
@@ -207,9 +216,9 @@ class TampRunner:
             self.log(f"replan {self.replans}: step {kept + 1} ({e.step}) failed ({_summary(e)}); learned "
                      f"{', '.join(learned)}; planning again from {origin}")
             plan = self._replan(plan[:kept], facts, excluded, learned, e)
-            snapshot = self.motion.snapshot()
+            before_validation = self.motion.checkpoint()
             steps = steps[:kept] + self.bind_plan(plan, validated=kept)[kept:]
-            self.motion.restore(snapshot)
+            self.motion.rollback(before_validation)
 
     def _learn(self, step, failure, facts, excluded):
         """What the failure teaches (appended to facts or excluded), or None when nothing new."""
@@ -245,11 +254,14 @@ class TampRunner:
         return StepFailure(failure.index, failure.step, failure.tried,
                            [f"gave up: {why}; every failure:"] + [f"  {line}" for line in self.history])
 
+    def _checkpoint(self):
+        return self.motion.checkpoint() if self.can_undo else None
+
     def _state(self):
-        return _State(self.motion.snapshot(), dict(self.holding), len(self.segments))
+        return _State(self._checkpoint(), dict(self.holding), len(self.segments))
 
     def _restore(self, state):
-        self.motion.restore(state.scene)
+        self.motion.rollback(state.checkpoint)
         self.holding.clear()
         self.holding.update(state.holding)
         del self.segments[state.segments:]

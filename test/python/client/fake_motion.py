@@ -1,5 +1,7 @@
 """A small stand-in for the motion server, for the client's pure logic: it records the requests
 and answers from tables the test sets."""
+import copy
+
 from flextamp.errors import Collision, MotionError
 
 
@@ -18,14 +20,31 @@ class FakeMotion:
         self.no_path = set()         # (start, goal) tuples GetPath finds no path for
         self.attached = {}           # obstacle -> (robot, link)
         self.placed = None           # the controls last set
+        self.checkpoints = []        # copies of the state above, by checkpoint id
 
     def _count(self, controls):
         if self.current is None or len(controls) != self.controls[self.current]:
             raise MotionError(f"CheckCollision: config has {len(controls)} values; the control set has "
                               f"{self.controls.get(self.current)}")
 
+    def has(self, service):
+        return service in ("Checkpoint", "Rollback")
+
+    def _scene(self):
+        return {k: getattr(self, k) for k in ("poses", "attached", "current", "placed")}
+
     def open(self, problem, dirs=()):
         self.calls.append(("open", problem))
+        self.checkpoints = []
+
+    def checkpoint(self):
+        self.checkpoints.append(copy.deepcopy(self._scene()))
+        return len(self.checkpoints) - 1
+
+    def rollback(self, checkpoint):
+        self.calls.append(("rollback", checkpoint))
+        for k, v in copy.deepcopy(self.checkpoints[checkpoint]).items():
+            setattr(self, k, v)
 
     def use_controls(self, control_file):
         if control_file not in self.controls:

@@ -13,7 +13,6 @@ from flextamp.config import read_config
 from flextamp.errors import BudgetSpent, ConfigError, StepFailure
 from flextamp.pddl import parse, replanning_task, without_prefix
 from flextamp.runner import Budget, TampRunner
-from flextamp.scene import Scene
 
 DEMO = Path(__file__).resolve().parents[3] / "demo" / "tiago_kitchen" / "pddl"
 PLAN = ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB", "PLACE TIAGO REDCAN COUNTERB"]
@@ -113,12 +112,38 @@ def test_a_place_that_fails_with_the_lateral_grasp_sends_the_search_back_to_the_
     assert (run.backtracks, run.replans) == (1, 0)
     assert [s.kind for s in result.segments] == ["Transit", "Transfer", "Transfer", "Transfer", "Transit"]
     assert result.segments[0].rows[-1] == list(TOP) and result.segments[3].rows[-1] == list(PLACE_TOP)
-    # the lateral grasp's attachment was undone before the top grasp attached the can again
-    attaches = [c for c in motion.calls if c[0] in ("attach", "detach")]
-    assert attaches[:3] == [("attach", 0, 15, "redcan"), ("detach", "redcan"), ("attach", 0, 15, "redcan")]
+    # the scene rolled back after validation (checkpoint 0); the lateral grasp attached the can,
+    # undone by rolling back over the move (2) and the pick (1) before the top grasp attached it again
+    changes = [c[:2] for c in motion.calls if c[0] in ("attach", "detach", "rollback")]
+    assert changes[:5] == [("rollback", 0), ("attach", 0), ("rollback", 2), ("rollback", 1), ("attach", 0)]
     assert motion.attached == {}
     assert any(line.startswith("backtrack 1: step 3 (PLACE TIAGO REDCAN COUNTERB) failed") and
                "step 1 (PICK TIAGO REDCAN COUNTERA) takes another choice" in line for line in lines)
+
+
+class NoCheckpoints(FakeMotion):
+    """A server with Kautham's services only (Kautham's own): no Checkpoint or Rollback."""
+
+    def has(self, service):
+        return False
+
+
+def test_a_server_that_cannot_undo_steps_runs_without_backtracking_and_says_so(tmp_path):
+    motion = NoCheckpoints(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = ("redcan (attached) collides with glassB", "glassB")
+    run, lines = runner(write(tmp_path, OCCUPIED), motion, Planner(PLAN))
+    with pytest.raises(StepFailure, match=r"step 3 \(PLACE TIAGO REDCAN COUNTERB\) failed"):
+        run.run()
+    assert (run.backtracks, run.replans) == (0, 0)
+    assert "warning: the motion server has no Checkpoint and Rollback: steps cannot be undone" in lines[0]
+    assert [c for c in motion.calls if c[0] == "open"] == [("open", str(tmp_path / "k.xml"))] * 2  # set up again after validation
+
+
+def test_a_run_opens_the_problem_once_and_undoes_validation_by_a_rollback(tmp_path):
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    run, _ = runner(write(tmp_path), motion, Planner(PLAN))
+    run.run()
+    assert [c[0] for c in motion.calls if c[0] == "open"] == ["open"]
 
 
 def test_without_feedback_the_first_failing_step_ends_the_run(tmp_path):
@@ -247,24 +272,6 @@ def test_replanning_takes_formulas_nested_as_deep_as_the_planner_accepts():
     d, p = replanning_task(domain, problem, ["MOVE R A B"], [])
     assert d.count("(and") == 2 * depth + 3 and "(at r b)" in d  # the action, its prefix copy and the goal, each with a stage
     assert parse(d)[-1][1] == "flextamp-prefix-0"
-
-
-def test_the_scene_puts_back_attachments_where_they_were_made():
-    motion = FakeMotion()
-    scene = Scene(motion)
-    scene.use_controls("arm.cntr")
-    scene.place_robots([0.3, 0.4])
-    scene.attach(0, 15, "redcan")
-    scene.place_robots([0.1, 0.2])
-    before = scene.snapshot()
-    scene.detach("redcan")
-    motion.poses["redcan"] = [0, 0, 0, 0, 0, 1, 0]
-    motion.calls.clear()
-    scene.restore(before)
-    assert motion.attached == {"redcan": (0, 15)}
-    assert motion.poses["redcan"] == [0.8, 0.0, 0.9, 0, 0, 1, 0]   # where it was when attached
-    assert motion.placed == (0.1, 0.2) and motion.current == "arm.cntr"
-    assert [c for c in motion.calls if c[0] == "attach"] == [("attach", 0, 15, "redcan")]
 
 
 def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_deepest_failure(tmp_path):
