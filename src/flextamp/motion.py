@@ -3,10 +3,10 @@ failure raised with the reason the server gives (GetLastError), a lost server as
 call has a deadline (the client's --timeout). The client holds the node's scene for the run
 (LeaseScene), so that another client on the node is refused rather than moving its objects.
 
-FindLinkIK, GetLinkPose, Checkpoint and Rollback are ours, beside Kautham's services: against a
-server without them (Kautham's own) IK falls back to FindIK (the server's link), grasps are not
-checked for reach, and steps cannot be undone (the run has no backtracking or replanning), each
-with one warning.
+FindLinkIK, GetLinkPose, Checkpoint, Rollback and PlanMotion are ours, beside Kautham's services:
+against a server without them (Kautham's own) IK falls back to FindIK (the server's link), grasps
+are not checked for reach, steps cannot be undone (the run has no backtracking or replanning), each
+with one warning, and a motion takes Kautham's six requests instead of one.
 """
 import collections
 import time
@@ -36,7 +36,7 @@ SERVICES = {
 
 
 OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
-            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback}
+            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion}
 
 
 class MotionServer:
@@ -135,11 +135,19 @@ class MotionServer:
         r = self._call("CheckCollision", config=controls)
         return None if r.collisionFree else Collision(r.msg, r.collidedObs)
 
-    def path(self, start, goal):
-        """Rows of full configurations from start to goal (controls); raises why there is none."""
+    def path(self, control_file, start, goal):
+        """Rows of full configurations from start to goal (controls of the control file) and the
+        planning time; the robots are left at goal. Raises why there is no path."""
+        if self.has("PlanMotion"):
+            r = self._call("PlanMotion", controls=control_file, init=start, goal=goal)
+            return [list(r.rows[k:k + r.columns]) for k in range(0, len(r.rows), r.columns)], r.planning_time
+        self.use_controls(control_file)
+        self.place_robots(start)
         self._call("SetQuery", init=start, goal=goal)
         rows = [list(v.v) for v in self._call("GetPath").response]
-        return rows, self._call("GetLastPlanComputationTime").time
+        seconds = self._call("GetLastPlanComputationTime").time
+        self.place_robots(goal)
+        return rows, seconds
 
     def set_object_pose(self, name, pose):
         self._call("SetObstaclePos", obsname=name, setPos=pose)

@@ -98,6 +98,7 @@ class TampRunner:
         self.backtracks = self.replans = self.steps_tried = 0
         self.history: List[str] = []    # every failure met, one line each
         self._obstacles = None
+        self._validated = set()          # (handler type, action element) validated in this run
 
     def obstacle(self, ref, where):
         """The Kautham obstacle a configuration names: by name, else by index in the problem's order."""
@@ -149,7 +150,10 @@ class TampRunner:
             for a in unbound_tags(self.config, self.handlers):
                 self.log(f"warning: {a.where(self.config.file)}: no action type '{a.kind}' is registered; the plan does not use it")
         for s in steps[validated:]:
-            s.validate()
+            key = (type(s), repr(s.action))   # what validation checks depends on the element alone, not on the scene
+            if key not in self._validated:
+                s.validate()
+                self._validated.add(key)
         return steps
 
     def _task_plan(self, problem, domain, exclude=(), kept=0, learned=()):

@@ -49,6 +49,7 @@
 #include "flextamp/ObsPos.h"
 #include "flextamp/OpenProblem.h"
 #include "flextamp/PathDofNames.h"
+#include "flextamp/PlanMotion.h"
 #include "flextamp/ProblemOpened.h"
 #include "flextamp/RemoveObstacle.h"
 #include "flextamp/RobPos.h"
@@ -120,7 +121,7 @@ using flextamp_nodes::SceneLease;
 const std::set<std::string> kChangesWhatRVizShows = {
     "OpenProblem", "OpenProblemStream", "CloseProblem", "SetRobotsConfig", "SetObsControls", "SetObsControlsStream",
     "SetInitObs", "SetObstaclesConfig", "SetFixedObsControls", "SetObstaclePos", "SetRobotPos", "AttachObstacle2RobotLink",
-    "DetachObstacle", "AddObstacle", "LoadObstacles", "RemoveObstacle", "VisualizeScene", "Rollback"};
+    "DetachObstacle", "AddObstacle", "LoadObstacles", "RemoveObstacle", "VisualizeScene", "Rollback", "PlanMotion"};
 
 class KauthamNode {
  public:
@@ -250,6 +251,17 @@ class KauthamNode {
         v.v = floats(row);
         res.response.push_back(v);
       }
+    });
+    serve<PlanMotion>("PlanMotion", [this](const PlanMotion::Request& req, PlanMotion::Response& res) {
+      if (!req.controls.empty()) session_.use_controls(session_.robot_controls_file(req.controls), nullptr, nullptr);
+      session_.set_query(req.init, req.goal);
+      session_.set_robots_config(req.init);
+      const std::vector<std::vector<double>> rows = session_.path_rows();
+      res.columns = static_cast<uint32_t>(session_.scene().row_names().size());
+      for (const std::vector<double>& row : rows) res.rows.insert(res.rows.end(), row.begin(), row.end());
+      res.planning_time = session_.last_planning_time();
+      session_.set_robots_config(req.goal);
+      res.response = true;
     });
     serve<PathDofNames>("PathDofNames", [this](const PathDofNames::Request&, PathDofNames::Response& res) {
       res.dofnames = session_.scene().row_names();

@@ -45,14 +45,17 @@ class Manipulation(ActionHandler):
     def feasible(self, candidates, what, first_kind, carried, change, undo):
         """Yields (name, planning time, states) for each candidate configuration, in order, that is
         free and is reached and left by paths, whose segments are appended; then raises StepFailure
-        with every candidate and why. Before each candidate the robot is put at the region under
-        the action's control file, so a search that undid the step in between resumes alike; a
-        failure undoes the change (attach or detach)."""
+        with every candidate and why. The robot is put at the region under the action's control
+        file first, and again when the search comes back for another candidate (it undid the step
+        in between); a failed candidate leaves it there, its change (attach or detach) undone."""
         motion, a = self.run.motion, self.action
         tried, candidates = [], iter(candidates)
+        at_region = False
         while True:
-            motion.use_controls(a.control_file)
-            motion.place_robots(a.region_controls)
+            if not at_region:
+                motion.use_controls(a.control_file)
+                motion.place_robots(a.region_controls)
+                at_region = True
             try:
                 name, target, why = next(candidates)
             except StopIteration:
@@ -71,20 +74,19 @@ class Manipulation(ActionHandler):
                 continue
             self.run.segments.extend(segments)
             yield name, t, sum(len(s.rows) for s in segments)
+            at_region = False
             tried.append(Attempt(name, "feasible, but the steps after it failed"))
 
     def _two_paths(self, target, first_kind, carried, change, undo):
-        motion, region, robot = self.run.motion, self.action.region_controls, self.action.robot
-        rows_to, t1 = motion.path(region, target)
-        motion.place_robots(target)
+        motion, region, robot, controls = self.run.motion, self.action.region_controls, self.action.robot, self.action.control_file
+        rows_to, t1 = motion.path(controls, region, target)
         change()
         try:
-            rows_back, t2 = motion.path(target, region)
+            rows_back, t2 = motion.path(controls, target, region)
         except MotionError:
             undo()
             motion.place_robots(region)
             raise
-        motion.place_robots(region)
         obj, link = carried
         second_kind = "Transit" if first_kind == "Transfer" else "Transfer"
         return [Segment(kind, rows, obj if kind == "Transfer" else None, robot, link)

@@ -26,13 +26,10 @@ class Move(ActionHandler):
 
     def plan(self):
         a, motion = self.action, self.run.motion
-        motion.use_controls(a.control_file)
-        motion.place_robots(a.confs[0])
         try:
-            rows, t = motion.path(a.confs[0], a.confs[1])
+            rows, t = motion.path(a.control_file, a.confs[0], a.confs[1])
         except MotionError as e:
             raise StepFailure(self.step.index, self.step.text, [("path", str(e))])
-        motion.place_robots(a.confs[1])
         held = self.run.holding.get(a.robot)
         self.run.segments.append(Segment("Transfer", rows, held.obj, a.robot, held.link) if held else Segment("Transit", rows))
         return StepReport(f"carrying {held.obj}" if held else "empty-handed", t, len(rows))

@@ -19,12 +19,17 @@ REACH = 0.4                 # m: the TIAGo's tool link is 0.19-0.26 m from a can
 
 
 class Pick(Manipulation):
+    @property
+    def obj(self):
+        """The Kautham obstacle picked."""
+        return self.run.obstacle(self.action.obj, f"{self.where} <Obj>")
+
     def validate(self):
         super().validate()
         a = self.action
         if a.obj is None or a.link is None:
             raise ConfigError(f"{self.where}: needs <Obj> (the object) and <Link> (the link it attaches to)")
-        self.obj = self.run.obstacle(a.obj, f"{self.where} <Obj>")
+        _ = self.obj  # an unknown obstacle is a configuration error, found before planning
         try:
             self.run.motion.link_pose(a.robot, a.link, a.region_controls)
         except MotionError as e:

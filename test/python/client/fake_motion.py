@@ -60,10 +60,13 @@ class FakeMotion:
         hit = self.collisions.get(tuple(controls))
         return Collision(*hit) if hit else None
 
-    def path(self, start, goal):
+    def path(self, control_file, start, goal):
         self.calls.append(("path", tuple(start), tuple(goal)))
+        self.use_controls(control_file)
+        self.place_robots(start)
         if (tuple(start), tuple(goal)) in self.no_path:
-            raise MotionError("GetPath: no path found in 10 s")
+            raise MotionError("PlanMotion: no path found in 10 s")
+        self.place_robots(goal)
         return [list(start), list(goal)], 0.01
 
     def set_object_pose(self, name, pose):

@@ -286,9 +286,9 @@ def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_de
 
 
 class SlowMotion(FakeMotion):
-    def path(self, start, goal):
+    def path(self, control_file, start, goal):
         time.sleep(0.01)
-        return super().path(start, goal)
+        return super().path(control_file, start, goal)
 
 
 LONG_PLAN = ["MOVE TIAGO COUNTERA COUNTERB", "MOVE TIAGO COUNTERB COUNTERA"] * 500 + ["MOVE TIAGO COUNTERA COUNTERB"]
@@ -308,3 +308,17 @@ def test_the_time_budget_bounds_a_plan_whose_steps_all_succeed(tmp_path):
     with pytest.raises(BudgetSpent, match=r"the time budget of 0.3 s \(--time-budget\) is spent at step \d+ of 1001"):
         run.run()
     assert time.monotonic() - start < 2 and len(run.segments) < 100
+
+
+class CountingRobotPose(FakeMotion):
+    def robot_pose(self, robot):
+        self.calls.append(("robot_pose", robot))
+        return super().robot_pose(robot)
+
+
+def test_each_action_element_is_checked_on_the_server_once_per_run(tmp_path):
+    """1001 steps bound to two Move elements: validated twice, not 1001 times."""
+    motion = CountingRobotPose()
+    run, _ = runner(write(tmp_path), motion, Planner(LONG_PLAN), budget=Budget(steps_per_plan=2000))
+    run.run()
+    assert [c for c in motion.calls if c[0] == "robot_pose"] == [("robot_pose", 0)] * 2
