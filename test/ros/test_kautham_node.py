@@ -34,7 +34,7 @@ SERVICES = {
     "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
     "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
     "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
-    "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback,
+    "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion,
 }
 # Another client, a node of its own: makes the calls given as (service, type name, request), prints
 # each answer's (response, message or GetLastError).
@@ -134,8 +134,9 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertTrue(self.call["SetRobotsConfig"](controls=BASE_B).response)
         self.assertTrue(self.call["Rollback"](id=carrying.response).response, self.last_error())
         got = self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos
-        for a, b in zip(got, can):
+        for a, b in zip(got[:3], can[:3]):
             self.assertAlmostEqual(a, b, delta=1e-5)
+        self.assertAlmostEqual(got[6], 0, delta=1e-5)  # not turned (whatever axis a zero angle is given)
         res = self.call["CheckCollision"](config=BASE_A_FORWARD)  # carried again: it hits the counter
         self.assertIn("redcan (attached) collides with counterA", res.msg)
         for a, b in zip(self.call["GetRobotPos"](index=0, setPos=[]).getPos, at_a):
@@ -170,6 +171,34 @@ class KauthamNodeTest(unittest.TestCase):
         init, goal = self.query()
         self.assertTrue(self.call["SetQuery"](init=init, goal=goal).response, self.last_error())
         self.assertTrue(self.call["Solve"]().response, self.last_error())
+
+    def test_plan_motion_is_a_motion_in_one_request_at_full_precision(self):
+        self.open(ARM)
+        r = self.call["PlanMotion"](controls="controls/base.cntr", init=BASE_A, goal=BASE_B)
+        self.assertTrue(r.response, r.message)
+        self.assertEqual(r.columns, len(self.call["PathDofNames"]().dofnames))
+        rows = [r.rows[k:k + r.columns] for k in range(0, len(r.rows), r.columns)]
+        self.assertGreaterEqual(len(rows), 2)
+        self.assertGreater(r.planning_time, 0)
+        for row in rows[::10] + rows[-1:]:
+            res = self.call["CheckCollision"](config=row)
+            self.assertTrue(res.collisionFree, res.msg)
+        # Full precision: the end row is the goal's own, not a float32 of it.
+        self.assertAlmostEqual(rows[-1][1], 0.85, delta=1e-3)
+        self.assertNotEqual(rows[-1][1], float(__import__("numpy").float32(rows[-1][1])))
+        # The robots are left at the goal, under the control file asked for.
+        at_goal = self.call["GetRobotPos"](index=0, setPos=[]).getPos
+        self.assertAlmostEqual(at_goal[1], rows[-1][1], delta=1e-5)
+        self.assertTrue(self.call["CheckCollision"](config=BASE_A).response, "base.cntr in use")
+        # Refusals say why; the robots stay where they were.
+        r = self.call["PlanMotion"](controls="controls/none.cntr", init=BASE_A, goal=BASE_B)
+        self.assertFalse(r.response)
+        self.assertIn("PlanMotion: ", r.message)
+        self.assertIn("none.cntr", r.message)
+        r = self.call["PlanMotion"](controls="", init=BASE_A, goal=BASE_A_FORWARD + [0.0])
+        self.assertFalse(r.response)
+        self.assertIn("goal has 4 values; the control set", r.message)
+        self.assertAlmostEqual(self.call["GetRobotPos"](index=0, setPos=[]).getPos[1], at_goal[1], delta=1e-6)
 
     def link_pose(self, link, config):
         res = self.call["GetLinkPose"](robot=0, link=link, config=config)
@@ -339,9 +368,9 @@ class KauthamNodeTest(unittest.TestCase):
     def test_a_scene_lease_refuses_other_callers_changes_and_a_lapsed_one_is_never_taken_for_held(self):
         self.open(ARM)
         self.addCleanup(lambda: self.call["LeaseScene"](release=True, idle_time=0))
-        lease = self.call["LeaseScene"](release=False, idle_time=1.5)
+        lease = self.call["LeaseScene"](release=False, idle_time=6)  # outlasts starting another node under load
         self.assertTrue(lease.response, lease.message)
-        self.assertEqual((lease.holder, lease.idle_time), ("/test_kautham_node", 1.5))
+        self.assertEqual((lease.holder, lease.idle_time), ("/test_kautham_node", 6))
         pose = list(self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos)
         moved = pose[:2] + [pose[2] + 0.3] + pose[3:]
         self.assert_fails(self.call["SetObstaclePos"](obsname="nothing", setPos=pose).response, "unknown obstacle 'nothing'")
@@ -349,15 +378,15 @@ class KauthamNodeTest(unittest.TestCase):
                                                  ("GetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": []}))
         self.assertFalse(refused)
         self.assertRegex(why, r"^SetObstaclePos: scene lease: the scene is leased to /test_kautham_node \(LeaseScene\): changes "
-                              r"from other callers are refused until it gives it back or makes no request for 1.5 s")
+                              r"from other callers are refused until it gives it back or makes no request for 6.0 s")
         self.assertTrue(read)
         self.assertIn("unknown obstacle 'nothing'", self.last_error())  # the other caller's failure is its own
         self.assertEqual(list(self.call["GetObstaclePos"](obsname="redcan", setPos=[]).getPos), pose)
-        time.sleep(2)  # the lease lapses; another caller changes the scene
+        time.sleep(6.5)  # the lease lapses; another caller changes the scene
         [(changed, why)] = other_caller(("SetObstaclePos", "ObsPos", {"obsname": "redcan", "setPos": moved}))
         self.assertTrue(changed, why)
         self.assert_fails(self.call["CheckCollision"](config=ARM_INIT).response,
-                          "CheckCollision: scene lease: the scene is no longer yours: your lease lapsed after 1.5 s without "
+                          "CheckCollision: scene lease: the scene is no longer yours: your lease lapsed after 6.0 s without "
                           "a request and /other_caller called SetObstaclePos")
         gone = self.call["LeaseScene"](release=True, idle_time=0)
         self.assertFalse(gone.response)
