@@ -1,6 +1,10 @@
-// kautham_console: opens a Kautham problem, solves its query, prints figures and writes the path.
+// kautham_console: opens a Kautham problem, solves its query, prints figures and writes the path;
+// or, with -b, runs a Kautham benchmark file (several planners on one problem, OMPL's Benchmark)
+// and writes OMPL's benchmark logs.
 //   kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...
-// Exit status: 0 path found, 1 no path (in time, or the query is invalid), 2 problem error, 64 usage.
+//   kautham_console -b BENCH.xml [--seed N] [--dir DIR]...
+// Exit status: 0 path found (every log written), 1 no path (in time, or the query is invalid),
+// 2 problem or benchmark error, 64 usage.
 // _Max Planning Time (or --time) covers the whole run: loading is taken from the planner's share.
 #include <algorithm>
 #include <chrono>
@@ -10,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmark.h"
 #include "error.h"
 #include "session.h"
 #include "task_file.h"
@@ -18,7 +23,8 @@ namespace {
 
 void usage(FILE* out) {
   std::fprintf(out, "usage: kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...\n"
-                    "exit status: 0 path found, 1 no path, 2 problem error, 64 usage error\n");
+                    "       kautham_console -b BENCH.xml [--seed N] [--dir DIR]...\n"
+                    "exit status: 0 path found (benchmark logs written), 1 no path, 2 problem or benchmark error, 64 usage error\n");
 }
 
 // The path is written over none of the files the problem was read from.
@@ -36,7 +42,7 @@ void refuse_an_input(const std::string& out, const kautham::ProblemSpec& spec) {
 
 int main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
-  std::string problem, planner, out;
+  std::string problem, planner, out, benchmark;
   std::vector<std::string> dirs;
   double time = 0;
   long seed = -1;
@@ -51,14 +57,27 @@ int main(int argc, char** argv) {
     else if (arg == "--seed") seed = std::atol(value().c_str());
     else if (arg == "--out") out = value();
     else if (arg == "--dir") dirs.push_back(value());
+    else if (arg == "-b") benchmark = value();
     else if (arg == "-h" || arg == "--help") { usage(stdout); return 0; }
     else if (!arg.empty() && arg[0] == '-') { std::fprintf(stderr, "kautham_console: unknown option '%s'\n", arg.c_str()); usage(stderr); return 64; }
     else if (problem.empty()) problem = arg;
     else { usage(stderr); return 64; }
   }
-  if (problem.empty()) { usage(stderr); return 64; }
+  if (problem.empty() == benchmark.empty()) { usage(stderr); return 64; }
   try {
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
+    if (!benchmark.empty()) {
+      std::vector<std::string> search = dirs;
+      if (search.empty()) {  // Kautham's: the benchmark file's folder and ../../models/
+        const std::filesystem::path folder = std::filesystem::absolute(benchmark).parent_path();
+        search = {folder.string(), (folder / ".." / ".." / "models").string()};
+      }
+      for (const kautham::BenchmarkSpec& b : kautham::read_benchmarks(benchmark)) {
+        const std::string log = kautham::run_benchmark(b, search, [](const std::string& line) { std::printf("%s\n", line.c_str()); std::fflush(stdout); });
+        std::printf("%s: log written to %s\n", b.name.c_str(), log.c_str());
+      }
+      return 0;
+    }
     kautham::Session session;
     session.open(problem, dirs);
     if (!out.empty()) refuse_an_input(out, session.scene().spec());

@@ -68,8 +68,16 @@ struct MotionPlanner::Impl {
 MotionPlanner::MotionPlanner(const Scene& scene)
     : scene_(scene), resolution_(scene.extent() > 0 ? scene.extent() * kResolutionOfExtent : 0.01), impl_(std::make_unique<Impl>()) {
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-  set_planner(scene.spec().planner);
-  for (const auto& [name, value] : scene.spec().planner_parameters) set_parameter(name, value, false);
+  set_planner(scene.spec().planner, scene.spec().planner_parameters, false);
+}
+
+void MotionPlanner::set_planner(const std::string& name, const std::map<std::string, std::string>& parameters, bool strict) {
+  set_planner(name);
+  parameters_.clear();
+  max_time_ = 10;
+  simplify_ = 2;
+  incremental_ = gaussian_sampler_ = false;
+  for (const auto& [parameter, value] : parameters) set_parameter(parameter, value, strict);
 }
 
 MotionPlanner::~MotionPlanner() = default;
@@ -136,6 +144,39 @@ std::pair<unsigned, unsigned> MotionPlanner::graph_size() const {
   return {data.numVertices(), data.numEdges()};
 }
 
+std::unique_ptr<og::SimpleSetup> MotionPlanner::new_setup() const {
+  const int n = scene_.num_controls();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(n);
+  space->setBounds(0.0, 1.0);
+  auto setup = std::make_unique<og::SimpleSetup>(space);
+  const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
+  const Scene* scene = &scene_;
+  setup->setStateValidityChecker([scene](const ob::State* s) { return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free; });
+  // Kautham's resolution: 5 states per Range step; OMPL's fraction is of the space's extent, sqrt(n).
+  const auto range = parameters_.find("Range");
+  const double step = (range == parameters_.end() ? 0.05 : std::stod(range->second)) / 5;
+  si->setStateValidityCheckingResolution(std::min(1.0, step / std::sqrt(static_cast<double>(n))));
+  if (gaussian_sampler_)
+    si->setValidStateSamplerAllocator([](const ob::SpaceInformation* s) { return std::make_shared<ob::GaussianValidStateSampler>(s); });
+  setup->setPlanner(configured_planner(si));
+  return setup;
+}
+
+ob::PlannerPtr MotionPlanner::configured_planner(const ob::SpaceInformationPtr& si) const {
+  ob::PlannerPtr planner = make_planner(planner_name_, si);
+  if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");  // Kautham's default
+  for (const auto& [name, value] : parameters_)
+    if (planner->params().hasParam(ompl_parameter(name))) planner->params().setParam(ompl_parameter(name), value);
+  return planner;
+}
+
+std::unique_ptr<og::SimpleSetup> MotionPlanner::benchmark_setup() const {
+  std::unique_ptr<og::SimpleSetup> setup = new_setup();
+  const ob::SpaceInformationPtr& si = setup->getSpaceInformation();
+  if (motion_check_ == MotionCheck::Swept) si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
+  return setup;
+}
+
 PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vector<double>& goal) {
   PlanOutcome out;
   const int n = scene_.num_controls();
@@ -157,28 +198,11 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     }
   }
   if (!impl_->setup || impl_->dimension != n || !incremental_) {
-    auto space = std::make_shared<ob::RealVectorStateSpace>(n);
-    space->setBounds(0.0, 1.0);
-    impl_->setup = std::make_unique<og::SimpleSetup>(space);
+    impl_->setup = new_setup();
     impl_->dimension = n;
     const ob::SpaceInformationPtr& si = impl_->setup->getSpaceInformation();
-    const Scene* scene = &scene_;
-    impl_->setup->setStateValidityChecker([scene](const ob::State* s) {
-      return scene->check(s->as<ob::RealVectorStateSpace::StateType>()->values).free;
-    });
-    // Kautham's resolution: 5 states per Range step; OMPL's fraction is of the space's extent, sqrt(n).
-    const auto range = parameters_.find("Range");
-    const double step = (range == parameters_.end() ? 0.05 : std::stod(range->second)) / 5;
-    si->setStateValidityCheckingResolution(std::min(1.0, step / std::sqrt(static_cast<double>(n))));
     impl_->screen = std::make_shared<ob::DiscreteMotionValidator>(si);
     impl_->certify = motion_check_ == MotionCheck::Swept ? std::make_shared<SweptMotionValidator>(si, scene_, resolution_) : nullptr;
-    if (gaussian_sampler_)
-      si->setValidStateSamplerAllocator([](const ob::SpaceInformation* s) { return std::make_shared<ob::GaussianValidStateSampler>(s); });
-    ob::PlannerPtr planner = make_planner(planner_name_, si);
-    if (planner->params().hasParam("range")) planner->params().setParam("range", "0.05");  // Kautham's default
-    for (const auto& [name, value] : parameters_)
-      if (planner->params().hasParam(ompl_parameter(name))) planner->params().setParam(ompl_parameter(name), value);
-    impl_->setup->setPlanner(planner);
   } else {
     impl_->setup->getPlanner()->clearQuery();
     impl_->setup->getProblemDefinition()->clearSolutionPaths();

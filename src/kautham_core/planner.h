@@ -9,6 +9,16 @@
 
 #include "scene.h"
 
+namespace ompl {
+namespace base {
+class Planner;
+class SpaceInformation;
+}  // namespace base
+namespace geometric {
+class SimpleSetup;
+}  // namespace geometric
+}  // namespace ompl
+
 namespace kautham {
 
 struct PlanOutcome {
@@ -43,6 +53,8 @@ class MotionPlanner {
   // (_Speed Factor, _Path Drawn, ...) are ignored. Throws kautham::Error for a value that is not a
   // number or out of range, and, when strict, for a name the planner does not have (else a warning).
   void set_parameter(const std::string& name, const std::string& value, bool strict = true);
+  // A problem file's <Planner>: the planner, then each parameter given, the others at their defaults.
+  void set_planner(const std::string& name, const std::map<std::string, std::string>& parameters, bool strict);
   // What was accepted but differs from Kautham (a planner run as another, a parameter ignored).
   std::vector<std::string> take_warnings();
   void set_motion_check(MotionCheck check);
@@ -59,12 +71,19 @@ class MotionPlanner {
   // Vertices and edges of the planner's graph after the last solve (0 before one).
   std::pair<unsigned, unsigned> graph_size() const;
 
+  // For OMPL's Benchmark (kautham_console -b): a SimpleSetup of the scene with this planner, its
+  // parameters and sampler, every motion checked by the motion check (no screening, no
+  // simplification); and this planner configured on another setup's space.
+  std::unique_ptr<ompl::geometric::SimpleSetup> benchmark_setup() const;
+  std::shared_ptr<ompl::base::Planner> configured_planner(const std::shared_ptr<ompl::base::SpaceInformation>& si) const;
+
  private:
+  std::unique_ptr<ompl::geometric::SimpleSetup> new_setup() const;
   struct Impl;
   const Scene& scene_;
   std::string planner_name_ = "omplRRTConnect";
   std::map<std::string, std::string> parameters_;
-  double max_time_ = 10;
+  double max_time_ = 10;  // the defaults are set_planner(name, parameters)'s too
   int simplify_ = 2;  // Kautham's default: shorten and smooth
   bool incremental_ = false;
   bool gaussian_sampler_ = false;
