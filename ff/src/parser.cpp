@@ -492,12 +492,18 @@ class Parser {
 
   void init_atom(const SExpr& e) {
     if (budget_) budget_->tick("parsing");
+    if (has_action_costs_ && e.is_list && !e.items.empty() && e.items[0].is("=")) return;  // (= (total-cost) 0)
+    Atom atom = ground_atom(e);
+    if (budget_) budget_->charge(sizeof(Atom) + 16 + atom.args.size() * sizeof(int), "parsing");
+    task_.init.push_back(std::move(atom));
+  }
+
+ public:
+  // A ground atom of the task's predicates and objects, as (:init ...) takes it.
+  Atom ground_atom(const SExpr& e) {
     if (!e.is_list || e.items.empty() || e.items[0].is_list)
       throw Error(e.where(), "expected a ground atom such as (on a b)");
-    if (e.items[0].is("=")) {
-      if (has_action_costs_) return;  // (= (total-cost) 0)
-      throw Error(e.where(), "numeric initial values are not supported");
-    }
+    if (e.items[0].is("=")) throw Error(e.where(), "numeric initial values are not supported");
     if (e.items[0].is("not")) throw Error(e.where(), "negated initial facts are not needed: the initial state is closed-world");
     if (e.items[0].is("at") && e.items.size() == 3 && !e.items[1].is_list && e.items[2].is_list &&
         e.items[1].atom.find_first_not_of("0123456789.") == std::string::npos)
@@ -510,10 +516,10 @@ class Parser {
       if (args[k].is_variable) throw Error(e.items[k + 1].where(), "variables are not allowed in :init");
       atom.args.push_back(args[k].index);
     }
-    if (budget_) budget_->charge(sizeof(Atom) + 16 + atom.args.size() * sizeof(int), "parsing");
-    task_.init.push_back(std::move(atom));
+    return atom;
   }
 
+ private:
   Task& task_;
   Budget* budget_;  // may be null
   std::unordered_map<std::string, int> object_index_, predicate_index_;  // names of task_'s objects, predicates
@@ -529,6 +535,16 @@ void parse_domain(const std::string& text, const std::string& file, Task& task, 
 
 void parse_problem(const std::string& text, const std::string& file, Task& task, Budget* budget) {
   Parser(task, budget).problem(text, file);
+}
+
+Atom parse_atom(const std::string& text, const std::string& name, const Task& task) {
+  const SExpr e = read_sexpr(text, name);
+  return Parser(const_cast<Task&>(task), nullptr).ground_atom(e);  // ground_atom only reads the task
+}
+
+bool is_text(const std::string& domain_or_problem) {
+  const size_t first = domain_or_problem.find_first_not_of(" \t\n\r\f\v");
+  return first != std::string::npos && (domain_or_problem[first] == '(' || domain_or_problem[first] == ';');
 }
 
 Task parse(const std::string& domain_text, const std::string& domain_file, const std::string& problem_text,

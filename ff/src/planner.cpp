@@ -53,6 +53,12 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
       const std::string problem_text = from_files ? pddl::read_file(problem, &budget) : problem;
       lifted = pddl::parse(domain_text, domain_name, problem_text, problem_name, &budget);
     }
+    if (!options.prefix.empty() || !options.facts.empty()) {
+      std::vector<PrefixFact> facts;
+      for (size_t i = 0; i < options.facts.size(); ++i)
+        facts.push_back({pddl::parse_atom(options.facts[i].atom, "facts[" + std::to_string(i) + "]", lifted), options.facts[i].after_steps});
+      apply_prefix(lifted, options.prefix, facts);
+    }
     result.warnings = lifted.warnings;
     result.parse_time = seconds_since(clock);
     clock = std::chrono::steady_clock::now();

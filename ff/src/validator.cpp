@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
+#include <set>
 #include <sstream>
 #include <unordered_set>
 
@@ -107,7 +108,8 @@ class Simulator {
     return false;
   }
 
-  void apply(const pddl::Action& a, std::vector<int>& binding, State& s) const {
+  // Appends the atoms added to `added` when given.
+  void apply(const pddl::Action& a, std::vector<int>& binding, State& s, std::vector<AtomKey>* added = nullptr) const {
     std::vector<AtomKey> adds, dels;
     for (const pddl::Effect& e : a.effects)
       for_each_binding(e.forall, 0, binding, [&] {
@@ -115,6 +117,7 @@ class Simulator {
       });
     for (const AtomKey& k : dels) s.erase(k);
     for (const AtomKey& k : adds) s.insert(k);
+    if (added) added->insert(added->end(), adds.begin(), adds.end());
   }
 
   template <class Body>
@@ -151,7 +154,81 @@ std::string lower(std::string s) {
   return s;
 }
 
+// The action of a step ("ACTION ARG ...", any case) with its parameters bound in `binding`, or
+// -1 with the reason in `why`.
+int bind_step(const pddl::Task& task, const std::string& step, std::vector<int>& binding, std::string& why) {
+  std::istringstream words(lower(step));
+  std::string name, word;
+  words >> name;
+  const int index = task.find_action(name);
+  if (index < 0) { why = "unknown action " + quoted(name); return -1; }
+  const pddl::Action& a = task.actions[index];
+  binding.assign(a.variables.size(), -1);
+  int given = 0;
+  while (words >> word) {
+    if (given >= a.num_parameters) { why = "too many arguments"; return -1; }
+    const int o = task.find_object(word);
+    if (o < 0) { why = "unknown object " + quoted(word); return -1; }
+    if (!task.object_has_type(o, a.variables[given].types)) {
+      why = "object " + quoted(word) + " has the wrong type for " + a.variables[given].name;
+      return -1;
+    }
+    binding[given++] = o;
+  }
+  if (given != a.num_parameters) {
+    why = "expects " + std::to_string(a.num_parameters) + " arguments, given " + std::to_string(given);
+    return -1;
+  }
+  return index;
+}
+
+std::string step_text(size_t step, const std::string& text) { return "step " + std::to_string(step) + " (" + printable(text) + "): "; }
+
+AtomKey key_of(const pddl::Atom& atom) {
+  AtomKey k{atom.predicate};
+  k.insert(k.end(), atom.args.begin(), atom.args.end());
+  return k;
+}
+
 }  // namespace
+
+void apply_prefix(pddl::Task& task, const std::vector<std::string>& prefix, const std::vector<PrefixFact>& facts) {
+  for (const PrefixFact& f : facts)
+    if (f.after_steps > prefix.size())
+      throw Error(Location{}, "a fact is to hold after " + std::to_string(f.after_steps) + " prefix steps, and the prefix has " +
+                                  std::to_string(prefix.size()));
+  Simulator sim(task);
+  State state(task, std::vector<char>(task.predicates.size(), 1));
+  std::vector<AtomKey> added;  // in the order they were added: the new initial state keeps the order of atoms
+  auto add_facts = [&](size_t after_steps) {
+    for (const PrefixFact& f : facts)
+      if (f.after_steps == after_steps) {
+        state.insert(key_of(f.atom));
+        added.push_back(key_of(f.atom));
+      }
+  };
+  add_facts(0);
+  std::vector<int> binding;
+  std::string why;
+  for (size_t step = 0; step < prefix.size(); ++step) {
+    const int index = bind_step(task, prefix[step], binding, why);
+    if (index < 0) throw Error(Location{}, "prefix " + step_text(step, prefix[step]) + why);
+    const pddl::Action& a = task.actions[index];
+    sim.use_variables(a.variables);
+    if (!sim.holds(a.precondition, binding, state))
+      throw Error(Location{}, "prefix " + step_text(step, prefix[step]) + "precondition does not hold");
+    sim.apply(a, binding, state, &added);
+    add_facts(step + 1);
+  }
+  std::vector<pddl::Atom> init;
+  std::set<AtomKey> kept;
+  auto keep = [&](const AtomKey& k) {
+    if (state.contains(k) && kept.insert(k).second) init.push_back({k[0], std::vector<int>(k.begin() + 1, k.end())});
+  };
+  for (const pddl::Atom& atom : task.init) keep(key_of(atom));
+  for (const AtomKey& k : added) keep(k);
+  task.init = std::move(init);
+}
 
 Validation validate_plan(const pddl::Task& task, const std::vector<std::string>& plan) {
   Simulator sim(task);
@@ -167,31 +244,17 @@ Validation validate_plan(const pddl::Task& task, const std::vector<std::string>&
     }
   }
   State state(task, mentioned);
+  std::vector<int> binding;
+  std::string why;
   for (size_t step = 0; step < plan.size(); ++step) {
-    std::istringstream words(lower(plan[step]));
-    std::string name, word;
-    words >> name;
-    const std::string at = "step " + std::to_string(step) + " (" + printable(plan[step]) + "): ";
-    const int index = task.find_action(name);
-    if (index < 0) return {false, at + "unknown action " + quoted(name)};
+    const int index = bind_step(task, plan[step], binding, why);
+    if (index < 0) return {false, step_text(step, plan[step]) + why};
     const pddl::Action& a = task.actions[index];
-    std::vector<int> binding(a.variables.size(), -1);
-    int given = 0;
-    while (words >> word) {
-      if (given >= a.num_parameters) return {false, at + "too many arguments"};
-      const int o = task.find_object(word);
-      if (o < 0) return {false, at + "unknown object " + quoted(word)};
-      if (!task.object_has_type(o, a.variables[given].types))
-        return {false, at + "object " + quoted(word) + " has the wrong type for " + a.variables[given].name};
-      binding[given++] = o;
-    }
-    if (given != a.num_parameters)
-      return {false, at + "expects " + std::to_string(a.num_parameters) + " arguments, given " + std::to_string(given)};
     sim.use_variables(a.variables);
-    if (!sim.holds(a.precondition, binding, state)) return {false, at + "precondition does not hold"};
+    if (!sim.holds(a.precondition, binding, state)) return {false, step_text(step, plan[step]) + "precondition does not hold"};
     sim.apply(a, binding, state);
   }
-  std::vector<int> binding(task.goal_variables.size(), -1);
+  binding.assign(task.goal_variables.size(), -1);
   sim.use_variables(task.goal_variables);
   if (!sim.holds(task.goal, binding, state)) return {false, "goal does not hold after the last step"};
   return {true, "plan valid"};

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <future>
 
 using namespace ff;
@@ -208,4 +209,47 @@ TEST(FuzzRegressions, HostileInputsEndInErrors) {
     ++replayed;
   }
   EXPECT_GE(replayed, 6);
+}
+
+// Issue 20, item 5: one rule for "PDDL text or a file path", the same cases as the rostest of ff_node.
+TEST(PathOrText, TheSharedCasesFollowTheRule) {
+  std::ifstream cases(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/pddl/path_or_text.tsv");
+  ASSERT_TRUE(cases) << "test/data/pddl/path_or_text.tsv";
+  std::string line;
+  int checked = 0;
+  while (std::getline(cases, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const size_t tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    std::string value;
+    for (size_t i = tab + 1; i < line.size(); ++i) {
+      if (line[i] == '\\' && i + 1 < line.size() && (line[i + 1] == 'n' || line[i + 1] == 't')) value += line[++i] == 'n' ? '\n' : '\t';
+      else value += line[i];
+    }
+    EXPECT_EQ(pddl::is_text(value), line.substr(0, tab) == "text") << line;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 9);
+}
+
+// The facts a TAMP client learned are read as :init atoms of the task, with errors naming them.
+TEST(Parser, AGroundAtomIsReadAgainstTheTasksPredicatesAndObjects) {
+  const pddl::Task t = pddl::parse("(define (domain d) (:predicates (p ?x) (q ?x ?y)))", "d",
+                                   "(define (problem q) (:domain d) (:objects a b) (:init) (:goal (p a)))", "p");
+  const pddl::Atom atom = pddl::parse_atom("(Q B a)", "facts[0]", t);
+  EXPECT_EQ(atom.predicate, t.find_predicate("q"));
+  EXPECT_EQ(atom.args, (std::vector<int>{1, 0}));
+  auto error = [&](const std::string& text) {
+    try {
+      pddl::parse_atom(text, "facts[1]", t);
+      return std::string();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+  };
+  EXPECT_EQ(error("(r a)"), "facts[1]:1:2: undefined predicate 'r'");
+  EXPECT_EQ(error("(q a)"), "facts[1]:1:1: predicate 'q' takes 2 argument(s), given 1");
+  EXPECT_EQ(error("(p c)"), "facts[1]:1:4: undefined object or constant 'c'");
+  EXPECT_EQ(error("(p ?x)"), "facts[1]:1:4: undefined variable '?x'");
+  EXPECT_EQ(error("p a"), "facts[1]:1:1: does not look like PDDL: expected '(define ...)' at the start of the file");
 }

@@ -475,3 +475,64 @@ TEST(Planner, ManyOrHugeExcludedNamesGiveAFewShortWarnings) {
   EXPECT_EQ(r.warnings[0].rfind("no ground action 'FLY XXXXXXX", 0), 0u) << r.warnings[0].substr(0, 200);
   EXPECT_EQ(r.warnings[5], "199996 more excluded names match no ground action");
 }
+
+// Issue 20, item 2: a TAMP client replanning after a failure gives the steps it has done and the
+// facts it learned along them; the search starts where they lead, and the plan is the rest.
+TEST(Planner, APrefixIsAppliedBeforeTheSearchWithEachFactAfterItsStep) {
+  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  PlanOptions o;
+  o.prefix = {"drive a c"};
+  EXPECT_EQ(plan_text(domain, problem, o).plan, std::vector<std::string>{"DRIVE C B"});
+  // (at a) learned after the drive holds: the plan may drive from a; learned before it, the drive deleted it.
+  o.excluded_actions = {"DRIVE C B"};
+  o.facts = {{"(AT A)", 1}};
+  const PlanResult from_a = plan_text(domain, problem, o);
+  EXPECT_EQ(from_a.plan, std::vector<std::string>{"DRIVE A B"}) << from_a.message;
+  o.facts = {{"(at a)", 0}};
+  EXPECT_EQ(plan_text(domain, problem, o).status, PlanStatus::Unsolvable);
+  // The plan is checked from the state the prefix reached: (at b) learned there is the goal.
+  o.facts = {{"(at b)", 1}};
+  const PlanResult done = plan_text(domain, problem, o);
+  EXPECT_EQ(done.status, PlanStatus::Solved);
+  EXPECT_TRUE(done.plan.empty());
+}
+
+TEST(Planner, APrefixThatDoesNotApplyOrAFactNotOfTheTaskIsAnInputError) {
+  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  auto failed = [&](const std::vector<std::string>& prefix, const std::vector<PlanOptions::Fact>& facts) {
+    PlanOptions o;
+    o.prefix = prefix;
+    o.facts = facts;
+    const PlanResult r = plan_text(domain, problem, o);
+    EXPECT_EQ(r.status, PlanStatus::InputError) << r.message;
+    return r.message;
+  };
+  EXPECT_EQ(failed({"DRIVE A C", "DRIVE A B"}, {}), "prefix step 1 (DRIVE A B): precondition does not hold");
+  EXPECT_EQ(failed({"FLY A B"}, {}), "prefix step 0 (FLY A B): unknown action 'fly'");
+  EXPECT_EQ(failed({"DRIVE A"}, {}), "prefix step 0 (DRIVE A): expects 2 arguments, given 1");
+  EXPECT_EQ(failed({}, {{"(at d)", 0}}), "facts[0]:1:5: undefined object or constant 'd'");
+  EXPECT_EQ(failed({"DRIVE A C"}, {{"(at a)", 2}}), "a fact is to hold after 2 prefix steps, and the prefix has 1");
+}
+
+// The new initial state keeps the order of the atoms that still hold, new ones after them in the
+// order they were added: the grounding and search see the task as the problem wrote it.
+TEST(Validator, APrefixGivesTheStateItReachesInTheProblemsOrder) {
+  pddl::Task t = pddl::parse(R"((define (domain roads) (:predicates (road ?a ?b) (at ?a) (seen ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (seen ?b) (not (at ?a))))))",
+                             "d", R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (road c b) (at a) (road a c)) (:goal (at b))))", "p");
+  apply_prefix(t, {"DRIVE A C"}, {{pddl::parse_atom("(seen a)", "fact", t), 0}});
+  std::vector<std::string> init;
+  for (const pddl::Atom& a : t.init) {
+    std::string text = t.predicates[a.predicate].name;
+    for (int o : a.args) text += " " + t.objects[o].name;
+    init.push_back(text);
+  }
+  EXPECT_EQ(init, (std::vector<std::string>{"road c b", "road a c", "seen a", "at c", "seen c"}));
+}

@@ -96,6 +96,15 @@ Task parse(const std::string& domain_text, const std::string& domain_file,
 void parse_domain(const std::string& text, const std::string& file, Task& task, Budget* budget = nullptr);
 void parse_problem(const std::string& text, const std::string& file, Task& task, Budget* budget = nullptr);
 
+// One ground atom such as "(on a b)" of the task's predicates and objects, read as (:init ...)
+// reads its atoms; `name` stands for the text in error messages. Throws ff::Error.
+Atom parse_atom(const std::string& text, const std::string& name, const Task& task);
+
+// The one rule by which a domain or problem given to ff_node is PDDL text or a file path: text
+// when its first character other than white space is '(' or ';' (a comment), as every PDDL file
+// starts; anything else is a path.
+bool is_text(const std::string& domain_or_problem);
+
 // The contents of a regular file (a symbolic link to one is fine). Devices, FIFOs, sockets and
 // directories are refused without being read (or, for a FIFO, waited on). Throws ff::Error when
 // unreadable, LimitReached when the file alone exceeds the budget's memory.

@@ -34,6 +34,17 @@ struct PlanOptions {
   // Ground actions the plan must not use ("PICK TIAGO REDCAN COUNTERA", any case): what a TAMP
   // client found geometrically infeasible.
   std::vector<std::string> excluded_actions;
+  // The steps already done ("ACTION ARG ...", as a plan writes them): applied in order to the
+  // initial state, each of which must be applicable, and the search starts from the state they
+  // reach; the plan holds the steps after them (a TAMP client replanning after a failure).
+  std::vector<std::string> prefix;
+  // Atoms ("(occupied counterb)") that hold once `after_steps` prefix steps are done (0: in the
+  // initial state): what the TAMP client learned there.
+  struct Fact {
+    std::string atom;
+    size_t after_steps = 0;
+  };
+  std::vector<Fact> facts;
 };
 
 // InternalError: the plan found did not hold when re-simulated on the PDDL task (a defect of the
