@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_generation)
 catkin_python_setup()
 
-add_message_files(DIRECTORY msg FILES fVector.msg robconf.msg)
+add_message_files(DIRECTORY msg FILES ActionSignature.msg fVector.msg robconf.msg)
 file(GLOB FLEXTAMP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
 add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)

@@ -1,6 +1,8 @@
 // ff_node: the task planner as ROS services. A translation layer: request -> ff::plan_* -> response.
 //   /FFPlan            flextamp/Plan      (file paths; the original FF service's type and fields)
-//   ~PlanPDDL          flextamp/PlanPDDL  (paths or PDDL text; plan, error message and timings)
+//   ~PlanPDDL          flextamp/PlanPDDL  (paths or PDDL text, by ff::pddl::is_text; exclusions,
+//                                         executed prefix and facts; plan, status, message, timings)
+//   ~DescribeDomain    flextamp/DescribeDomain (what a domain declares: types, predicates, actions)
 // Parameters: ~time_limit (s, default 60), ~max_time_limit (s, default 300: the most a request
 // may ask), ~memory_limit_mb (MiB per plan, default 1536), ~max_concurrent_plans (default 2),
 // ~search (a name of ff::search_names(), default "ehc").
@@ -15,6 +17,7 @@
 
 #include "ff/pddl.h"
 #include "ff/planner.h"
+#include "flextamp/DescribeDomain.h"
 #include "flextamp/Plan.h"
 #include "flextamp/PlanPDDL.h"
 
@@ -32,7 +35,9 @@ class FFNode {
     private_nh.param<std::string>("search", default_search_, ff::search_names()[0].name);
     plan_service_ = nh.advertiseService("/FFPlan", &FFNode::plan, this);
     plan_pddl_service_ = private_nh.advertiseService("PlanPDDL", &FFNode::plan_pddl, this);
-    ROS_INFO("ff_node: serving /FFPlan and %s (%d plans at once)", plan_pddl_service_.getService().c_str(), max_plans_);
+    describe_service_ = private_nh.advertiseService("DescribeDomain", &FFNode::describe_domain, this);
+    ROS_INFO("ff_node: serving /FFPlan, %s and %s (%d plans at once)", plan_pddl_service_.getService().c_str(),
+             describe_service_.getService().c_str(), max_plans_);
   }
   int max_plans() const { return max_plans_; }
 
@@ -80,16 +85,15 @@ class FFNode {
       ROS_ERROR("ff_node: %s: %s", ff::to_string(r.status), ff::printable(r.message, kMessageLength).c_str());
   }
 
-  static bool is_text(const std::string& s) { return s.find("(define") != std::string::npos || s.find("(DEFINE") != std::string::npos; }
+  static std::string text_of(const std::string& s, ff::Budget& reading) { return ff::pddl::is_text(s) ? s : ff::pddl::read_file(s, &reading); }
+  static std::string name_of(const std::string& s, const char* text_name) { return ff::pddl::is_text(s) ? std::string(text_name) : s; }
 
   ff::PlanResult run(const std::string& domain, const std::string& problem, const ff::PlanOptions& o) {
     ff::PlanResult failed;
     try {
-      if (!is_text(domain) && !is_text(problem)) return ff::plan_files(domain, problem, o);
+      if (!ff::pddl::is_text(domain) && !ff::pddl::is_text(problem)) return ff::plan_files(domain, problem, o);
       ff::Budget reading(0, o.memory_limit_mb);  // a path next to PDDL text: its size counts as in plan_files
-      auto text_of = [&](const std::string& s) { return is_text(s) ? s : ff::pddl::read_file(s, &reading); };
-      auto name_of = [](const std::string& s, const char* text_name) { return is_text(s) ? std::string(text_name) : s; };
-      return ff::plan_text(text_of(domain), text_of(problem), o, name_of(domain, "<domain>"), name_of(problem, "<problem>"));
+      return ff::plan_text(text_of(domain, reading), text_of(problem, reading), o, name_of(domain, "<domain>"), name_of(problem, "<problem>"));
     } catch (const ff::Error& e) {
       failed.message = e.what();
     } catch (const ff::LimitReached& e) {
@@ -122,6 +126,11 @@ class FFNode {
     std::string error = slot.taken() ? "" : busy_message();
     ff::PlanOptions o = options(req.time_limit, req.search, error);
     o.excluded_actions = req.exclude;
+    o.prefix = req.prefix;
+    if (!req.fact_steps.empty() && req.fact_steps.size() != req.facts.size() && error.empty())
+      error = "fact_steps has " + std::to_string(req.fact_steps.size()) + " entries for " + std::to_string(req.facts.size()) +
+              " facts: one per fact, or none (every fact in the initial state)";
+    for (size_t i = 0; i < req.facts.size(); ++i) o.facts.push_back({req.facts[i], req.fact_steps.empty() ? 0 : req.fact_steps[i]});
     if (!error.empty()) {
       ROS_ERROR("ff_node: %s", error.c_str());
       res.success = false;
@@ -142,7 +151,58 @@ class FFNode {
     return true;
   }
 
-  ros::ServiceServer plan_service_, plan_pddl_service_;
+  // Parsing the domain alone, within the node's limits; no place among the plans is taken (no grounding, no search).
+  bool describe_domain(flextamp::DescribeDomain::Request& req, flextamp::DescribeDomain::Response& res) {
+    res.success = false;
+    try {
+      ff::Budget reading(default_time_limit_, memory_limit_mb_);
+      ff::pddl::Task task;
+      ff::pddl::parse_domain(text_of(req.domain, reading), name_of(req.domain, "<domain>"), task, &reading);
+      describe(task, res);
+      res.success = true;
+      res.message = "domain " + task.domain_name + ": " + std::to_string(task.actions.size()) + " actions, " +
+                    std::to_string(task.predicates.size()) + " predicates, " + std::to_string(task.types.size()) + " types";
+    } catch (const ff::Error& e) {
+      res.message = e.what();
+    } catch (const ff::LimitReached& e) {
+      res.message = e.what();
+    } catch (const std::exception& e) {  // the node must survive the request
+      res.message = std::string("internal error: ") + e.what();
+    }
+    res.message = ff::printable(res.message, kMessageLength);
+    if (!res.success) ROS_ERROR("ff_node: DescribeDomain: %s", res.message.c_str());
+    return true;
+  }
+
+  static std::string type_text(const ff::pddl::Task& task, const std::vector<int>& types) {
+    if (types.size() == 1) return task.types[types[0]].name;
+    std::string text = "(either";
+    for (int t : types) text += " " + task.types[t].name;
+    return text + ")";
+  }
+
+  static void describe(const ff::pddl::Task& task, flextamp::DescribeDomain::Response& res) {
+    res.name = task.domain_name;
+    for (const ff::pddl::Type& t : task.types) {
+      res.types.push_back(t.name);
+      res.type_parents.push_back(t.parent < 0 ? "" : task.types[t.parent].name);
+    }
+    for (const ff::pddl::Predicate& p : task.predicates) {
+      res.predicates.push_back(p.name);
+      res.predicate_arities.push_back(p.arg_types.size());
+    }
+    for (const ff::pddl::Action& a : task.actions) {
+      flextamp::ActionSignature signature;
+      signature.name = a.name;
+      for (int i = 0; i < a.num_parameters; ++i) {
+        signature.parameters.push_back(a.variables[i].name.substr(1));  // without '?'
+        signature.parameter_types.push_back(type_text(task, a.variables[i].types));
+      }
+      res.actions.push_back(signature);
+    }
+  }
+
+  ros::ServiceServer plan_service_, plan_pddl_service_, describe_service_;
   int max_plans_ = 2;
   double default_time_limit_ = 60, max_time_limit_ = 300, memory_limit_mb_ = 1536;
   std::string default_search_;
