@@ -1,10 +1,6 @@
 """The client's errors, one per cause, each mapped to an exit status by tamp_client.py."""
-import re
 from dataclasses import dataclass
 from typing import Optional
-
-# PlanPDDL reports a file it could not read as "file:line:column: ...".
-PARSE_ERROR = re.compile(r"^(?P<file>[^\n]+?):\d+:\d+: ")
 
 
 class ConfigError(Exception):
@@ -76,9 +72,15 @@ class StepFailure(Exception):
         super().__init__(text)
 
 
-def planning_failure(message, domain, problem):
-    """The error for a failed PlanPDDL: a configuration error when a PDDL file is broken."""
-    m = PARSE_ERROR.match(message or "")
-    if m and m.group("file") in (domain, problem):
-        return ConfigError(f"{message} (PDDL file named by the configuration)")
-    return TaskPlanningError(f"the task planner found no plan for {problem}: {message or 'no reason given'}")
+def planning_failure(status, message, problem):
+    """The error for a PlanPDDL that did not solve, by its status (srv/PlanPDDL.srv):
+    input-error: the PDDL the configuration names, or a fact its <Feedback> rules drew, is wrong
+    (the message says where): ConfigError, exit 2; busy: ff_node plans for others as much as it
+    may: ServerLost, exit 4; unsolvable, time-limit, memory-limit, internal-error (and a status
+    this client does not know): TaskPlanningError, exit 3."""
+    reason = message or "no reason given"
+    if status == "input-error":
+        return ConfigError(f"{reason} (the PDDL named by the configuration, or a fact its <Feedback> rules drew)")
+    if status == "busy":
+        return ServerLost(f"the task planner is busy: {reason}")
+    return TaskPlanningError(f"the task planner found no plan for {problem}: {reason} [{status or 'no status'}]")

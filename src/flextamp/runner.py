@@ -8,12 +8,15 @@ to the latest one with another choice (paths, attachments, object poses, what is
 from there. When no choice saves the plan, or the budget of steps tried for one plan is spent, the
 failure met deepest becomes knowledge: the facts the configuration's <Feedback> rules draw from it,
 else (no rule, or nothing new) the exclusion of its ground action, and the task planner is asked
-again from the state that failure's prefix reached (flextamp.pddl.replanning_task). The steps of
-that prefix are kept: the task file is one continuous sequence. With feedback off, the first step
+again from the state that failure's prefix reached (the prefix, the facts and the exclusions are
+fields of its request: ff applies them; flextamp.taskplanner). The steps of that prefix are kept:
+the task file is one continuous sequence. What the domain declares (action parameters, predicate
+arities) comes from the task planner too, asked once per run. With feedback off, the first step
 that fails ends the run, as in the paper. The budget bounds the run as a whole: a plan with more
 steps to plan than --max-steps is refused before any of them, and the time is checked before
 every step is tried, not only after a failure.
 """
+import functools
 import random
 import time
 from dataclasses import dataclass, field
@@ -25,7 +28,7 @@ from flextamp.binding import bind, role_order, unbound_tags
 from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
-from flextamp.pddl import action_parameters, ground_fact, predicates, replanning_task, without_prefix
+from flextamp.pddl import Domain
 from flextamp.scene import Scene
 from flextamp.taskfile import Segment
 
@@ -136,10 +139,15 @@ class TampRunner:
                 raise ConfigError(f"{where}: {e}")
         return objects
 
+    @functools.cached_property
+    def domain(self) -> Domain:
+        """What the configuration's domain declares, as the task planner reads it (asked once)."""
+        return self.task_planner.describe(self.config.domain)
+
     def bind_plan(self, plan, validated=0):
         """One handler per plan step, every one from `validated` on validated: before any motion is
         planned for them."""
-        domain = action_parameters(self.config.domain)
+        domain = self.domain.actions
         steps = []
         for i, text in enumerate(plan):
             action, handler = bind(self.config, text, self.handlers, domain)
@@ -151,17 +159,18 @@ class TampRunner:
             s.validate()
         return steps
 
-    def _task_plan(self, problem, domain, exclude=(), kept=0, learned=()):
+    def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=()):
+        """A plan; when replanning, ff is given the ground actions to leave out, the executed prefix
+        (kept: the plan goes on from where it led) and the facts learned along it."""
         start = time.monotonic()
-        plan = self.task_planner(problem, domain, exclude) if exclude else self.task_planner(problem, domain)
+        replanning = {k: list(v) for k, v in (("exclude", exclude), ("prefix", prefix), ("facts", facts)) if v}
+        plan = self.task_planner(problem, domain, **replanning)
         elapsed = time.monotonic() - start
         self.task_planning_time += elapsed
         if plan is None:
             raise TaskPlanningError(f"the task planner found no plan for {self.config.problem} (see the ff_node log)")
-        try:
-            plan = list(self.plans[-1].plan[:kept]) + without_prefix(plan, kept) if kept else plan
-        except ValueError as e:
-            raise TaskPlanningError(f"the task planner's plan for the replanning task: {e}")
+        kept = len(prefix)
+        plan = list(prefix) + list(plan)
         self.plans.append(PlanRecord(plan, kept, list(learned), elapsed))
         label = f"task plan {len(self.plans)}" if len(self.plans) > 1 else "task plan"
         kept_text = f", keeping the first {kept}" if kept else ""
@@ -172,8 +181,7 @@ class TampRunner:
         self.task_planning_time = 0.0
         self.apply_initial_state()
         if self.config.feedback:
-            check_rules(self.config.feedback, self.config.file, self.handlers, action_parameters(self.config.domain),
-                        predicates(self.config.domain))
+            check_rules(self.config.feedback, self.config.file, self.handlers, self.domain.actions, self.domain.predicates)
         plan = self._task_plan(self.config.problem, self.config.domain)
         steps = self.bind_plan(plan)
         objects = self.apply_initial_state()
@@ -215,7 +223,7 @@ class TampRunner:
         """What the failure teaches (appended to facts or excluded), or None when nothing new."""
         kept = failure.index
         pddl_objects = {self.obstacle(o.kautham, o.name): o.name.upper() for o in self.config.objects}
-        parameters = action_parameters(self.config.domain).get(step.action.kind, [])
+        parameters = self.domain.actions.get(step.action.kind, [])
         roles = dict(zip(role_order(step.roles, parameters, step.where), step.step.arguments)) if step.roles else {}
         new = [f for f in learned_facts(self.config.feedback, failure, roles, pddl_objects) if (kept, f) not in facts]
         if new:
@@ -227,16 +235,8 @@ class TampRunner:
         return [f"exclude {failure.step.upper()}"]
 
     def _replan(self, prefix, facts, excluded, learned, failure):
-        with open(self.config.domain, errors="replace") as f:
-            domain = f.read()
-        with open(self.config.problem, errors="replace") as f:
-            problem = f.read()
         try:
-            domain, problem = replanning_task(domain, problem, prefix, [(k, ground_fact(f)) for k, f in facts])
-        except ValueError as e:
-            raise TaskPlanningError(f"cannot write the replanning task from {self.config.domain} and {self.config.problem}: {e}")
-        try:
-            return self._task_plan(problem, domain, excluded, len(prefix), learned)
+            return self._task_plan(self.config.problem, self.config.domain, excluded, prefix, learned, facts)
         except TaskPlanningError as e:
             self.plans.append(PlanRecord([], len(prefix), list(learned), 0.0, f"no plan: {e}"))
             raise self._final(failure, f"no task plan once it learned {', '.join(learned)} ({e})") from None

@@ -1,6 +1,9 @@
 #!/usr/bin/python3
-"""rostest of ff_node: good and bad requests through /FFPlan and ~PlanPDDL; the node stays usable."""
+"""rostest of ff_node: good and bad requests through /FFPlan, ~PlanPDDL and ~DescribeDomain; the
+node stays usable."""
+import importlib.util
 import os
+import shutil
 import subprocess
 import tempfile
 import threading
@@ -12,18 +15,39 @@ import rospy
 import rostest
 from roslib.packages import find_node
 
-from flextamp.srv import Plan, PlanPDDL
+from flextamp.errors import ConfigError
+from flextamp.pddl import Domain
+from flextamp.srv import DescribeDomain, Plan, PlanPDDL
+from flextamp.taskplanner import TaskPlanner
 
 PKG = rospkg.RosPack().get_path("flextamp")
 DOMAIN = os.path.join(PKG, "demo/tiago_kitchen/pddl/domain.pddl")
 PROBLEM = os.path.join(PKG, "demo/tiago_kitchen/pddl/both_cans_a_to_b.pddl")
 MALFORMED = os.path.join(PKG, "test/data/pddl/malformed_domain.pddl")
 UNSOLVABLE = os.path.join(PKG, "test/data/pddl/unsolvable_problem.pddl")
+REDCAN = os.path.join(PKG, "demo/tiago_kitchen/pddl/redcan_a_to_b.pddl")
+GOAL_OCCUPIED = os.path.join(PKG, "demo/tiago_kitchen/pddl/redcan_goal_occupied.pddl")
+PATH_OR_TEXT = os.path.join(PKG, "test/data/pddl/path_or_text.tsv")
 # A forall over 5 variables and 60 objects in the goal: 60^5 atoms to ground (a runaway request).
 FAN_DOMAIN = ("(define (domain fan) (:requirements :adl) (:predicates (r ?a ?b ?c ?d ?e))"
               " (:action set :parameters (?a ?b ?c ?d ?e) :precondition () :effect (r ?a ?b ?c ?d ?e)))")
 FAN_PROBLEM = ("(define (problem f) (:domain fan) (:objects " + " ".join(f"x{i}" for i in range(60)) +
                ") (:init) (:goal (forall (?a ?b ?c ?d ?e) (r ?a ?b ?c ?d ?e))))")
+
+
+def fake_planner():
+    """The client tests' fake task planner (test/python/client/fake_planner.py)."""
+    spec = importlib.util.spec_from_file_location("fake_planner", os.path.join(PKG, "test/python/client/fake_planner.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def path_or_text_cases():
+    """(kind, request field) of test/data/pddl/path_or_text.tsv, which ff's gtest reads too."""
+    with open(PATH_OR_TEXT) as f:
+        rows = [line.rstrip("\n").split("\t", 1) for line in f if line.strip() and not line.startswith("#")]
+    return [(kind, value.replace("\\n", "\n").replace("\\t", "\t")) for kind, value in rows]
 
 
 def validate(domain, problem, plan):
@@ -63,6 +87,8 @@ class FFNodeTest(unittest.TestCase):
         rospy.wait_for_service("/ff_node/PlanPDDL", timeout=20)
         cls.plan = rospy.ServiceProxy("/FFPlan", Plan, persistent=True)
         cls.plan_pddl = rospy.ServiceProxy("/ff_node/PlanPDDL", PlanPDDL, persistent=True)
+        rospy.wait_for_service("/ff_node/DescribeDomain", timeout=20)
+        cls.describe = rospy.ServiceProxy("/ff_node/DescribeDomain", DescribeDomain, persistent=True)
 
     def assert_good_plan(self):
         res = self.plan(problem=PROBLEM, domain=DOMAIN)
@@ -176,6 +202,75 @@ class FFNodeTest(unittest.TestCase):
         for thread, _ in runaways:
             thread.join(20)
         self.assert_good_plan()
+
+    # Issue 20, item 2: ff tells the client what a domain declares.
+    def test_the_client_learns_what_the_demo_domain_declares_as_its_tests_describe_it(self):
+        self.assertEqual(TaskPlanner(timeout=10).describe(DOMAIN), fake_planner().KITCHEN)
+
+    def test_describe_domain_gives_types_unions_and_untyped_parameters_in_order(self):
+        text = ("; untyped ?y, a union for ?x\n(define (domain e) (:requirements :typing) (:types a b - object c - a)"
+                " (:predicates (p ?x - (either a b)) (q)) (:action go :parameters (?x - (either a b) ?y) :effect (q)))")
+        res = self.describe(domain=text)
+        self.assertTrue(res.success, res.message)
+        self.assertEqual((res.name, res.message), ("e", "domain e: 1 actions, 2 predicates, 4 types"))
+        self.assertEqual(list(zip(res.types, res.type_parents)), [("object", ""), ("a", "object"), ("b", "object"), ("c", "a")])
+        self.assertEqual(list(zip(res.predicates, res.predicate_arities)), [("p", 1), ("q", 0)])
+        self.assertEqual([(a.name, list(a.parameters), list(a.parameter_types)) for a in res.actions],
+                         [("go", ["x", "y"], ["(either a b)", "object"])])
+        self.assertEqual(TaskPlanner(timeout=10).describe(text),
+                         Domain({"go": [("x", "(either a b)"), ("y", "object")]}, {"p": 1, "q": 0},
+                                {"object": "", "a": "object", "b": "object", "c": "a"}))
+
+    def test_a_domain_that_cannot_be_read_is_a_configuration_error_with_where(self):
+        res = self.describe(domain=MALFORMED)
+        self.assertFalse(res.success)
+        self.assertIn("malformed_domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1", res.message)
+        with self.assertRaisesRegex(ConfigError, r"/dev/zero: is a character device, not a PDDL file: only regular files are read \(the PDDL domain named"):
+            TaskPlanner(timeout=10).describe("/dev/zero")
+
+    # Issue 20, item 5: one rule for "PDDL text or a path", the cases ff's gtest checks too.
+    def test_path_or_text_follows_the_one_rule(self):
+        cases = path_or_text_cases()
+        self.assertEqual(len(cases), 9)
+        for kind, value in cases:
+            res = self.describe(domain=value)
+            if kind == "text":
+                self.assertTrue(res.success, (value, res.message))
+            else:
+                self.assertFalse(res.success, value)
+                self.assertIn("cannot open file", res.message)
+        with tempfile.TemporaryDirectory() as tmp:  # a path that holds "(define" is a path
+            path = os.path.join(tmp, "a (define (domain d)).pddl")
+            shutil.copy(DOMAIN, path)
+            self.assertTrue(self.plan_pddl(domain=path, problem=PROBLEM).success)
+            self.assertTrue(self.describe(domain=path).success)
+
+    # Issue 20, item 2: replanning is the original files plus the executed prefix and the learned facts.
+    def test_the_prefix_and_the_facts_are_applied_before_the_search(self):
+        first = self.plan_pddl(domain=DOMAIN, problem=GOAL_OCCUPIED)
+        self.assertEqual(list(first.plan), ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB", "PLACE TIAGO REDCAN COUNTERB"])
+        rest = self.plan_pddl(domain=DOMAIN, problem=GOAL_OCCUPIED, prefix=first.plan[:2])
+        self.assertEqual((rest.status, list(rest.plan)), ("solved", ["PLACE TIAGO REDCAN COUNTERB"]))
+        # instance 6: counter B found occupied once the robot is there with the can
+        res = self.plan_pddl(domain=DOMAIN, problem=GOAL_OCCUPIED, prefix=first.plan[:2], facts=["(OCCUPIED COUNTERB)"],
+                             fact_steps=[2])
+        self.assertEqual(res.status, "solved", res.message)
+        self.assertIn("PICK TIAGO GLASSB COUNTERB", res.plan)
+        valid, message = validate(DOMAIN, GOAL_OCCUPIED, list(first.plan[:2]) + list(res.plan))
+        self.assertTrue(valid, message)  # (occupied) only forbids: a plan with it holds without it
+        # learned before the pick, the fact is not what the pick deletes: the same (no fact_steps: all in the initial state)
+        self.assertEqual(self.plan_pddl(domain=DOMAIN, problem=GOAL_OCCUPIED, prefix=first.plan[:2],
+                                        facts=["(occupied counterb)"]).plan, res.plan)
+
+    def test_a_prefix_or_facts_that_do_not_fit_the_task_are_input_errors(self):
+        for request, message in [
+                (dict(prefix=["MOVE TIAGO COUNTERB COUNTERA"]), "prefix step 0 (MOVE TIAGO COUNTERB COUNTERA): precondition does not hold"),
+                (dict(facts=["(occupied kitchen)"]), "facts[0]:1:11: undefined object or constant 'kitchen'"),
+                (dict(facts=["(occupied counterb)"], fact_steps=[0, 1]), "fact_steps has 2 entries for 1 facts"),
+                (dict(facts=["(occupied counterb)"], fact_steps=[1]), "a fact is to hold after 1 prefix steps, and the prefix has 0")]:
+            res = self.plan_pddl(domain=DOMAIN, problem=GOAL_OCCUPIED, **request)
+            self.assertEqual((res.success, res.status), (False, "input-error"), request)
+            self.assertIn(message, res.message)
 
     def test_huge_time_limits_mean_the_node_maximum(self):
         res = self.plan_pddl(domain=DOMAIN, problem=PROBLEM, time_limit=1e300)

@@ -4,10 +4,12 @@ configuration errors at their line."""
 import pytest
 
 from fake_motion import FakeMotion
+from fake_planner import FakePlanner
 from flextamp import actions
 from flextamp.actions import ActionHandler, StepReport
 from flextamp.config import read_config
 from flextamp.errors import ConfigError, StepFailure
+from flextamp.pddl import Domain
 from flextamp.runner import TampRunner
 from flextamp.taskfile import Segment
 
@@ -17,6 +19,11 @@ DOMAIN = """(define (domain kitchen) (:requirements :strips :typing) (:types obs
   (:action pick :parameters (?rob - robot ?obs - obstacle ?from - location) :precondition (in ?obs ?from) :effect (holding ?rob ?obs))
   (:action wave :parameters (?rob - robot ?l - location) :precondition (at ?rob ?l) :effect (at ?rob ?l)))
 """
+# DOMAIN as ff describes it.
+DESCRIBED = Domain(actions={"move": [("rob", "robot"), ("from", "location"), ("to", "location")],
+                            "pick": [("rob", "robot"), ("obs", "obstacle"), ("from", "location")],
+                            "wave": [("rob", "robot"), ("l", "location")]},
+                   predicates={"at": 2, "holding": 2, "in": 2})
 
 PICK = """<Pick robot="TIAGO" object="REDCAN" region="COUNTERA">
       <Obj>{obj}</Obj> <Rob>{rob}</Rob> <Link>{link}</Link> <Cont>arm.cntr</Cont>
@@ -49,7 +56,7 @@ def pick(obj="redcan", rob=0, link=15, grasp='<Graspconf grasp="lateral">0.3 0.4
 
 
 def runner(config, plan, motion=None, handlers=None):
-    return TampRunner(config, motion or FakeMotion(), lambda problem, domain: plan, log=lambda *_: None, handlers=handlers)
+    return TampRunner(config, motion or FakeMotion(), FakePlanner(plan, domain=DESCRIBED), log=lambda *_: None, handlers=handlers)
 
 
 def test_pick_plans_transit_then_transfer_with_the_link_of_the_element(tmp_path):

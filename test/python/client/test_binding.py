@@ -6,7 +6,6 @@ from flextamp.actions import HANDLERS
 from flextamp.binding import bind
 from flextamp.config import read_config
 from flextamp.errors import ConfigError
-from flextamp.pddl import action_parameters
 
 CONFIG = """<?xml version="1.0"?>
 <Config>
@@ -19,20 +18,11 @@ CONFIG = """<?xml version="1.0"?>
 GEOMETRY = "<Rob>0</Rob><Cont>c</Cont>"
 
 
-def config(tmp_path, *elements, domain="(define (domain d))"):
-    (tmp_path / "d.pddl").write_text(domain)
-    for name in ("p.pddl", "k.xml"):
+def config(tmp_path, *elements):
+    for name in ("d.pddl", "p.pddl", "k.xml"):
         (tmp_path / name).write_text("x")
     (tmp_path / "c.xml").write_text(CONFIG.format(actions="\n".join(elements)))
     return read_config(str(tmp_path / "c.xml"))
-
-
-def test_domain_parameters_with_types_comments_and_shared_types(tmp_path):
-    (tmp_path / "d.pddl").write_text("""(define (domain k) ; (:action fake :parameters (?x))
-      (:action MOVE :parameters (?rob - robot ?from ?to - location) :effect ())
-      (:action pick :parameters (?o ?r) :effect ()))""")
-    assert action_parameters(str(tmp_path / "d.pddl")) == {
-        "move": [("rob", "robot"), ("from", "location"), ("to", "location")], "pick": [("o", "object"), ("r", "object")]}
 
 
 def test_attributes_in_any_order_bind_by_name(tmp_path):
@@ -42,9 +32,8 @@ def test_attributes_in_any_order_bind_by_name(tmp_path):
 
 
 def test_the_domains_parameter_order_decides(tmp_path):
-    domain = "(define (domain d) (:action pick :parameters (?obs - obstacle ?rob - robot ?from - location)))"
-    c = config(tmp_path, f'<Pick robot="TIAGO" object="REDCAN" region="COUNTERA">{GEOMETRY}</Pick>', domain=domain)
-    parameters = action_parameters(c.domain)
+    c = config(tmp_path, f'<Pick robot="TIAGO" object="REDCAN" region="COUNTERA">{GEOMETRY}</Pick>')
+    parameters = {"pick": [("obs", "obstacle"), ("rob", "robot"), ("from", "location")]}   # as ff describes the domain
     assert bind(c, "PICK REDCAN TIAGO COUNTERA", HANDLERS, parameters)[0].line == 5
     with pytest.raises(ConfigError, match="no action element <Pick> with arguments TIAGO REDCAN COUNTERA"):
         bind(c, "PICK TIAGO REDCAN COUNTERA", HANDLERS, parameters)
@@ -78,10 +67,9 @@ def test_a_missing_role_attribute_is_named(tmp_path):
 
 
 def test_a_domain_with_other_arity_is_an_error(tmp_path):
-    domain = "(define (domain d) (:action pick :parameters (?rob - robot ?obs - obstacle)))"
-    c = config(tmp_path, f'<Pick robot="T" object="O" region="R">{GEOMETRY}</Pick>', domain=domain)
+    c = config(tmp_path, f'<Pick robot="T" object="O" region="R">{GEOMETRY}</Pick>')
     with pytest.raises(ConfigError, match=r"c.xml:5: <Pick>: the PDDL action has 2 parameters \(\?rob \?obs\)"):
-        bind(c, "PICK T O", HANDLERS, action_parameters(c.domain))
+        bind(c, "PICK T O", HANDLERS, {"pick": [("rob", "robot"), ("obs", "obstacle")]})
 
 
 def test_an_unregistered_step_names_the_known_types(tmp_path):

@@ -114,12 +114,21 @@ def test_task_file_destination_is_checked_before_planning(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["fifo"]  # nothing written beside it
 
 
-def test_a_broken_pddl_file_is_a_configuration_error_with_the_parse_error():
-    from flextamp.errors import TaskPlanningError, planning_failure
-    e = planning_failure("/a/domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1", "/a/domain.pddl", "/a/p.pddl")
-    assert isinstance(e, ConfigError) and str(e).startswith("/a/domain.pddl:6:19: predicate 'at'")
-    e = planning_failure("goal unreachable", "/a/domain.pddl", "/a/p.pddl")
-    assert isinstance(e, TaskPlanningError) and "no plan for /a/p.pddl: goal unreachable" in str(e)
+@pytest.mark.parametrize("status, error, text", [
+    ("input-error", "ConfigError", "/a/domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1 (the PDDL named by the configuration"),
+    ("unsolvable", "TaskPlanningError", "the task planner found no plan for /a/p.pddl: proven unsolvable [unsolvable]"),
+    ("time-limit", "TaskPlanningError", "no plan for /a/p.pddl: proven unsolvable [time-limit]"),
+    ("internal-error", "TaskPlanningError", "[internal-error]"),
+    ("busy", "ServerLost", "the task planner is busy: proven unsolvable"),
+    ("", "TaskPlanningError", "[no status]"),
+])
+def test_a_failed_plan_is_classified_by_its_status_not_its_message(status, error, text):
+    """Issue 20, item 5: PlanPDDL's status decides; a message that looks like a parse error does not."""
+    from flextamp import errors
+    message = "/a/domain.pddl:6:19: predicate 'at' takes 2 argument(s), given 1" if status == "input-error" else "proven unsolvable"
+    e = errors.planning_failure(status, message, "/a/p.pddl")
+    assert type(e) is getattr(errors, error) and text in str(e)
+    assert type(errors.planning_failure("unsolvable", "/a/domain.pddl:6:19: looks like a parse error", "/a/p.pddl")) is errors.TaskPlanningError
 
 
 # Entities (issue 24, items 4 and 14): none is read, whichever kind, and the refusal names the cause.

@@ -8,10 +8,10 @@ import os
 
 import pytest
 
+from fake_planner import KITCHEN
 from flextamp.actions import HANDLERS
 from flextamp.binding import element_arguments
 from flextamp.config import read_config
-from flextamp.pddl import action_parameters
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..")
 PUBLISHED = os.path.join(ROOT, "test", "data", "published")
@@ -30,7 +30,7 @@ def obstacle(ref):
 def task(path):
     """What a configuration asks for, with obstacles by name and elements by bound arguments."""
     c = read_config(path)
-    domain = action_parameters(c.domain)
+    domain = KITCHEN.actions   # every copy names the demo's domain (its files are compared below)
     files = [os.path.realpath(f) for f in (c.domain, c.problem, c.kautham)]
     objects = [(o.name, obstacle(o.kautham), o.pose) for o in c.objects]
     actions = {}

@@ -1,7 +1,7 @@
 """Geometric failures fed back to the task level, on a fake motion server and a fake task planner:
 backtracking over grasps and placements with the scene undone, replanning with <Feedback> facts
 or with the failed ground action excluded, the executed prefix kept, the paper's stop at the first
-failure, the budget, and the rewritten PDDL."""
+failure, the budget, and what the task planner is asked."""
 import shutil
 import time
 from pathlib import Path
@@ -9,9 +9,9 @@ from pathlib import Path
 import pytest
 
 from fake_motion import FakeMotion
+from fake_planner import FakePlanner as Planner
 from flextamp.config import read_config
 from flextamp.errors import BudgetSpent, ConfigError, StepFailure
-from flextamp.pddl import parse, replanning_task, without_prefix
 from flextamp.runner import Budget, TampRunner
 from flextamp.scene import Scene
 
@@ -56,17 +56,6 @@ def write(tmp_path, feedback=""):
 
 OBSTRUCTS = '<Feedback><Collision action="pick" fact="(obstructs ?obstacle ?object)"/></Feedback>'
 OCCUPIED = '<Feedback><Collision action="place" fact="(occupied ?region)"/></Feedback>'
-
-
-class Planner:
-    """Answers the given plans in turn (None: no plan), recording each request."""
-
-    def __init__(self, *plans, excludes=False):
-        self.plans, self.requests, self.excludes = list(plans), [], excludes
-
-    def __call__(self, problem, domain, exclude=()):
-        self.requests.append((problem, domain, list(exclude)))
-        return self.plans.pop(0) if self.plans else None
 
 
 class Blocked(FakeMotion):
@@ -137,9 +126,10 @@ def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first
     planner = Planner(PLAN, new_plan)
     run, lines = runner(write(tmp_path, OBSTRUCTS), blocked(), planner)
     result = run.run()
-    problem, domain, exclude = planner.requests[1]
-    assert "(obstructs greencan redcan)" in problem.split("(:init")[1] and not exclude
-    assert "flextamp-excluded" not in domain
+    request = planner.requests[1]   # the configuration's own files, the fact where it was learned
+    assert request == dict(problem=str(tmp_path / "p.pddl"), domain=str(tmp_path / "d.pddl"), exclude=[], prefix=[],
+                           facts=[(0, "(OBSTRUCTS GREENCAN REDCAN)")])
+    assert planner.described == [str(tmp_path / "d.pddl")]   # once in the run, replanning included
     assert result.plan == new_plan and run.replans == 1
     assert [r.choice for r in result.reports][:3] == ["grasp 'top'", "placement 'top'", "grasp 'lateral'"]
     assert any(line.startswith("replan 1: step 1 (PICK TIAGO REDCAN COUNTERA) failed") and "learned (OBSTRUCTS GREENCAN REDCAN)" in line
@@ -154,8 +144,8 @@ def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
     with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PICK TIAGO REDCAN COUNTERA .*"
                                           r"every failure:\n  plan 1, step 1 \(PICK"):
         run.run()
-    problem, domain, exclude = planner.requests[1]
-    assert exclude == ["PICK TIAGO REDCAN COUNTERA"] and "flextamp" not in domain + problem   # nothing else to force
+    request = planner.requests[1]
+    assert (request["exclude"], request["prefix"], request["facts"]) == (["PICK TIAGO REDCAN COUNTERA"], [], [])
     assert run.plans[0].attempts[0]["obstacle"] == "greencan"
     assert run.plans[1].outcome.startswith("no plan") and run.plans[1].learned == ["exclude PICK TIAGO REDCAN COUNTERA"]
 
@@ -178,17 +168,16 @@ def test_a_failure_after_the_prefix_keeps_the_prefix_and_its_choices(tmp_path):
     config.objects[1].kautham = "glassB"     # the glass stands for GREENCAN here: a PDDL object
 
     class ClearsTheGlass(Planner):
-        def __call__(self, problem, domain, exclude=()):
+        def __call__(self, problem, domain, **replanning):
             if self.requests:
                 motion.collisions.clear()
-            return super().__call__(problem, domain, exclude)
+            return super().__call__(problem, domain, **replanning)
 
-    planner = ClearsTheGlass(PLAN, ["FLEXTAMP-PREFIX-0", "FLEXTAMP-PREFIX-1", "PLACE TIAGO REDCAN COUNTERB"])
+    planner = ClearsTheGlass(PLAN, ["PLACE TIAGO REDCAN COUNTERB"])   # the steps after the prefix
     run, _ = runner(config, motion, planner)
     result = run.run()
-    _, domain, _ = planner.requests[1]
-    copy = parse(domain)[-1]
-    assert copy[1] == "flextamp-prefix-1" and ["occupied", "counterb"] in copy[-1]
+    request = planner.requests[1]
+    assert request["prefix"] == PLAN[:2] and request["facts"] == [(2, "(OCCUPIED COUNTERB)")]
     assert result.plan == PLAN and run.replans == 1 and run.backtracks == 1   # to the top grasp, which failed alike
     assert [r.choice for r in result.reports] == ["grasp 'lateral'", "carrying redcan", "placement 'lateral'"]
     assert len(result.segments) == 5 and result.segments[0].rows[-1] == list(LATERAL)
@@ -207,46 +196,12 @@ def test_the_budget_of_replans_ends_the_run_with_every_failure(tmp_path):
     ('<Collision action="pick" fact="(obstructs ?object)"/>', r"'obstructs' takes 2 arguments in the domain, the fact gives 1"),
     ('<Collision action="pick" fact="(occupied ?place)"/>', r"\?place is not given by a pick step"),
     ('<Collision action="grab" fact="(occupied ?region)"/>', r"the domain has no action 'grab'"),
-    ('<Collision action="pick" fact="occupied ?region)"/>', r"c.xml:\d+: <Collision .*unbalanced"),
+    ('<Collision action="pick" fact="occupied ?region)"/>', r"c.xml:\d+: <Collision .*is not an atom such as \(occupied COUNTERB\)"),
 ])
 def test_a_bad_feedback_rule_is_a_configuration_error_at_its_line(tmp_path, rule, message):
     with pytest.raises(ConfigError, match=message):
         config = write(tmp_path, f"<Feedback>{rule}</Feedback>")
         runner(config, FakeMotion(), Planner(PLAN))[0].run()
-
-
-def test_the_replanning_task_forces_the_prefix_and_asserts_facts_where_they_were_learned():
-    domain = (DEMO / "domain.pddl").read_text()
-    problem = (DEMO / "redcan_a_to_b.pddl").read_text()
-    d, p = replanning_task(domain, problem, PLAN[:2], [(0, ["obstructs", "greencan", "redcan"]), (2, ["occupied", "counterb"])])
-    d, p = parse(d), parse(p)
-    copies = {a[1]: a for a in d if isinstance(a, list) and a[0] == ":action"}
-    pick = copies["flextamp-prefix-0"]
-    assert pick[5][:2] == ["and", ["flextamp-stage-0"]] and ["in", "redcan", "countera"] in pick[5][2]
-    assert ["occupied", "counterb"] in copies["flextamp-prefix-1"][7]
-    assert ["flextamp-stage-2"] in copies["pick"][5] and ["flextamp-stage-2"] in copies["move"][5]
-    constants = next(t for t in d if isinstance(t, list) and t[0] == ":constants")
-    assert constants[1:4] == ["tiago", "-", "robot"] and not [t for t in p if t[0] == ":objects"]
-    init = next(s for s in p if s[0] == ":init")
-    assert ["obstructs", "greencan", "redcan"] in init and ["flextamp-stage-0"] in init
-    assert next(s for s in p if s[0] == ":goal")[1][:2] == ["and", ["flextamp-stage-2"]]
-    # a quantifier's own variable is not replaced
-    assert ["forall", ["?blocker", "-", "obstacle"], ["not", ["obstructs", "?blocker", "redcan"]]] in pick[5][2]
-    assert without_prefix(["FLEXTAMP-PREFIX-0", "FLEXTAMP-PREFIX-1", "PLACE X"], 2) == ["PLACE X"]
-    with pytest.raises(ValueError, match="does not start with the executed prefix"):
-        without_prefix(["PICK A", "FLEXTAMP-PREFIX-0"], 1)
-
-
-def test_replanning_takes_formulas_nested_as_deep_as_the_planner_accepts():
-    """ff reads nesting up to 1000; the replanning task of such a domain is written, not a RecursionError."""
-    depth = 990
-    deep = "(and " * depth + "(at ?rob ?to)" + ")" * depth
-    domain = ("(define (domain d) (:requirements :strips) (:predicates (at ?r ?l))\n"
-              f"  (:action move :parameters (?rob ?from ?to) :precondition {deep} :effect (at ?rob ?to)))")
-    problem = "(define (problem p) (:domain d) (:objects r a b) (:init (at r a)) (:goal (at r b)))"
-    d, p = replanning_task(domain, problem, ["MOVE R A B"], [])
-    assert d.count("(and") == 2 * depth + 3 and "(at r b)" in d  # the action, its prefix copy and the goal, each with a stage
-    assert parse(d)[-1][1] == "flextamp-prefix-0"
 
 
 def test_the_scene_puts_back_attachments_where_they_were_made():
@@ -275,7 +230,7 @@ def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_de
     with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PLACE TIAGO REDCAN COUNTERB"):
         run.run()
     assert "search budget spent on plan 1 (3 steps tried)" in lines and run.backtracks == 0
-    assert planner.requests[1][2] == ["PLACE TIAGO REDCAN COUNTERB"]
+    assert planner.requests[1]["exclude"] == ["PLACE TIAGO REDCAN COUNTERB"]
 
 
 class SlowMotion(FakeMotion):
