@@ -209,7 +209,7 @@ class TampRunner:
             if learned is None:
                 raise self._final(e, "nothing new to learn from it: its ground action is excluded already"
                                   if e.step.upper() in excluded else "no <Feedback> fact for it, and the task planner "
-                                  "cannot exclude ground actions (/FFPlan, or a PlanPDDL without `exclude`)")
+                                  "cannot exclude ground actions")
             self.replans += 1
             origin = f"the state after step {kept}" if kept else "the initial state"
             self.log(f"replan {self.replans}: step {kept + 1} ({e.step}) failed ({_summary(e)}); learned "
