@@ -15,6 +15,7 @@ from lxml import etree
 
 from flextamp.errors import ConfigError
 from flextamp.feedback import FeedbackRule, read_rules
+from flextamp.poses import quaternion_from_axis_angle
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
@@ -290,13 +291,18 @@ def control_file(base, name):
     return found if name and os.path.isfile(found) else name
 
 
-def read_config(path: str) -> Config:
+def parse_user_file(path, kind):
+    """parse_xml of a `kind` file ("configuration", "task"), refused when path is no regular file."""
     what = not_regular(path)
     if what:
-        raise ConfigError(f"{path}: is {what}, not a configuration file")
+        raise ConfigError(f"{path}: is {what}, not a {kind} file")
     if not os.path.exists(path):
-        raise ConfigError(f"{path}: no such configuration file")
-    doc = parse_xml(path)
+        raise ConfigError(f"{path}: no such {kind} file")
+    return parse_xml(path)
+
+
+def read_config(path: str) -> Config:
+    doc = parse_user_file(path, "configuration")
     schema_doc = etree.parse(SCHEMA)
     schema = etree.RelaxNG(schema_doc)
     if not schema.validate(doc):
@@ -310,7 +316,12 @@ def read_config(path: str) -> Config:
     for e in elements(initial) if initial is not None else []:
         if e.tag == "Object":
             kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
-            objects.append(ObjectState(e.get("name"), kautham, _numbers(e, path, 7), e.sourceline))
+            pose = _numbers(e, path, 7)
+            try:
+                quaternion_from_axis_angle(*pose[3:])
+            except ValueError as error:  # found here, with the line, rather than by the server mid-run
+                raise ConfigError(f'{path}:{e.sourceline}: <Object name="{e.get("name")}">: {error}') from None
+            objects.append(ObjectState(e.get("name"), kautham, pose, e.sourceline))
         else:
             robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile")), _numbers(e, path), e.sourceline))
     actions = [_action(e, path, warnings) for e in elements(root.find("Actions"))]

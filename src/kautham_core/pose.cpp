@@ -1,6 +1,7 @@
 #include "pose.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "error.h"
@@ -22,16 +23,26 @@ Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& position, const Ei
   return t;
 }
 
+bool zero_axis(double ax, double ay, double az) { return !(std::hypot(ax, ay, az) >= kMinAxisLength); }
+
+Eigen::Quaterniond rotation_from_axis_angle(double ax, double ay, double az, double angle, const char* what) {
+  if (zero_axis(ax, ay, az)) {
+    std::ostringstream axis;
+    axis << "(" << ax << ", " << ay << ", " << az << ")";
+    throw Error(std::string(what) + ": the rotation axis " + axis.str() + " is zero: an axis-angle rotation turns about the axis's direction");
+  }
+  const Eigen::Vector3d axis = Eigen::Vector3d(ax, ay, az) / std::hypot(ax, ay, az);
+  const Eigen::Vector3d v = axis * std::sin(angle / 2);
+  return Eigen::Quaterniond(std::cos(angle / 2), v.x(), v.y(), v.z());
+}
+
 Eigen::Isometry3d pose_from_axis_angle(double x, double y, double z, double ax, double ay, double az, double angle) {
-  const double s = std::sin(angle / 2);
-  const Eigen::Quaterniond q(std::cos(angle / 2), ax * s, ay * s, az * s);
-  if (q.norm() < 1e-12) return pose_from_quaternion({x, y, z}, Eigen::Quaterniond::Identity());  // zero axis, angle 2k pi
-  return pose_from_quaternion({x, y, z}, q);
+  return pose_from_quaternion({x, y, z}, rotation_from_axis_angle(ax, ay, az, angle));
 }
 
 Eigen::Isometry3d pose_from_axis_angle(const std::vector<double>& v, const char* what) {
   expect_seven(v, what, "x y z ax ay az angle");
-  return pose_from_axis_angle(v[0], v[1], v[2], v[3], v[4], v[5], v[6]);
+  return pose_from_quaternion({v[0], v[1], v[2]}, rotation_from_axis_angle(v[3], v[4], v[5], v[6], what));
 }
 
 Eigen::Isometry3d pose_from_quaternion(const std::vector<double>& v, const char* what) {

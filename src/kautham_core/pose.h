@@ -7,8 +7,14 @@
 
 namespace kautham {
 
-// x y z, then an axis and an angle. As in Kautham, the quaternion (axis * sin(angle/2), cos(angle/2))
-// is normalised, not the axis: a zero axis is the identity whatever the angle.
+// Kautham's axis-angle rule, the same in flextamp/poses.py (both run test/data/axis_angle.txt): a
+// rotation of `angle` radians about the axis's direction; the axis is normalised, its length is
+// no factor. An axis shorter than kMinAxisLength has no direction: kautham::Error naming `what`.
+constexpr double kMinAxisLength = 1e-12;
+bool zero_axis(double ax, double ay, double az);
+// (axis / |axis| * sin(angle/2), cos(angle/2)).
+Eigen::Quaterniond rotation_from_axis_angle(double ax, double ay, double az, double angle, const char* what = "an axis-angle rotation");
+// x y z, then an axis and an angle, as above.
 Eigen::Isometry3d pose_from_axis_angle(double x, double y, double z, double ax, double ay, double az, double angle);
 // 7 values x y z ax ay az angle; throws kautham::Error naming `what` for another count.
 Eigen::Isometry3d pose_from_axis_angle(const std::vector<double>& values, const char* what);

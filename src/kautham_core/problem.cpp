@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "error.h"
+#include "pose.h"
 #include "xml_input.h"
 
 namespace kautham {
@@ -85,8 +86,10 @@ BodySpec read_body(const tinyxml2::XMLElement* e, const char* file_attribute, co
       h.wy = number_attribute(c, "WY", file, false);
       h.wz = number_attribute(c, "WZ", file, false, 1);
       h.th = number_attribute(c, "TH", file, false);
-      if (h.wx == 0 && h.wy == 0 && h.wz == 0 && h.th != 0)
-        warnings.push_back(file + ": " + where(c) + ": rotation axis (WX, WY, WZ) is zero: TH is ignored (no rotation, as in Kautham)");
+      if (zero_axis(h.wx, h.wy, h.wz)) {  // Kautham's own files (its UR5 demos): no rotation, where a pose refuses it
+        if (h.th != 0) warnings.push_back(file + ": " + where(c) + ": rotation axis (WX, WY, WZ) is zero: TH is ignored (no rotation, as in Kautham)");
+        h = {h.x, h.y, h.z, 0, 0, 1, 0};
+      }
     } else if (tag == "KauthamName") {
       const char* n = c->Attribute("name");
       if (!n || !*n) throw Error(file, where(c), "missing attribute 'name'");
