@@ -1,12 +1,14 @@
 """The task file: the initial state and the sequence of Transit and Transfer paths, written whole."""
+import math
 import os
+import re
 import tempfile
 from dataclasses import dataclass
 from typing import List, Optional
 
 from lxml import etree
 
-from flextamp.config import not_regular, parse_xml
+from flextamp.config import not_regular, parse_user_file
 from flextamp.errors import ConfigError, OutputError
 
 
@@ -19,8 +21,12 @@ class Segment:
     link: int = 0
 
 
+SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "task_file.rng")
+
+
 def _numbers(values):
-    return " " + " ".join(f"{v:.6g}" for v in values) + " "
+    """Each in its shortest form that reads back as the same double (as the motion core writes)."""
+    return " " + " ".join(repr(float(v)).removesuffix(".0") for v in values) + " "
 
 
 def check_destination(path):
@@ -95,13 +101,43 @@ def write_whole(path, data: bytes, what="the task file"):
         raise
 
 
+EXPECTED = {  # what task_file.rng wants in each element, for its errors
+    "Task": "an optional <Initialstate>, then <Transit> and <Transfer> elements",
+    "Initialstate": "<Object object=\"NAME\"> elements",
+    "Object": "an attribute object and 7 finite numbers: x y z ax ay az angle",
+    "Transit": "<Conf> elements",
+    "Transfer": "an attribute object (the obstacle carried), robot and link (whole numbers from 0), and <Conf> elements",
+    "Conf": "finite numbers (a configuration), at least one",
+}
+
+
+def _schema_error(path, errors):
+    """The first error, where it is (libxml2 gives some no line) and what should be there."""
+    located = next((e for e in errors if e.line), errors[0])
+    steps = next((e.path.split("/")[1:] for e in errors if e.path), [])
+    steps = [step.split("[")[0] for step in steps] or re.findall(r"^Element (\w+)", located.message) or ["Task"]
+    misplaced = located.message.startswith(("Did not expect element", "Expecting element"))
+    expected = EXPECTED.get(steps[-2] if misplaced and len(steps) > 1 else steps[-1], EXPECTED["Task"])
+    where = f"{path}:{located.line}" if located.line else path
+    return ConfigError(f"{where}: <{steps[-1]}>: {located.message}: not a task file (expected {expected}; see {SCHEMA})")
+
+
 def read_task(path):
-    """(objects, segments) of a task file, for checks and pictures."""
-    root = parse_xml(path).getroot()
-    objects = [(o.get("object"), [float(x) for x in o.text.split()]) for o in root.find("Initialstate").iterfind("Object")]
-    segments = []
-    for e in root:
-        if e.tag in ("Transit", "Transfer"):
-            rows = [[float(x) for x in c.text.split()] for c in e.findall("Conf")]
-            segments.append(Segment(e.tag, rows, e.get("object"), int(e.get("robot", 0)), int(e.get("link", 0))))
+    """(objects, segments) of a task file, validated against task_file.rng; ConfigError names the
+    file, the line and what is wrong."""
+    doc = parse_user_file(path, "task")
+    schema = etree.RelaxNG(etree.parse(SCHEMA))
+    if not schema.validate(doc):
+        raise _schema_error(path, list(schema.error_log))
+
+    def numbers(element):
+        values = [float(x) for x in element.text.split()]
+        if not all(math.isfinite(v) for v in values):
+            raise ConfigError(f"{path}:{element.sourceline}: <{element.tag}> holds a number beyond a double's range")
+        return values
+    root = doc.getroot()
+    initial = root.find("Initialstate")
+    objects = [(o.get("object"), numbers(o)) for o in (initial.iterfind("Object") if initial is not None else [])]
+    segments = [Segment(e.tag, [numbers(c) for c in e.iterfind("Conf")], e.get("object"), int(e.get("robot", 0)), int(e.get("link", 0)))
+                for e in root if e.tag in ("Transit", "Transfer")]
     return objects, segments

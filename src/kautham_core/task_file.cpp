@@ -2,13 +2,14 @@
 
 #include <tinyxml2.h>
 
-#include <cmath>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <filesystem>
 #include <fstream>
-#include <iomanip>
-#include <sstream>
 
 #include "error.h"
 #include "xml_input.h"
@@ -16,12 +17,22 @@
 namespace kautham {
 
 namespace {
-// A robot or link index: a whole number in [0, INT_MAX]; 0 when absent.
+// A robot or link index: a whole number in [0, INT_MAX], in digits (as task_file.rng's xsd:int); 0 when absent.
 int index_attribute(const tinyxml2::XMLElement* e, const char* name, const std::string& path) {
-  const double v = number_attribute(e, name, path, false, 0);
-  if (!(v >= 0 && v <= std::numeric_limits<int>::max() && v == std::floor(v)))
-    throw Error(path, where(e), std::string("attribute '") + name + "' must be a whole number from 0, found " + excerpt(e->Attribute(name)));
+  const char* text = e->Attribute(name);
+  if (!text) return 0;
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(text, &end, 10);
+  while (end != text && std::isspace(static_cast<unsigned char>(*end))) ++end;
+  if (end == text || *end || errno || v < 0 || v > std::numeric_limits<int>::max())
+    throw Error(path, where(e), std::string("attribute '") + name + "' must be a whole number from 0, found " + excerpt(text));
   return static_cast<int>(v);
+}
+
+std::string number_text(double v) {  // the shortest text that reads back as the same double
+  char text[32];
+  return std::string(text, std::to_chars(text, text + sizeof text, v).ptr);
 }
 }  // namespace
 
@@ -31,12 +42,13 @@ TaskFile read_task_file(const std::string& path) {
   if (doc.LoadFile(path.c_str()) != tinyxml2::XML_SUCCESS)
     throw Error(path, doc.ErrorLineNum() ? "line " + std::to_string(doc.ErrorLineNum()) : "", "cannot read the task file: " + std::string(doc.ErrorName()));
   const tinyxml2::XMLElement* root = doc.RootElement();
-  if (!root || std::string(root->Name()) != "Task") throw Error(path, "", "expected the root element <Task>");
+  if (!root || std::string(root->Name()) != "Task") throw Error(path, root ? where(root) : "", "expected the root element <Task>");
   TaskFile task;
   task.name = root->Attribute("name") ? root->Attribute("name") : "";
   for (const tinyxml2::XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string tag = e->Name();
     if (tag == "Initialstate") {
+      if (e != root->FirstChildElement()) throw Error(path, where(e), "<Initialstate> comes once, before every Transit and Transfer");
       for (const tinyxml2::XMLElement* o = e->FirstChildElement(); o; o = o->NextSiblingElement()) {
         if (std::string(o->Name()) != "Object" || !o->Attribute("object")) throw Error(path, where(o), "expected <Object object=\"NAME\">");
         const std::vector<double> p = parse_numbers(text_of(o), path, where(o));
@@ -57,6 +69,7 @@ TaskFile read_task_file(const std::string& path) {
       for (const tinyxml2::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
         if (std::string(c->Name()) != "Conf") throw Error(path, where(c), "expected <Conf>");
         s.rows.push_back(parse_numbers(text_of(c), path, where(c)));
+        if (s.rows.back().empty()) throw Error(path, where(c), "a <Conf> needs numbers (a configuration), found none");
       }
       task.segments.push_back(std::move(s));
     } else {
@@ -68,10 +81,9 @@ TaskFile read_task_file(const std::string& path) {
 
 void write_task_file(const std::string& path, const TaskFile& task) {
   auto numbers = [](auto begin, auto end) {
-    std::ostringstream text;
-    text << std::setprecision(9) << ' ';
-    for (auto it = begin; it != end; ++it) text << *it << ' ';
-    return text.str();
+    std::string text = " ";
+    for (auto it = begin; it != end; ++it) text += number_text(*it) + ' ';
+    return text;
   };
   tinyxml2::XMLPrinter xml;  // escapes names
   xml.PushHeader(false, true);

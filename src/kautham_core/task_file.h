@@ -1,5 +1,7 @@
 // The task file the TAMP client writes (Kautham's format): the objects' initial poses, then
-// Transit and Transfer segments of GetPath rows. The core's one reader and writer of it.
+// Transit and Transfer segments of GetPath rows. The core's one reader and writer of it; its schema
+// is src/flextamp/task_file.rng, and the client's reader and writer (flextamp/taskfile.py) read
+// back what these write to the last bit, and the other way round.
 #pragma once
 #include <array>
 #include <string>
@@ -22,7 +24,8 @@ struct TaskFile {
 
 // Throws kautham::Error naming the file, the line and what was expected.
 TaskFile read_task_file(const std::string& path);
-// Written whole: a temporary file beside it, then renamed.
+// Written whole: a temporary file beside it, then renamed. Numbers in their shortest form that
+// reads back as the same double.
 void write_task_file(const std::string& path, const TaskFile& task);
 
 }  // namespace kautham

@@ -2,7 +2,11 @@
 // the same way (test/python/client/test_golden_task.py), and a write/read round trip.
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -17,14 +21,16 @@ namespace {
 
 std::string golden(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/task/" + name; }
 
-// The canonical listing of golden_task.expected: numbers as %g.
-std::string listing(const TaskFile& task) {
-  auto numbers = [](const auto& values) {
+// The canonical listing of golden_task.expected: numbers as %g; exact: each number's shortest text
+// that reads back as the same double (so equal listings are equal to the last bit).
+std::string listing(const TaskFile& task, bool exact = false) {
+  auto numbers = [exact](const auto& values) {
     std::string out;
     char buffer[32];
     for (double v : values) {
-      std::snprintf(buffer, sizeof buffer, " %g", v);
-      out += buffer;
+      out += ' ';
+      if (exact) out.append(buffer, std::to_chars(buffer, buffer + sizeof buffer, v).ptr);
+      else out.append(buffer, std::snprintf(buffer, sizeof buffer, "%g", v));
     }
     return out;
   };
@@ -35,6 +41,19 @@ std::string listing(const TaskFile& task) {
     for (const auto& row : s.rows) out << "row" << numbers(row) << "\n";
   }
   return out.str();
+}
+
+// Doubles that a reader or writer short of full precision changes: thirds, pi, float32 values
+// (GetPath's rows), the extremes, a subnormal, -0.
+TaskFile awkward_task() {
+  const std::vector<double> awkward = {0.1, 1.0 / 3, M_PI, -0.0, 1e-300, 4.9406564584124654e-324, 1.7976931348623157e308,
+                                       123456789.123456789, -2.5e-7, static_cast<float>(0.250002), 1e16, 1e-5, 100};
+  TaskFile task;
+  task.name = "kitchen.xml";
+  task.objects = {{"can \"A\" & <b>", {0.1, -1.0 / 3, 0.905, 0, 0, 1, M_PI / 3}}};
+  task.segments.push_back({"Transit", "", 0, 0, {awkward, std::vector<double>(awkward.rbegin(), awkward.rend())}});
+  task.segments.push_back({"Transfer", "can \"A\" & <b>", 1, 14, {awkward}});
+  return task;
 }
 
 }  // namespace
@@ -48,14 +67,49 @@ TEST(TaskFile, ReadsTheGoldenFileAsThePythonClientDoes) {
   EXPECT_EQ(listing(task), text.str());
 }
 
-TEST(TaskFile, WrittenWholeAndReadBack) {
+TEST(TaskFile, WrittenWholeAndReadBackToTheLastBit) {
   TempDir dir;
-  TaskFile task = read_task_file(golden("golden_task.xml"));
-  task.objects[0].first = "can \"A\" & <b>";  // names are escaped
+  const TaskFile task = awkward_task();  // names are escaped
   const std::string path = dir.path("task.xml");
   write_task_file(path, task);
-  EXPECT_EQ(listing(read_task_file(path)), listing(task));
+  EXPECT_EQ(listing(read_task_file(path), true), listing(task, true));
   EXPECT_FALSE(std::ifstream(path + ".tmp").good());
+}
+
+// The client (flextamp.taskfile) reads what the core writes, checking it against task_file.rng, and
+// writes it again; the core reads that back: equal to the last bit, both ways.
+TEST(TaskFile, ThePythonClientReadsWhatTheCoreWritesAndBack) {
+  TempDir dir;
+  const TaskFile task = awkward_task();
+  write_task_file(dir.path("core.xml"), task);
+  const std::string script = dir.write("rewrite_task.py", R"(import sys
+from flextamp.taskfile import read_task, write_task
+objects, segments = read_task(sys.argv[1])
+write_task(sys.argv[2], "/a/" + sys.argv[3], objects, segments)
+read_task(sys.argv[2])
+)");
+  const std::string command = "PYTHONPATH=" FLEXTAMP_SOURCE_DIR "/src:$PYTHONPATH " FLEXTAMP_PYTHON " " + script + " " +
+                              dir.path("core.xml") + " " + dir.path("client.xml") + " " + task.name;
+  ASSERT_EQ(std::system(command.c_str()), 0) << command;
+  const TaskFile back = read_task_file(dir.path("client.xml"));
+  EXPECT_EQ(back.name, task.name);
+  EXPECT_EQ(listing(back, true), listing(task, true));
+}
+
+// test/data/task/refused/: the schema and the client refuse them too (test_task_file_schema.py).
+TEST(TaskFile, RefusesWhatTheSchemaRefuses) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(golden("refused"))) {
+    if (entry.path().extension() != ".xml") continue;
+    ++files;
+    try {
+      read_task_file(entry.path().string());
+      ADD_FAILURE() << entry.path() << ": read";
+    } catch (const Error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": line ", 0), 0u) << e.what();
+    }
+  }
+  EXPECT_EQ(files, 12);
 }
 
 TEST(TaskFile, ErrorsNameFileAndLine) {

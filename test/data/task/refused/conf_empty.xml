@@ -1,0 +1,3 @@
+<Task name="k.xml"><Transit>
+<Conf> </Conf>
+</Transit></Task>

@@ -1,0 +1,3 @@
+<Task name="k.xml"><Transit>
+<Conf>0 nan 1</Conf>
+</Transit></Task>

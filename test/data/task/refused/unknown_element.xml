@@ -1,0 +1,4 @@
+<Task name="k.xml">
+<Transit><Conf>0 1</Conf></Transit>
+<Pause/>
+</Task>
