@@ -13,33 +13,23 @@ its first configuration and detaches it after its last.
 Exit status: 0 played; 1 the server refused a step (the reason is printed); 2 bad arguments.
 """
 import argparse
+import itertools
 import os
 import sys
 
 import rospy
 
-from flextamp.errors import MotionError, ServerLost
+from flextamp.errors import ConfigError, MotionError, ServerLost
 from flextamp.motion import MotionServer
+from flextamp.replay import replay
 from flextamp.taskfile import read_task
 
 
 def play(motion, objects, segments, rate, until=None):
-    """Sets every configuration of the task in turn, rate per second; returns how many were set."""
-    for name, pose in objects:
-        motion.set_object_pose(name, pose)
+    """Sets every configuration of the task in turn (the first `until`), rate per second; returns how many were set."""
     period, played = rospy.Rate(rate), 0
-    for segment in segments:
-        carrying = segment.kind == "Transfer" and segment.rows
-        for i, row in enumerate(segment.rows):
-            if until is not None and played >= until:
-                return played
-            motion.place_robots(row)
-            if carrying and i == 0:
-                motion.attach(segment.robot, segment.link, segment.obj)
-            played += 1
-            period.sleep()
-        if carrying:
-            motion.detach(segment.obj)
+    for played, _ in enumerate(itertools.islice(replay(motion, objects, segments), until), 1):
+        period.sleep()
     return played
 
 
@@ -56,8 +46,8 @@ def main():
         parser.error("--rate must be > 0 and --until >= 0")
     try:
         objects, segments = read_task(args.task)
-    except (OSError, SyntaxError, ValueError, AttributeError) as e:  # lxml's parse errors are SyntaxErrors; a missing element is an AttributeError
-        print(f"play_task: {args.task}: not a task file: {e}", file=sys.stderr)
+    except ConfigError as e:  # names the file, the line and what is wrong
+        print(f"play_task: {e}", file=sys.stderr)
         return 2
     rospy.init_node("play_task", anonymous=True)
     try:

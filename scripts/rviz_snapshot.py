@@ -24,6 +24,7 @@ import rospkg
 import yaml
 from roslib.packages import find_node
 
+from flextamp.errors import ConfigError
 from flextamp.taskfile import read_task
 
 NO_X_SERVER = 3
@@ -92,7 +93,11 @@ def main():
     args = parser.parse_args()
     package = rospkg.RosPack().get_path("flextamp")
     config = os.path.abspath(args.config or os.path.join(package, "rviz/flextamp.rviz"))
-    _, segments = read_task(args.task)
+    try:
+        _, segments = read_task(args.task)
+    except ConfigError as e:  # names the file, the line and what is wrong
+        print(f"rviz_snapshot: {e}", file=sys.stderr)
+        return 1
     at = args.at
     if at is None:
         first_transfer = next((i for i, s in enumerate(segments) if s.kind == "Transfer"), len(segments) - 1)

@@ -23,10 +23,12 @@ import rospy
 import rostest
 from roslib.packages import find_node
 
-from flextamp import actions, srv
+from flextamp import actions
 from flextamp.actions import ActionHandler, StepReport
 from flextamp.config import read_config
 from flextamp.errors import ConfigError
+from flextamp.motion import MotionServer
+from flextamp.replay import replay
 from flextamp.taskfile import Segment, read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
@@ -210,50 +212,32 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node("test_tamp_demo")
-        names = {"OpenProblem": srv.OpenProblem, "SetObstaclePos": srv.ObsPos, "GetObstaclePos": srv.ObsPos,
-                 "SetRobotsConfig": srv.SetRobotsConfig, "CheckCollision": srv.CheckCollision,
-                 "AttachObstacle2RobotLink": srv.AttachObstacle2RobotLink, "DetachObstacle": srv.DetachObstacle,
-                 "GetLastError": srv.GetLastError}
-        cls.call = {}
-        for name, kind in names.items():
-            rospy.wait_for_service("/kautham_node/" + name, timeout=30)
-            cls.call[name] = rospy.ServiceProxy("/kautham_node/" + name, kind, persistent=True)
+        cls.motion = MotionServer()
 
     def check_task_file(self, config_file, task_file):
-        """Replays the task file: continuity, step size, collisions (carried objects attached),
-        and the objects' final places against the PDDL goal."""
+        """Replays the task file (flextamp.replay, as play_task.py): continuity, step size,
+        collisions (carried objects attached), and the objects' final places against the PDDL goal."""
         config = read_config(config_file)
         objects, segments = read_task(task_file)
-        self.assertTrue(self.call["OpenProblem"](problem=config.kautham, dir=[]).response)
-        for name, pose in objects:
-            self.assertTrue(self.call["SetObstaclePos"](obsname=name, setPos=pose).response)
-        previous = None
         for k, s in enumerate(segments):
             self.assertGreaterEqual(len(s.rows), 2, f"segment {k}")
-            if previous is not None:
-                jump = max(abs(a - b) for a, b in zip(previous, s.rows[0]))
-                self.assertLess(jump, 1e-3, f"segment {k} does not start where segment {k - 1} ended")
-            if s.kind == "Transfer":
-                self.assertTrue(self.call["SetRobotsConfig"](controls=s.rows[0]).response)
-                self.assertTrue(self.call["AttachObstacle2RobotLink"](robot=s.robot, link=s.link, obs=s.obj).response,
-                                self.call["GetLastError"]().message)
-            for i, row in enumerate(s.rows):
-                res = self.call["CheckCollision"](config=row)
-                self.assertTrue(res.response, self.call["GetLastError"]().message)
-                self.assertTrue(res.collisionFree, f"segment {k} ({s.kind}) configuration {i}: {res.msg}")
-                if i:
-                    self.assertLessEqual(max(abs(a - b) for a, b in zip(s.rows[i - 1], row)), STEP,
-                                         f"segment {k} configurations {i - 1} and {i} are too far apart")
-            if s.kind == "Transfer":
-                self.assertTrue(self.call["SetRobotsConfig"](controls=s.rows[-1]).response)
-                self.assertTrue(self.call["DetachObstacle"](obsname=s.obj).response)
-            previous = s.rows[-1]
+        self.motion.open(config.kautham)
+        previous = None
+        for k, i, row in replay(self.motion, objects, segments, place_every=False):  # CheckCollision takes the row
+            if previous is not None and i == 0:
+                self.assertLess(max(abs(a - b) for a, b in zip(previous, row)), 1e-3, f"segment {k} does not start where segment {k - 1} ended")
+            elif previous is not None:
+                self.assertLessEqual(max(abs(a - b) for a, b in zip(previous, row)), STEP,
+                                     f"segment {k} configurations {i - 1} and {i} are too far apart")
+            collision = self.motion.collision(row)
+            self.assertIsNone(collision, f"segment {k} ({segments[k].kind}) configuration {i}: {collision}")
+            previous = row
         with open(config.problem) as f:
             goal = f.read().split(":goal")[1]
         kautham_names = {o.name.upper(): name for o, (name, _) in zip(config.objects, objects)}  # the file's, resolved
         for obj, place in re.findall(r"\(in\s+(\w+)\s+(\w+)\)", goal, re.I):
             kautham = kautham_names[obj.upper()]
-            x, y, z = self.call["GetObstaclePos"](obsname=kautham, setPos=[]).getPos[:3]
+            x, y, z = self.motion.object_pose(kautham)[:3]
             (x0, x1), (y0, y1) = REGIONS[place.upper()]
             self.assertTrue(x0 <= x <= x1 and y0 <= y <= y1, f"{obj} ends at ({x:.3f}, {y:.3f}), not on {place}")
             self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
@@ -295,7 +279,6 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
 
     def test_an_action_type_of_the_tests_own(self):
         """Inspect, registered above, is validated with every step before any motion, then planned."""
-        from flextamp.motion import MotionServer
         from flextamp.runner import TampRunner
         from flextamp.taskfile import write_task
         from flextamp.taskplanner import TaskPlanner
@@ -422,7 +405,6 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         """The client's side: SceneLost (exit 4, no task file) rather than a MotionError a step
         would take for an infeasible candidate; its lease cannot be given back as held."""
         from flextamp.errors import SceneLost
-        from flextamp.motion import MotionServer
         motion = MotionServer(timeout=10)
         motion.open(read_config(CONFIGS[0]).kautham)
         motion.take_scene(idle_time=1, wait=10)
