@@ -133,7 +133,7 @@ def read_task(path):
     def numbers(element):
         values = [float(x) for x in element.text.split()]
         if not all(math.isfinite(v) for v in values):
-            raise ConfigError(f"{path}:{element.sourceline}: <{element.tag}> holds a number beyond a double's range")
+            raise ConfigError(f"{path}:{element.sourceline}: <{element.tag}> holds a number that is not finite (INF, NaN, or beyond a double's range)")
         return values
     root = doc.getroot()
     initial = root.find("Initialstate")

@@ -96,8 +96,9 @@ read_task(sys.argv[2])
   EXPECT_EQ(listing(back, true), listing(task, true));
 }
 
-// test/data/task/refused/: the schema and the client refuse them too (test_task_file_schema.py).
-TEST(TaskFile, RefusesWhatTheSchemaRefuses) {
+// test/data/task/refused/: the client refuses them too, and the schema all but the infinite numbers
+// (xsd:double takes INF and 1e400; test_task_file_schema.py).
+TEST(TaskFile, RefusesWhatTheClientRefuses) {
   int files = 0;
   for (const auto& entry : std::filesystem::directory_iterator(golden("refused"))) {
     if (entry.path().extension() != ".xml") continue;
@@ -109,7 +110,7 @@ TEST(TaskFile, RefusesWhatTheSchemaRefuses) {
       EXPECT_EQ(std::string(e.what()).rfind(entry.path().string() + ": line ", 0), 0u) << e.what();
     }
   }
-  EXPECT_EQ(files, 12);
+  EXPECT_EQ(files, 13);
 }
 
 TEST(TaskFile, ErrorsNameFileAndLine) {

@@ -47,7 +47,7 @@ REFUSED = sorted((DATA / "refused").glob("*.xml"))
 
 
 def test_every_refused_file_is_here():
-    assert len(REFUSED) == 12  # as the core's RefusesWhatTheSchemaRefuses
+    assert len(REFUSED) == 13  # as the core's RefusesWhatTheClientRefuses
 
 
 @pytest.mark.parametrize("path", REFUSED, ids=lambda p: p.stem)
@@ -56,9 +56,9 @@ def test_refused_by_the_reader_naming_the_file(path):
         read_task(str(path))
 
 
-@pytest.mark.parametrize("path", [p for p in REFUSED if p.stem != "conf_beyond_a_double"], ids=lambda p: p.stem)
+@pytest.mark.parametrize("path", [p for p in REFUSED if p.stem not in ("conf_beyond_a_double", "conf_infinite")], ids=lambda p: p.stem)
 def test_refused_by_the_schema(path):
-    """1e400 is a double's lexical form, out of its range: the readers refuse it."""
+    """1e400 and INF are xsd:double, not finite: the readers refuse them."""
     assert not valid(path)[0]
 
 

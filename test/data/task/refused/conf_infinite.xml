@@ -1,0 +1,3 @@
+<Task name="k.xml"><Transit>
+<Conf>0 INF 1</Conf>
+</Transit></Task>
