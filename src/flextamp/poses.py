@@ -10,8 +10,11 @@ MIN_AXIS_LENGTH = 1e-12
 def quaternion_from_axis_angle(ax, ay, az, angle):
     """Kautham's axis-angle rule, the same in the motion core (pose.h; both run
     test/data/axis_angle.txt): a rotation of angle radians about the axis's direction, the axis
-    normalised (its length is no factor): (axis / |axis| * sin(angle/2), cos(angle/2)). An axis
-    shorter than MIN_AXIS_LENGTH has no direction: ValueError."""
+    normalised (its length is no factor): (axis / |axis| * sin(angle/2), cos(angle/2)). An angle of
+    0 is no rotation whatever the axis; another angle about an axis shorter than MIN_AXIS_LENGTH
+    (no direction) is a ValueError."""
+    if angle == 0:
+        return np.array([0.0, 0.0, 0.0, 1.0])
     n = math.hypot(ax, ay, az)
     if not n >= MIN_AXIS_LENGTH:
         raise ValueError(f"the rotation axis ({ax:g}, {ay:g}, {az:g}) is zero: an axis-angle rotation turns about the axis's direction")

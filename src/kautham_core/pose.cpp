@@ -26,6 +26,7 @@ Eigen::Isometry3d pose_from_quaternion(const Eigen::Vector3d& position, const Ei
 bool zero_axis(double ax, double ay, double az) { return !(std::hypot(ax, ay, az) >= kMinAxisLength); }
 
 Eigen::Quaterniond rotation_from_axis_angle(double ax, double ay, double az, double angle, const char* what) {
+  if (angle == 0) return Eigen::Quaterniond::Identity();  // whatever the axis: a client's "0 0 0 0" is no rotation
   if (zero_axis(ax, ay, az)) {
     std::ostringstream axis;
     axis << "(" << ax << ", " << ay << ", " << az << ")";

@@ -9,7 +9,8 @@ namespace kautham {
 
 // Kautham's axis-angle rule, the same in flextamp/poses.py (both run test/data/axis_angle.txt): a
 // rotation of `angle` radians about the axis's direction; the axis is normalised, its length is
-// no factor. An axis shorter than kMinAxisLength has no direction: kautham::Error naming `what`.
+// no factor. An angle of 0 is no rotation whatever the axis; another angle about an axis shorter
+// than kMinAxisLength (no direction) is kautham::Error naming `what`.
 constexpr double kMinAxisLength = 1e-12;
 bool zero_axis(double ax, double ay, double az);
 // (axis / |axis| * sin(angle/2), cos(angle/2)).

@@ -104,6 +104,17 @@ std::vector<double> doubles(const std::vector<float>& v, const std::string& what
 template <class Values>
 std::vector<float> floats(const Values& v) { return std::vector<float>(std::begin(v), std::end(v)); }
 
+// An obstacle pose a Kautham client sends (x y z ax ay az angle): a zero axis is no rotation, as a
+// problem's <Home> with one is and as Kautham reads both, with a warning when the angle is not 0.
+Eigen::Isometry3d requested_pose(const std::vector<float>& values, const char* what) {
+  std::vector<double> v = doubles(values, what);
+  if (v.size() == 7 && kautham::zero_axis(v[3], v[4], v[5]) && v[6] != 0) {
+    ROS_WARN("kautham_node: %s: the rotation axis is zero: the angle %g is ignored (no rotation, as in Kautham)", what, v[6]);
+    v[6] = 0;
+  }
+  return kautham::pose_from_axis_angle(v, what);
+}
+
 // The services after which the scene markers, joint states and base tf are published again.
 // The services that change nothing a client has set up (served to anyone while another holds the scene).
 const std::set<std::string> kReadsOnly = {
@@ -319,7 +330,7 @@ class KauthamNode {
       res.collidedObs = c.other;
     });
     serve<ObsPos>("SetObstaclePos", [this](const ObsPos::Request& req, ObsPos::Response& res) {
-      session_.set_obstacle_pose(req.obsname, kautham::pose_from_axis_angle(doubles(req.setPos, "setPos"), "setPos"));
+      session_.set_obstacle_pose(req.obsname, requested_pose(req.setPos, "setPos"));
       res.getPos = floats(kautham::axis_angle_of(session_.obstacle_pose(req.obsname)));
       res.response = true;
     });
@@ -356,7 +367,7 @@ class KauthamNode {
       res.response = true;
     });
     serve<AddObstacle>("AddObstacle", [this](const AddObstacle::Request& req, AddObstacle::Response& res) {
-      res.response = session_.add_obstacle(req.obsname, req.scale, kautham::pose_from_axis_angle(doubles(req.home, "home"), "home"));
+      res.response = session_.add_obstacle(req.obsname, req.scale, requested_pose(req.home, "home"));
     });
     serve<LoadObstacles>("LoadObstacles", [this](const LoadObstacles::Request& req, LoadObstacles::Response& res) {
       if (req.obstaclesnames.size() != req.obstaclesfiles.size() || req.obstacletransforms.size() != req.obstaclesfiles.size())

@@ -75,7 +75,7 @@ def test_binding_is_case_insensitive_and_reverses_moves(config_file):
     (lambda t: t.replace("<Obj>can</Obj>", "<Obj>can</Obj"), "malformed XML"),
     (lambda t: t.replace('name="k.xml"', 'name="none.xml"'), "<kautham> names 'none.xml', not found"),
     (lambda t: t.replace("0.8 0 0.9 0 0 1 0", "0.8 0 0.9"), "<Object> needs 7 numbers, has 3"),
-    (lambda t: t.replace("0.8 0 0.9 0 0 1 0", "0.8 0 0.9 0 0 0 0"), 'config.xml:7: <Object name="REDCAN">: the rotation axis .0, 0, 0. is zero'),
+    (lambda t: t.replace("0.8 0 0.9 0 0 1 0", "0.8 0 0.9 0 0 0 1"), 'config.xml:7: <Object name="REDCAN">: the rotation axis .0, 0, 0. is zero'),
 ])
 def test_bad_configurations_name_file_and_line(config_file, edit, message):
     config_file.write_text(edit(PAPER_STYLE))
