@@ -51,6 +51,7 @@ if(CATKIN_ENABLE_TESTING)
   flextamp_add_pytest(messages ${CMAKE_CURRENT_SOURCE_DIR}/test/python/messages)
   flextamp_add_pytest(client ${CMAKE_CURRENT_SOURCE_DIR}/test/python/client)
   flextamp_add_pytest(rviz ${CMAKE_CURRENT_SOURCE_DIR}/test/python/rviz)  # the installed rviz_snapshot.py
+  flextamp_add_pytest(tools ${CMAKE_CURRENT_SOURCE_DIR}/test/python/tools)  # scripts/test_summary.py
   add_rostest(test/ff_node.test DEPENDENCIES ff_node ff_validate)
   add_rostest(test/kautham_node.test DEPENDENCIES kautham_node)
   add_rostest(test/tamp_demo.test DEPENDENCIES kautham_node ff_node)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs every test of the package (gtest, pytest, rostest) and prints one "N passed, N failed" line.
+# Runs every test of the package (gtest, pytest, rostest) and prints one "N passed, N failed, N skipped" line.
 # Exits non-zero when any test fails or none ran.
 set -euo pipefail
 cd "$(dirname "$0")/.."
