@@ -80,9 +80,6 @@ class Config:
     warnings: List[str] = field(default_factory=list)
     feedback: List[FeedbackRule] = field(default_factory=list)   # <Feedback>: failures -> facts
 
-    def object_named(self, pddl_name: str) -> Optional[ObjectState]:
-        return next((o for o in self.objects if o.name.upper() == pddl_name.upper()), None)
-
 
 def not_regular(path) -> Optional[str]:
     """What path is when it exists but is not a regular file ("a directory", "a FIFO", ...)."""

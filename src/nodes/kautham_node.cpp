@@ -4,6 +4,7 @@
 // Parameters: ~planner_time_limit (s; used when the problem sets no _Max Planning Time), ~seed
 // (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
 // ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10),
+// ~mesh_cache_dir (the STL copies of meshes RViz loads, default $ROS_HOME/flextamp_meshes),
 // ~max_time_limit (s, default 60: the most one IK or planning request may take), ~lease_idle_time
 // and ~max_lease_idle_time (s, default 60 and 600: LeaseScene), ~max_file_size_mb (MiB, default
 // 256: larger files are refused before they are read). What RViz shows is published by
