@@ -49,7 +49,6 @@ int bench_ik(const kautham::Scene& scene, const kautham::Query& q, const std::st
       for (double& x : c) x = u(rng);
     } while (!scene.check(c.data()).free);
     request.target = kautham::link_pose(scene, 0, request.link, c.data());
-    request.random_seed = static_cast<unsigned>(r + 1);
     const auto start = std::chrono::steady_clock::now();
     found += kautham::solve_ik(scene, request).found;
     times.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());

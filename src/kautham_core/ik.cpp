@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
-#include <random>
+
+#include <ompl/util/RandomNumbers.h>
 
 namespace kautham {
 
@@ -41,9 +42,7 @@ IKResult solve_ik(const Scene& scene, const IKRequest& req) {
   }
   // Clamped: a huge budget would overflow the clock (and means "no limit" anyway).
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(std::min(req.time_budget, 1e6));
-  std::mt19937 rng(req.random_seed);
-  std::uniform_real_distribution<double> uniform(0, 1);
-  const int rows = req.position_only ? 3 : 6;
+  ompl::RNG rng;  // seeded from OMPL's seed sequence: one per call, so a session's calls repeat after set_seed
   const double damping = 0.05, step = 1e-6;
   bool reached_in_collision = false;
   std::string collision;
@@ -64,7 +63,7 @@ IKResult solve_ik(const Scene& scene, const IKRequest& req) {
     ++result.attempts;
     for (int iteration = 0; iteration < 300; ++iteration) {
       const Eigen::Matrix<double, 6, 1> e = pose_error(req.target, link_pose(scene, req.robot, req.link, x.data()));
-      if (e.head<3>().norm() < req.position_tolerance && (req.position_only || e.tail<3>().norm() < req.orientation_tolerance)) {
+      if (e.head<3>().norm() < req.position_tolerance && e.tail<3>().norm() < req.orientation_tolerance) {
         const CollisionReport c = scene.check(x.data());
         if (c.free) {
           result.found = true;
@@ -76,19 +75,19 @@ IKResult solve_ik(const Scene& scene, const IKRequest& req) {
         collision = c.describe();
         break;
       }
-      Eigen::MatrixXd jacobian(rows, n);  // numerical: controls may be coupled, joints of any type
+      Eigen::MatrixXd jacobian(6, n);  // numerical: controls may be coupled, joints of any type
       for (int j = 0; j < n; ++j) {
         Eigen::VectorXd probe = x;
         probe[j] += step;
         const Eigen::Matrix<double, 6, 1> ej = pose_error(req.target, link_pose(scene, req.robot, req.link, probe.data()));
-        jacobian.col(j) = (e - ej).head(rows) / step;
+        jacobian.col(j) = (e - ej) / step;
       }
-      const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() + damping * damping * Eigen::MatrixXd::Identity(rows, rows);
-      const Eigen::VectorXd dx = jacobian.transpose() * jjt.ldlt().solve(e.head(rows));
+      const Eigen::MatrixXd jjt = jacobian * jacobian.transpose() + damping * damping * Eigen::MatrixXd::Identity(6, 6);
+      const Eigen::VectorXd dx = jacobian.transpose() * jjt.ldlt().solve(e);
       x = (x + dx).cwiseMax(0.0).cwiseMin(1.0);
       if (dx.norm() < 1e-9) break;  // stuck at a limit or a singularity
     }
-    for (int j = 0; j < n; ++j) x[j] = moves_link[j] ? uniform(rng) : seed[j];  // restart
+    for (int j = 0; j < n; ++j) x[j] = moves_link[j] ? rng.uniform01() : seed[j];  // restart
   }
   result.message = reached_in_collision ? "the pose is reachable only in collision (" + collision + ")"
                                         : "no solution within " + std::to_string(req.time_budget) + " s";

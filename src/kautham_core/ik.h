@@ -1,6 +1,7 @@
 // Generic numerical inverse kinematics in the active control space: damped least squares on the
 // pose of one link, with random restarts, controls kept in [0,1] (so joint limits and couplings
-// hold), and a collision-free result, within a time budget.
+// hold), and a collision-free result, within a time budget. The restarts draw from OMPL's RNG, so
+// Session::set_seed (the node's ~seed) makes them repeat.
 #pragma once
 #include <Eigen/Geometry>
 #include <string>
@@ -18,8 +19,6 @@ struct IKRequest {
   double time_budget = 1.0;              // seconds
   double position_tolerance = 1e-3;      // metres
   double orientation_tolerance = 1e-2;   // radians
-  bool position_only = false;
-  unsigned random_seed = 1;
 };
 
 struct IKResult {
