@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "fixtures.h"
 #include "ik.h"
@@ -8,6 +9,7 @@
 #include "planner.h"
 #include "problem.h"
 #include "scene.h"
+#include "session.h"
 
 using namespace kautham;
 using namespace kautham::test;
@@ -39,16 +41,18 @@ TEST(Planning, DemoArmSuccessRateOver20Runs) {
   ASSERT_EQ(scene.num_controls(), 9);
   const Query& q = *scene.robot_query();
   int solved = 0;
-  double total_time = 0;
+  unsigned vertices = 0;
   for (int run = 0; run < 20; ++run) {
     const PlanOutcome path = planner.solve(q.init, q.goal);
     if (!path.solved) continue;
     ++solved;
-    total_time += path.planning_time;
+    vertices += planner.graph_size().first;
     expect_collision_free(scene, path, planner.resolution());
   }
   EXPECT_GE(solved, 19);
-  EXPECT_LT(total_time / std::max(solved, 1), 2.0) << "mean planning time (s)";
+  // The search's work, not its time (bench/run_motion.py prints that): 35 vertices on average when
+  // written, 10 times that is a search gone wrong.
+  EXPECT_LT(vertices / std::max(solved, 1), 350u) << "mean vertices of RRT-Connect's trees";
 }
 
 // The resolution is the robots' workspace's: an obstacle 1 km away that no robot can reach leaves
@@ -69,7 +73,8 @@ TEST(Planning, AnObstacleNoRobotCanReachLeavesTheResolution) {
 }
 
 // A narrow passage in non-metric units (a scene 300 across): the motion resolution follows the
-// scene's size, so it is solved in well under a second (with an absolute 1 cm it took tens of s).
+// scene's size, so it is solved in well under a second (with an absolute 1 cm it took tens of s;
+// bench/run_motion.py prints the time), with small trees.
 TEST(Planning, FreeFlyerThroughAHoleInSceneUnits) {
   Scene scene(read_problem(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/freeflyer/lshape_through_hole.xml"));
   MotionPlanner planner(scene);
@@ -81,7 +86,7 @@ TEST(Planning, FreeFlyerThroughAHoleInSceneUnits) {
     const PlanOutcome path = planner.solve(q.init, q.goal);
     if (!path.solved) continue;
     ++solved;
-    EXPECT_LT(path.planning_time, 1.0);
+    EXPECT_LT(planner.graph_size().first, 4000u) << "vertices of RRT-Connect's trees (138 to 843 when written)";
     expect_collision_free(scene, path, planner.resolution());
   }
   EXPECT_GE(solved, 19);
@@ -131,6 +136,42 @@ TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
   const IKResult far = solve_ik(scene, request);
   EXPECT_FALSE(far.found);
   EXPECT_NE(far.message.find("no solution within"), std::string::npos);
+}
+
+// The restarts draw from OMPL's random numbers: the session's seed (the node's ~seed) repeats an IK
+// search exactly, another seed searches elsewhere (they used a generator seeded with 1 on every call).
+TEST(InverseKinematics, RestartsFollowTheSessionSeed) {
+  Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
+  IKRequest request;
+  request.link = scene.robot(0).link_index("arm_tool_link");
+  request.seed = scene.robot_query()->init;
+  request.time_budget = 30;  // a safety net: every target here is found in a few attempts
+  // Poses of the tool at free configurations far from the seed, so that most need restarts.
+  std::mt19937 pick(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::Isometry3d> targets;
+  std::vector<double> c(scene.num_controls());
+  while (targets.size() < 6) {
+    for (double& x : c) x = u(pick);
+    if (scene.check(c.data()).free) targets.push_back(link_pose(scene, 0, request.link, c.data()));
+  }
+  auto search = [&](unsigned long seed) {
+    Session::set_seed(seed);  // OMPL logs that generation already started; it reseeds all the same
+    std::vector<std::pair<int, std::vector<double>>> found;
+    for (const Eigen::Isometry3d& target : targets) {
+      request.target = target;
+      const IKResult r = solve_ik(scene, request);
+      EXPECT_TRUE(r.found) << r.message;
+      found.emplace_back(r.attempts, r.controls);
+    }
+    return found;
+  };
+  const auto first = search(7);
+  int restarted = 0;
+  for (const auto& [attempts, controls] : first) restarted += attempts > 1;
+  ASSERT_GE(restarted, 2) << "targets that needed a random restart";
+  EXPECT_EQ(search(7), first);
+  EXPECT_NE(search(8), first);
 }
 
 // Every problem of the demo and of the fixtures: solved, every path state re-checked (also by a step
