@@ -1,7 +1,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
@@ -294,8 +293,10 @@ TEST(Planner, StopsAtTheTimeLimit) {
   PlanOptions o;
   o.time_limit = 0.3;
   PlanResult r = plan_text(domain, problem, o);
+  // 2^40 states: returning at all is the limit at work (how promptly: ff/bench/limits.py).
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
-  EXPECT_LT(r.parse_time + r.ground_time + r.search_time, 2.0);
+  EXPECT_EQ(r.message, "time limit of 0.3 s reached while searching");
+  EXPECT_GT(r.evaluated_states, 0);
 }
 
 // One action with 60 parameters over 8 objects: 8^60 bindings to enumerate.
@@ -326,24 +327,20 @@ double seconds_of(const PlanResult& r) { return r.parse_time + r.ground_time + r
 TEST(Planner, TimeLimitCoversGrounding) {
   PlanOptions o;
   o.time_limit = 1;
-  const auto start = std::chrono::steady_clock::now();
+  // 8^60 bindings: unbounded before (30 s, 4 GB); how promptly it stops: ff/bench/limits.py.
   PlanResult r = plan_text(wide_action_domain(), kWideProblem, o);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.status, PlanStatus::TimeLimit);
   EXPECT_EQ(r.message, "time limit of 1 s reached while grounding");
-  EXPECT_LT(elapsed, 4.0);  // the limit, then freeing what was built; unbounded before (30 s, 4 GB)
+  EXPECT_EQ(r.search, "");
 }
 
 TEST(Planner, MemoryLimitCoversGrounding) {
   PlanOptions o;
   o.time_limit = 30;
   o.memory_limit_mb = 64;
-  const auto start = std::chrono::steady_clock::now();
   PlanResult r = plan_text(kFanDomain, wide_goal_problem(), o);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_EQ(r.status, PlanStatus::MemoryLimit) << r.message;
   EXPECT_EQ(r.message, "memory limit of 64 MiB reached while grounding");
-  EXPECT_LT(elapsed, 10.0);
   // And the same task under a time limit alone stops at it.
   PlanOptions t;
   t.time_limit = 1;
