@@ -6,7 +6,18 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
+# Our code builds without warnings; third-party headers come in as SYSTEM includes so theirs do not count.
+option(FLEXTAMP_WERROR "Treat compiler warnings as errors" ON)
 add_compile_options(-Wall -Wextra)
+if(FLEXTAMP_WERROR)
+  add_compile_options(-Werror)
+endif()
+# `make check-asan` (scripts/check_asan.sh): the gtests of the core and of ff under ASan and UBSan.
+option(FLEXTAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FLEXTAMP_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_generation)
 catkin_python_setup()
@@ -17,7 +28,7 @@ add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_runtime)
-include_directories(${catkin_INCLUDE_DIRS})
+include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)
 add_subdirectory(src/kautham_core)

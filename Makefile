@@ -1,5 +1,5 @@
 # Single entry point. Each target installs and builds what is missing first.
-.PHONY: build demo test bench clean
+.PHONY: build demo test check-asan bench clean
 
 build:
 	bash scripts/build.sh
@@ -10,8 +10,11 @@ demo: build
 test: build
 	bash scripts/run_tests.sh
 
+check-asan:
+	bash scripts/check_asan.sh
+
 bench: build
 	bash scripts/bench.sh
 
 clean:
-	rm -rf build install log
+	rm -rf build build-asan install log

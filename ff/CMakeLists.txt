@@ -10,17 +10,21 @@ add_executable(ff_command ff_main.cpp)
 set_target_properties(ff_command PROPERTIES OUTPUT_NAME ff)
 target_link_libraries(ff_command flextamp_ff)
 # Linked statically: on a task of a few milliseconds, loading and relocating libstdc++ was a
-# quarter of the run (see docs/benchmarks.md, small tasks).
-target_link_options(ff_command PRIVATE -static)
+# quarter of the run (see docs/benchmarks.md, small tasks). The sanitizers' runtimes are shared.
+if(NOT FLEXTAMP_SANITIZE)
+  target_link_options(ff_command PRIVATE -static)
+endif()
 
 add_executable(ff_node ff_node.cpp)
-target_include_directories(ff_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_include_directories(ff_node SYSTEM PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(ff_node flextamp_ff ${catkin_LIBRARIES})
 add_dependencies(ff_node ${PROJECT_NAME}_generate_messages_cpp)
 
 add_executable(ff_validate ff_validate_main.cpp)
 target_link_libraries(ff_validate flextamp_ff)
-target_link_options(ff_validate PRIVATE -static)
+if(NOT FLEXTAMP_SANITIZE)
+  target_link_options(ff_validate PRIVATE -static)
+endif()
 
 install(TARGETS flextamp_ff ff_command ff_validate ff_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -1,0 +1,17 @@
+#!/usr/bin/env bash
+# `make check-asan`: the gtests of the motion core and of ff built with AddressSanitizer and UBSan
+# (build-asan/, plain CMake: only those two binaries and what they link), then run. Any report fails.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="/usr/bin:$PATH"
+bash scripts/install_deps.sh
+cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DFLEXTAMP_SANITIZE=ON -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DCATKIN_DEVEL_PREFIX="$PWD/build-asan/devel" >/dev/null
+make -C build-asan -j2 kautham_core_tests ff_tests
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1
+status=0
+for tests in kautham_core_tests ff_tests; do
+  echo "== $tests (ASan + UBSan)"
+  build-asan/devel/lib/flextamp/$tests || status=1
+done
+exit $status
