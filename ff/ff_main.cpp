@@ -143,8 +143,14 @@ int main(int argc, char** argv) {
     }
   }
   // Backstop for the budget's estimates: an allocation past it fails (exit 4), never the machine.
+  // Not under ASan (make check-asan): its shadow memory reserves terabytes of address space.
+#ifdef __SANITIZE_ADDRESS__
+  constexpr bool kAddressSpaceLimit = false;
+#else
+  constexpr bool kAddressSpaceLimit = true;
+#endif
   const ff::Budget limits(0, options.memory_limit_mb);
-  if (limits.memory_limit_bytes() > 0) {
+  if (kAddressSpaceLimit && limits.memory_limit_bytes() > 0) {
     const rlim_t bytes = static_cast<rlim_t>(limits.memory_limit_bytes()) * 2 + (rlim_t(1) << 30);
     struct rlimit current;
     if (::getrlimit(RLIMIT_AS, &current) == 0 && (current.rlim_cur == RLIM_INFINITY || current.rlim_cur > bytes)) {
