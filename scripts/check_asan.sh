@@ -10,8 +10,9 @@ cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=Release -DFLEXTAMP_SANITIZE=ON -DPYT
 make -C build-asan -j2 kautham_core_tests ff_tests
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0 UBSAN_OPTIONS=print_stacktrace=1
 status=0
-for tests in kautham_core_tests ff_tests; do
-  echo "== $tests (ASan + UBSan)"
-  build-asan/devel/lib/flextamp/$tests || status=1
-done
+echo "== kautham_core_tests (ASan + UBSan)"
+build-asan/devel/lib/flextamp/kautham_core_tests || status=1
+# BenchmarkSubset's 60 s per instance is for an uninstrumented build (Zenotravel p20 takes 13 s).
+echo "== ff_tests (ASan + UBSan)"
+build-asan/devel/lib/flextamp/ff_tests --gtest_filter=-BenchmarkSubset.* || status=1
 exit $status
