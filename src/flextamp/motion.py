@@ -135,13 +135,15 @@ class MotionServer:
         r = self._call("CheckCollision", config=controls)
         return None if r.collisionFree else Collision(r.msg, r.collidedObs)
 
-    def path(self, control_file, start, goal):
-        """Rows of full configurations from start to goal (controls of the control file) and the
-        planning time; the robots are left at goal. Raises why there is no path."""
+    def path(self, start, goal, control_file=""):
+        """Rows of full configurations from start to goal (controls of the control file; "": the
+        control set in use) and the planning time; the robots are left at goal. Raises why there
+        is no path."""
         if self.has("PlanMotion"):
             r = self._call("PlanMotion", controls=control_file, init=start, goal=goal)
             return [list(r.rows[k:k + r.columns]) for k in range(0, len(r.rows), r.columns)], r.planning_time
-        self.use_controls(control_file)
+        if control_file:
+            self.use_controls(control_file)
         self.place_robots(start)
         self._call("SetQuery", init=start, goal=goal)
         rows = [list(v.v) for v in self._call("GetPath").response]

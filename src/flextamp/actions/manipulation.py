@@ -79,10 +79,10 @@ class Manipulation(ActionHandler):
 
     def _two_paths(self, target, first_kind, carried, change, undo):
         motion, region, robot, controls = self.run.motion, self.action.region_controls, self.action.robot, self.action.control_file
-        rows_to, t1 = motion.path(controls, region, target)
+        rows_to, t1 = motion.path(region, target, controls)
         change()
         try:
-            rows_back, t2 = motion.path(controls, target, region)
+            rows_back, t2 = motion.path(target, region, controls)
         except MotionError:
             undo()
             motion.place_robots(region)

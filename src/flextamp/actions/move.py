@@ -27,7 +27,7 @@ class Move(ActionHandler):
     def plan(self):
         a, motion = self.action, self.run.motion
         try:
-            rows, t = motion.path(a.control_file, a.confs[0], a.confs[1])
+            rows, t = motion.path(a.confs[0], a.confs[1], a.control_file)
         except MotionError as e:
             raise StepFailure(self.step.index, self.step.text, [("path", str(e))])
         held = self.run.holding.get(a.robot)

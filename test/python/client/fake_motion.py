@@ -60,9 +60,10 @@ class FakeMotion:
         hit = self.collisions.get(tuple(controls))
         return Collision(*hit) if hit else None
 
-    def path(self, control_file, start, goal):
+    def path(self, start, goal, control_file=""):
         self.calls.append(("path", tuple(start), tuple(goal)))
-        self.use_controls(control_file)
+        if control_file:
+            self.use_controls(control_file)
         self.place_robots(start)
         if (tuple(start), tuple(goal)) in self.no_path:
             raise MotionError("PlanMotion: no path found in 10 s")

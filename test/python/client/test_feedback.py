@@ -241,9 +241,9 @@ def test_the_budget_of_steps_for_a_plan_stops_its_search_and_replans_from_the_de
 
 
 class SlowMotion(FakeMotion):
-    def path(self, control_file, start, goal):
+    def path(self, start, goal, control_file=""):
         time.sleep(0.01)
-        return super().path(control_file, start, goal)
+        return super().path(start, goal, control_file)
 
 
 LONG_PLAN = ["MOVE TIAGO COUNTERA COUNTERB", "MOVE TIAGO COUNTERB COUNTERA"] * 500 + ["MOVE TIAGO COUNTERA COUNTERB"]
