@@ -23,6 +23,12 @@ inline std::string corridor_problem(const std::string& goal) {
          " (:goal " + goal + "))";
 }
 
+// Three places, roads a->b, a->c and c->b: one drive to b, or two around.
+inline const std::string kRoadsDomain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
+    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
+inline const std::string kRoadsProblem = R"((define (problem p) (:domain roads) (:objects a b c)
+    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+
 inline const std::string kBlocksDomain = R"(
 (define (domain BLOCKS)
   (:requirements :strips)

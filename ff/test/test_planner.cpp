@@ -440,10 +440,8 @@ TEST(BenchmarkSubset, QuickInstancesAreSolvedWithValidPlans) {
 // A TAMP client excludes the ground actions it found geometrically infeasible: the plan goes
 // another way, or there is none.
 TEST(Planner, ExcludedGroundActionsAreNotUsed) {
-  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
-    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
-  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
-    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  const std::string& domain = test::kRoadsDomain;
+  const std::string& problem = test::kRoadsProblem;
   EXPECT_EQ(plan_and_validate(domain, problem).plan, std::vector<std::string>{"DRIVE A B"});
   PlanOptions o;
   o.excluded_actions = {"drive  a B"};  // any case and spacing
@@ -457,10 +455,8 @@ TEST(Planner, ExcludedGroundActionsAreNotUsed) {
 
 // Issue 24, item 5: names that match nothing give a few short warnings and a count, quickly.
 TEST(Planner, ManyOrHugeExcludedNamesGiveAFewShortWarnings) {
-  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
-    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
-  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
-    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  const std::string& domain = test::kRoadsDomain;
+  const std::string& problem = test::kRoadsProblem;
   PlanOptions o;
   o.excluded_actions.push_back("FLY " + std::string(10'000'000, 'X') + "\x1b[2J");
   for (int i = 0; i < 200'000; ++i) o.excluded_actions.push_back("FLY A" + std::to_string(i));
@@ -476,10 +472,8 @@ TEST(Planner, ManyOrHugeExcludedNamesGiveAFewShortWarnings) {
 // Issue 20, item 2: a TAMP client replanning after a failure gives the steps it has done and the
 // facts it learned along them; the search starts where they lead, and the plan is the rest.
 TEST(Planner, APrefixIsAppliedBeforeTheSearchWithEachFactAfterItsStep) {
-  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
-    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
-  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
-    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  const std::string& domain = test::kRoadsDomain;
+  const std::string& problem = test::kRoadsProblem;
   PlanOptions o;
   o.prefix = {"drive a c"};
   EXPECT_EQ(plan_text(domain, problem, o).plan, std::vector<std::string>{"DRIVE C B"});
@@ -498,10 +492,8 @@ TEST(Planner, APrefixIsAppliedBeforeTheSearchWithEachFactAfterItsStep) {
 }
 
 TEST(Planner, APrefixThatDoesNotApplyOrAFactNotOfTheTaskIsAnInputError) {
-  const std::string domain = R"((define (domain roads) (:predicates (road ?a ?b) (at ?a))
-    (:action drive :parameters (?a ?b) :precondition (and (at ?a) (road ?a ?b)) :effect (and (at ?b) (not (at ?a))))))";
-  const std::string problem = R"((define (problem p) (:domain roads) (:objects a b c)
-    (:init (at a) (road a b) (road a c) (road c b)) (:goal (at b))))";
+  const std::string& domain = test::kRoadsDomain;
+  const std::string& problem = test::kRoadsProblem;
   auto failed = [&](const std::vector<std::string>& prefix, const std::vector<PlanOptions::Fact>& facts) {
     PlanOptions o;
     o.prefix = prefix;
