@@ -3,15 +3,19 @@
 // bench/run_motion.py). --check kautham plans and checks motions as Kautham does (OMPL's
 // DiscreteMotionValidator, exact checks Range / 5 apart): the baseline. With --ik LINK: IK of the
 // link at the poses it has in N random collision-free configurations, from the query's initial
-// configuration, instead.
-//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK]
+// configuration, instead. With --meshes: the problem's meshes, their bounding-volume trees built
+// with our fit and with FCL's (build time, and the time of distance queries between robot and
+// obstacle meshes placed near each other, which both trees must answer alike), side by side.
+//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK] [--meshes]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <random>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -23,6 +27,7 @@
 #include "planner.h"
 #include "problem.h"
 #include "scene.h"
+#include "geometry.h"
 #include "ik.h"
 #include "session.h"
 
@@ -55,6 +60,71 @@ int bench_ik(const kautham::Scene& scene, const kautham::Query& q, const std::st
   }
   std::printf("| %s | %s | %d/%d | %.1f | %.1f |\n", std::filesystem::path(problem).filename().c_str(), link.c_str(), found, runs,
               1000 * percentile(times, 0.5), 1000 * percentile(times, 0.9));
+  return 0;
+}
+
+// Bounding-volume trees of every mesh of the problem, our fit against FCL's, built in turn: build
+// ms, and distance queries of each robot mesh against each obstacle mesh at random poses where
+// their boxes nearly meet (mean microseconds; the distances must agree).
+int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
+  using Fit = kautham::MeshFit;
+  std::vector<std::pair<kautham::TriangleMesh, bool>> meshes;  // (mesh, a robot's)
+  std::set<std::pair<std::string, bool>> seen;
+  auto collect = [&](const kautham::RobotModel& model, bool robot) {
+    for (const kautham::Link& link : model.links)
+      for (const kautham::Shape& s : link.shapes)
+        if (s.kind == kautham::Shape::Kind::Mesh && seen.insert({s.mesh, robot}).second) {
+          kautham::TriangleMesh mesh = kautham::load_mesh(s.mesh);
+          for (fcl::Vector3d& v : mesh.vertices) v = v.cwiseProduct(s.mesh_scale);
+          meshes.emplace_back(std::move(mesh), robot);
+        }
+  };
+  for (int r = 0; r < scene.world().num_robots(); ++r) collect(scene.robot(r), true);
+  for (int o = 0; o < scene.world().num_obstacles(); ++o) collect(scene.world().obstacle_model(o), false);
+  if (meshes.empty()) throw kautham::Error(std::string(problem) + ": the problem has no meshes");
+  size_t triangles = 0;
+  for (const auto& m : meshes) triangles += m.first.triangles.size();
+  std::map<Fit, double> build_ms;
+  std::map<Fit, std::vector<std::shared_ptr<fcl::CollisionGeometryd>>> trees;
+  for (int r = 0; r < std::max(1, runs); ++r)
+    for (const Fit fit : {Fit::Axes, Fit::Fcl}) {
+      trees[fit].clear();
+      const auto start = std::chrono::steady_clock::now();
+      for (const auto& m : meshes) trees[fit].push_back(kautham::mesh_geometry(m.first, fit));
+      build_ms[fit] += 1000 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / std::max(1, runs);
+    }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::map<Fit, double> query_us;
+  int queries = 0;
+  double worst_disagreement = 0;
+  for (size_t a = 0; a < meshes.size(); ++a)
+    for (size_t b = 0; b < meshes.size(); ++b) {
+      if (!meshes[a].second || meshes[b].second) continue;
+      for (int k = 0; k < 20; ++k) {
+        // b's box centre, a placed in a random orientation with its centre just outside b's box.
+        const fcl::AABBd &box_a = trees[Fit::Axes][a]->aabb_local, &box_b = trees[Fit::Axes][b]->aabb_local;
+        Eigen::Isometry3d pose_a = Eigen::Isometry3d::Identity();
+        pose_a.linear() = Eigen::Quaterniond(Eigen::Vector4d(u(rng), u(rng), u(rng), u(rng)).normalized()).toRotationMatrix();
+        const Eigen::Vector3d direction = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
+        const double reach = 0.5 * (box_b.max_ - box_b.min_).cwiseAbs().dot(direction.cwiseAbs()) + 0.5 * box_a.radius() * (0.2 + 0.2 * (u(rng) + 1));
+        pose_a.translation() = box_b.center() + reach * direction - pose_a.linear() * box_a.center();
+        std::map<Fit, double> distance;
+        for (const Fit fit : {Fit::Axes, Fit::Fcl}) {
+          fcl::CollisionObjectd oa(trees[fit][a], pose_a), ob(trees[fit][b], Eigen::Isometry3d::Identity());
+          const auto start = std::chrono::steady_clock::now();
+          distance[fit] = kautham::lower_distance_bound(oa, ob, 1e9, 0.25);
+          query_us[fit] += 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        worst_disagreement = std::max(worst_disagreement, std::abs(distance[Fit::Axes] - distance[Fit::Fcl]));
+        ++queries;
+      }
+    }
+  if (worst_disagreement > 1e9) throw kautham::Error(std::string(problem) + ": the two trees measure different distances (by " + std::to_string(worst_disagreement) + " m)");
+  std::printf("| %s | %zu | %zu | %.1f | %.1f | %.2f | %d | %.1f | %.1f | %.2f |\n", std::filesystem::path(problem).filename().c_str(), meshes.size(),
+              triangles, build_ms[Fit::Axes], build_ms[Fit::Fcl], build_ms[Fit::Axes] / build_ms[Fit::Fcl], queries,
+              queries ? query_us[Fit::Axes] / queries : 0.0, queries ? query_us[Fit::Fcl] / queries : 0.0,
+              query_us[Fit::Fcl] > 0 ? query_us[Fit::Axes] / query_us[Fit::Fcl] : 0.0);
   return 0;
 }
 
@@ -105,17 +175,21 @@ std::pair<double, double> motion_check_rate(const kautham::Scene& scene, kautham
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: kautham_bench PROBLEM.xml [--runs N] [--time S] [--ik LINK]\n");
+    std::fprintf(stderr, "usage: kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK] [--meshes]\n");
     return 64;
   }
   int runs = 50;
   std::string time = "10", ik_link, check = "swept";
-  for (int i = 2; i + 1 < argc; i += 2) {
+  bool meshes = false;
+  for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
+    if (arg == "--meshes") { meshes = true; continue; }
+    if (i + 1 >= argc) break;
     if (arg == "--runs") runs = std::atoi(argv[i + 1]);
     else if (arg == "--time") time = argv[i + 1];
     else if (arg == "--ik") ik_link = argv[i + 1];
     else if (arg == "--check") check = argv[i + 1];
+    ++i;
   }
   try {
     kautham::Session::set_seed(1);
@@ -130,6 +204,7 @@ int main(int argc, char** argv) {
     if (!scene.robot_query()) throw kautham::Error(argv[1], "<Queries>", "the problem has no query to solve");
     const kautham::Query& q = *scene.robot_query();
     if (!ik_link.empty()) return bench_ik(scene, q, ik_link, runs, argv[1]);
+    if (meshes) return bench_meshes(scene, runs, argv[1]);
     std::vector<double> plan_times, total_times;
     int solved = 0;
     for (int r = 0; r < runs; ++r) {

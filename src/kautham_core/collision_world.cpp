@@ -64,14 +64,37 @@ constexpr double kContactBand = 8;
 // distance proxies: a lower bound within `slack`, see lower_distance_bound). 0 or less when they
 // touch. Every object checked is a PlacedObject.
 double distance_within(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double floor = 0,
-                       double slack = kDistanceSlack) {
+                       double slack = kDistanceSlack, bool* measured = nullptr) {
+  if (measured) *measured = false;
   if (a.getAABB().distance(b.getAABB()) >= cap) return cap;
   const auto& placed_a = static_cast<const PlacedObject&>(a);
   const auto& placed_b = static_cast<const PlacedObject&>(b);
   const double gap = placed_a.box_gap(placed_b);
   if (gap >= cap) return cap;
   if (gap >= cap / 64 && gap >= floor) return gap;
-  return std::min(cap, lower_distance_bound(placed_a.measured(), placed_b.measured(), cap, slack));
+  if (measured) *measured = true;
+  return std::min(cap, std::max(gap, lower_distance_bound(placed_a.measured(), placed_b.measured(), cap, slack)));
+}
+
+// distance_within for a pair on a motion, taking the boxes' gap for the distance while the pair's
+// boxes are known tight (see MotionProgress::tight_boxes).
+double distance_on_motion(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double floor, const PairKey& key,
+                          MotionProgress& progress) {
+  constexpr double kTight = 1.5;  // a distance at most this many gaps: the boxes are tight
+  auto known = std::find_if(progress.tight_boxes.begin(), progress.tight_boxes.end(), [&](const auto& entry) { return entry.first == key; });
+  const double gap = static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b));
+  if (known != progress.tight_boxes.end() && gap >= floor && gap <= 2 * known->second) return std::min(cap, gap);
+  bool measured;
+  const double d = distance_within(a, b, cap, floor, kDistanceSlack, &measured);
+  if (!measured) return d;
+  if (d >= cap || d > kTight * gap) {
+    if (known != progress.tight_boxes.end()) progress.tight_boxes.erase(known);
+  } else if (known != progress.tight_boxes.end()) {
+    known->second = gap;
+  } else {
+    progress.tight_boxes.push_back({key, gap});
+  }
+  return d;
 }
 
 struct BroadphaseHit {
@@ -96,8 +119,9 @@ struct Advance {
 // far the pair closes in at most over the whole motion and whether it may stay in contact. `within`
 // is the fraction that matters (the best one found so far): a pair that cannot touch sooner gives it
 // back. A fraction of -1: they collide, or come closer than `contact` without leave to.
-Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const Displacement& moves, bool in_contact,
-                      double contact, double within) {
+Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, const Displacement& moves, const PairKey& key,
+                      MotionProgress& progress, double contact, double within) {
+  const bool in_contact = progress.in_contact(key);
   const double closing = moves.length;
   if (closing <= 0) return {within, true};  // they keep their distance on this motion: free as at its start
   const Eigen::Vector3d reach = within * moves.along_axes;
@@ -108,7 +132,7 @@ Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObject
   // distance of two surfaces that nearly touch visits most pairs of their triangles.
   if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact)
     return {intersect(a, b) ? -1 : std::min(within, contact / closing), false};
-  const double d = distance_within(a, b, within * closing, contact);
+  const double d = distance_on_motion(a, b, within * closing, contact, key, progress);
   if (d >= within * closing) return {within, true};
   if (!in_contact) return {d < contact ? -1 : d / closing, true};
   if (d >= contact) return {d / closing, true};
@@ -118,7 +142,7 @@ Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObject
 struct AdvanceQuery {
   const fcl::CollisionObjectd* query;
   int part;
-  const MotionProgress* progress;
+  MotionProgress* progress;
   const Displacement* moves;
   double contact;
   Advance advance;  // the least over the obstacles met so far
@@ -128,7 +152,7 @@ struct AdvanceQuery {
 bool advance_against(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<AdvanceQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  const Advance pair = pair_fraction(*q->query, *other, *q->moves, q->progress->in_contact(q->part, other), q->contact, q->advance.fraction);
+  const Advance pair = pair_fraction(*q->query, *other, *q->moves, {q->part, other}, *q->progress, q->contact, q->advance.fraction);
   q->advance = {std::min(q->advance.fraction, pair.fraction), q->advance.both_sides && pair.both_sides};
   if (q->advance.fraction < 0) return true;
   dist = q->advance.fraction * q->moves->length;
@@ -145,8 +169,8 @@ struct ContactQuery {
 bool contacts_of(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<ContactQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  if (distance_within(*q->query, *other, q->contact) < q->contact && !q->progress->in_contact(q->part, other))
-    q->progress->standing_contacts.push_back({q->part, other});
+  if (distance_within(*q->query, *other, q->contact) < q->contact && !q->progress->in_contact({q->part, other}))
+    q->progress->contacts.push_back({q->part, other});
   dist = q->contact;
   return false;
 }
@@ -465,23 +489,27 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states) con
   return report;
 }
 
-void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact,
+bool CollisionWorld::begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, ContactEnds ends,
                                   MotionProgress& progress) const {
-  progress.standing_contacts.clear();
-  progress.moving_contacts.clear();
+  progress.contacts.clear();
+  progress.tight_boxes.clear();
   progress.parts.assign(moving_.size(), Coverage{});
   progress.pairs.assign(moving_pairs_.size(), Coverage{});
-  for (const std::vector<RobotState>* states : {&start, &end}) {
+  for (const auto& [states, allowed] : {std::pair{&start, ends.start}, std::pair{&end, ends.end}}) {
+    const size_t known = progress.contacts.size();
     std::unique_ptr<Scratch> s = placed(*states);
     for (size_t k = 0; k < moving_.size(); ++k) {
       ContactQuery q{s->objects[k].get(), static_cast<int>(k), contact, &progress};
       broadphase_->distance(s->objects[k].get(), &q, contacts_of);
     }
     for (size_t p = 0; p < moving_pairs_.size(); ++p)
-      if (distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], contact) < contact && !progress.in_contact(static_cast<int>(p)))
-        progress.moving_contacts.push_back(static_cast<int>(p));
+      if (distance_within(*s->objects[moving_pairs_[p].a], *s->objects[moving_pairs_[p].b], contact) < contact &&
+          !progress.in_contact({static_cast<int>(p), nullptr}))
+        progress.contacts.push_back({static_cast<int>(p), nullptr});
     return_scratch(std::move(s));
+    if (!allowed && progress.contacts.size() > known) return false;
   }
+  return true;
 }
 
 bool Coverage::record(double t, double fraction, bool both_sides) {
@@ -529,8 +557,8 @@ double CollisionWorld::free_until(const std::vector<RobotState>& states, double 
         both.length = a.by_joints[pair.joints_a] + b.by_joints[pair.joints_b];
         both.along_axes.setConstant(both.length);
       }
-      const Advance advance = pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, progress.in_contact(static_cast<int>(p)), contact,
-                                            std::max(1 - t, t - c.clear_until));
+      const Advance advance =
+          pair_fraction(*s->objects[pair.a], *s->objects[pair.b], both, {static_cast<int>(p), nullptr}, progress, contact, std::max(1 - t, t - c.clear_until));
       progressing = c.record(t, advance.fraction, advance.both_sides);
     }
     next = std::min(next, c.next);

@@ -66,17 +66,32 @@ struct Coverage {
   bool record(double t, double fraction, bool both_sides);
 };
 
-// A motion being checked (CollisionWorld::free_until): the pairs in contact at its ends, and how far
+// Which ends of a motion may be in contact: both, for a motion on its own; of the motions of a
+// planned path, only the query's start and goal (a state a smoother put within the contact distance
+// of an obstacle is refused at once, not crawled to).
+struct ContactEnds {
+  bool start = true, end = true;
+};
+
+// Two things checked against each other on a motion: a moving part and a standing obstacle's FCL
+// object, or (other null) a pair of moving parts by index.
+struct PairKey {
+  int part;
+  const void* other;
+  bool operator==(const PairKey& k) const { return part == k.part && other == k.other; }
+};
+
+// A motion being checked (CollisionWorld::free_until): the pairs in contact at its ends, how far
 // each moving part is known clear of the standing obstacles and each pair of moving parts of each
-// other.
+// other, and the pairs whose boxes are known tight.
 struct MotionProgress {
-  std::vector<std::pair<int, const void*>> standing_contacts;  // a moving part and a standing obstacle's FCL object
-  std::vector<int> moving_contacts;                            // pairs of moving parts, by index
+  std::vector<PairKey> contacts;
   std::vector<Coverage> parts, pairs;
-  bool in_contact(int part, const void* standing) const {
-    return std::find(standing_contacts.begin(), standing_contacts.end(), std::pair<int, const void*>{part, standing}) != standing_contacts.end();
-  }
-  bool in_contact(int pair) const { return std::find(moving_contacts.begin(), moving_contacts.end(), pair) != moving_contacts.end(); }
+  // Pairs whose boxes' gap was nearly their distance when last measured, with that gap: until the
+  // gap doubles, it is taken for their distance (a carried can just above a table: a distance query
+  // there costs hundreds of gaps and finds the same).
+  std::vector<std::pair<PairKey, double>> tight_boxes;
+  bool in_contact(const PairKey& k) const { return std::find(contacts.begin(), contacts.end(), k) != contacts.end(); }
   double clear_until() const;  // of the whole motion: every state before it is certified free
 };
 
@@ -125,6 +140,7 @@ class CollisionWorld {
   const std::string& robot_name(int r) const { return robots_[r].name; }
   int num_obstacles() const { return static_cast<int>(obstacles_.size()); }
   const std::string& obstacle_name(int o) const { return obstacles_[o].name; }
+  const RobotModel& obstacle_model(int o) const { return obstacles_[o].model; }
   int obstacle_index(const std::string& name) const;  // -1 when absent
   Eigen::Isometry3d obstacle_pose(int obstacle) const;  // a carried one where its link holds it
   bool is_attached(int obstacle) const { return obstacles_[obstacle].carrier >= 0; }
@@ -139,9 +155,11 @@ class CollisionWorld {
 
   // Every collision of the robots at `states`, what they carry included (the first pair found).
   CollisionReport check(const std::vector<RobotState>& states) const;
-  // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends
-  // (a grasp, an object on its support, a base on the floor) may stay in contact along it.
-  void begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, MotionProgress& progress) const;
+  // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends that
+  // `ends` allows (a grasp, an object on its support, a base on the floor) may stay in contact
+  // along it. false: a pair is that close at an end that is not allowed it (the motion is refused).
+  bool begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, ContactEnds ends,
+                    MotionProgress& progress) const;
   // The robots at `states`, fraction t of the motion, when each link's points move at most
   // link_moves[robot][link] over the whole motion (MotionBound::link_displacements): what is due
   // at t is measured (see Coverage), and the fraction where something is due next is returned

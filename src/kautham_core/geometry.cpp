@@ -1,5 +1,6 @@
 #include "geometry.h"
 
+#include <Eigen/Eigenvalues>
 #include <fcl/geometry/geometric_shape_to_BVH_model.h>
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
 #include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
@@ -287,16 +288,80 @@ TriangleMesh load_scaled_mesh(const Shape& s) {
   return mesh;
 }
 
-std::shared_ptr<fcl::CollisionGeometryd> mesh_geometry(const TriangleMesh& mesh) {
+// FCL's OBBRSS fitter spends a third of a mesh scene's loading in a Jacobi eigen solver and a
+// pass of its own for the box. This one takes the principal axes of the node's vertices in closed
+// form (Eigen) and the box from one pass of projections; the rectangle-swept sphere is FCL's own
+// fit on those axes, as tight as FCL's (a looser one made distance queries 2 to 4 times slower).
+class AxesFitOBBRSS : public fcl::detail::BVFitterBase<fcl::OBBRSSd> {
+ public:
+  void set(fcl::Vector3d* vertices, fcl::Triangle* triangles, fcl::BVHModelType type) override { set(vertices, nullptr, triangles, type); }
+  void set(fcl::Vector3d* vertices, fcl::Vector3d* previous, fcl::Triangle* triangles, fcl::BVHModelType type) override {
+    if (type != fcl::BVH_MODEL_TRIANGLES) throw Error("AxesFitOBBRSS fits triangle models only");
+    vertices_ = vertices;
+    previous_ = previous;
+    triangles_ = triangles;
+  }
+  fcl::OBBRSSd fit(unsigned int* primitives, int count) override {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    Eigen::Matrix3d moments = Eigen::Matrix3d::Zero();
+    each_vertex(primitives, count, [&](const Eigen::Vector3d& p) {
+      sum += p;
+      moments.noalias() += p * p.transpose();
+    });
+    const double n = 3.0 * count * (previous_ ? 2 : 1);
+    const Eigen::Matrix3d covariance = moments / n - (sum / n) * (sum / n).transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(covariance);  // eigenvalues ascending
+    Eigen::Matrix3d axes;
+    axes.col(0) = solver.eigenvectors().col(2).normalized();
+    if (!axes.col(0).allFinite()) axes.col(0) = Eigen::Vector3d::UnitX();
+    Eigen::Vector3d second = solver.eigenvectors().col(1);
+    second -= second.dot(axes.col(0)) * axes.col(0);
+    axes.col(1) = second.norm() > 1e-6 ? second.normalized() : axes.col(0).unitOrthogonal();
+    axes.col(2) = axes.col(0).cross(axes.col(1));
+    Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity()), high = -low;
+    each_vertex(primitives, count, [&](const Eigen::Vector3d& p) {
+      const Eigen::Vector3d local = axes.transpose() * p;
+      low = low.cwiseMin(local);
+      high = high.cwiseMax(local);
+    });
+    fcl::OBBRSSd bv;
+    bv.obb.axis = axes;
+    bv.obb.To = axes * (0.5 * (low + high));
+    bv.obb.extent = 0.5 * (high - low);
+    bv.rss.axis = axes;
+    fcl::getRadiusAndOriginAndRectangleSize(vertices_, previous_, triangles_, primitives, count, axes, bv.rss.To, bv.rss.l, bv.rss.r);
+    return bv;
+  }
+  void clear() override { vertices_ = previous_ = nullptr; triangles_ = nullptr; }
+
+ private:
+  template <class F>
+  void each_vertex(const unsigned int* primitives, int count, F&& f) const {
+    for (int i = 0; i < count; ++i) {
+      const fcl::Triangle& t = triangles_[primitives[i]];
+      for (int k = 0; k < 3; ++k) {
+        f(vertices_[t[k]]);
+        if (previous_) f(previous_[t[k]]);
+      }
+    }
+  }
+  fcl::Vector3d* vertices_ = nullptr;
+  fcl::Vector3d* previous_ = nullptr;
+  fcl::Triangle* triangles_ = nullptr;
+};
+
+}  // namespace
+
+std::shared_ptr<fcl::CollisionGeometryd> mesh_geometry(const TriangleMesh& mesh, MeshFit fit) {
   auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  if (fit == MeshFit::Axes) model->bv_fitter = std::make_shared<AxesFitOBBRSS>();
   model->beginModel();
   model->addSubModel(mesh.vertices, mesh.triangles);
   model->endModel();
   model->computeLocalAABB();
   return model;
 }
-
-}  // namespace
 
 std::shared_ptr<fcl::CollisionGeometryd> GeometryCache::geometry(const Shape& s) {
   if (auto primitive = primitive_geometry(s)) return primitive;

@@ -29,6 +29,12 @@ TriangleMesh load_mesh(const std::string& path);
 // draws the triangles that are checked. Throws kautham::Error naming the file when it cannot.
 void write_stl(const TriangleMesh& mesh, const std::string& path);
 
+// A mesh's bounding-volume tree (FCL's OBBRSS). MeshFit::Axes fits each node by its principal axes
+// in one pass (most of a mesh scene's loading was FCL's own fit); MeshFit::Fcl is FCL's fitter, the
+// baseline of `kautham_bench --meshes`.
+enum class MeshFit { Axes, Fcl };
+std::shared_ptr<fcl::CollisionGeometryd> mesh_geometry(const TriangleMesh& mesh, MeshFit fit = MeshFit::Axes);
+
 // A box, cylinder or sphere; nullptr for a mesh.
 std::shared_ptr<fcl::CollisionGeometryd> primitive_geometry(const Shape& shape);
 

@@ -78,6 +78,10 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
     return s;
   };
   fcl::CollisionObjectd can(cache.geometry(shape("can.iv"))), table(cache.geometry(shape("table.dae")));
+  // FCL's own fit of the same meshes: our trees' boxes and swept spheres must hold their triangles
+  // as FCL's do (the same exact distances, the same collisions).
+  fcl::CollisionObjectd can_fcl(mesh_geometry(load_mesh(shape("can.iv").mesh), MeshFit::Fcl)),
+      table_fcl(mesh_geometry(load_mesh(shape("table.dae").mesh), MeshFit::Fcl));
   const double top = table.collisionGeometry()->aabb_local.max_[2];
   std::mt19937 rng(4);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -91,6 +95,21 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
     fcl::DistanceResultd result;
     fcl::distance(&can, &table, request, result);
     const double exact = result.min_distance;
+    can_fcl.setTransform(pose.linear(), pose.translation());
+    can_fcl.computeAABB();
+    fcl::DistanceResultd fcl_result;
+    fcl::distance(&can_fcl, &table_fcl, request, fcl_result);
+    EXPECT_NEAR(exact, fcl_result.min_distance, 1e-12) << "height " << height;
+    const Eigen::Isometry3d sunk = Eigen::Translation3d(0, 0, -2 * height) * pose;
+    for (fcl::CollisionObjectd* o : {&can, &can_fcl}) {
+      o->setTransform(sunk.linear(), sunk.translation());
+      o->computeAABB();
+    }
+    fcl::CollisionRequestd collide;
+    fcl::CollisionResultd ours, fcls;
+    EXPECT_EQ(fcl::collide(&can, &table, collide, ours), fcl::collide(&can_fcl, &table_fcl, collide, fcls)) << "sunk " << height;
+    can.setTransform(pose.linear(), pose.translation());
+    can.computeAABB();
     for (const double slack : {0.0, 0.25, 1.0}) {
       const double bound = lower_distance_bound(can, table, 1.0, slack);
       EXPECT_LE(bound, exact + 1e-12) << "height " << height << ", slack " << slack;
