@@ -23,22 +23,25 @@ void PlacedObject::place(const Eigen::Isometry3d& pose) {
 }
 
 double PlacedObject::box_gap(const PlacedObject& other) const {
-  const Eigen::Matrix3d& ra = getRotation();
-  const Eigen::Matrix3d& rb = other.getRotation();
-  const Eigen::Vector3d between = other.box_centre_ - box_centre_;
+  // In this box's frame (Gottschalk's separating-axis test): the other box's axes are the columns
+  // of c, its centre is at t.
+  const Eigen::Matrix3d c = getRotation().transpose() * other.getRotation();
+  const Eigen::Matrix3d reach_c = c.cwiseAbs();
+  const Eigen::Vector3d t = getRotation().transpose() * (other.box_centre_ - box_centre_);
+  const Eigen::Vector3d &a = box_half_, &b = other.box_half_;
   double gap = 0;
-  auto along = [&](Eigen::Vector3d axis) {
-    const double norm = axis.norm();
-    if (norm < 1e-9) return;
-    axis /= norm;
-    const double reach = (ra.transpose() * axis).cwiseAbs().dot(box_half_) + (rb.transpose() * axis).cwiseAbs().dot(other.box_half_);
-    gap = std::max(gap, std::abs(axis.dot(between)) - reach);
-  };
   for (int i = 0; i < 3; ++i) {
-    along(ra.col(i));
-    along(rb.col(i));
-    for (int j = 0; j < 3; ++j) along(ra.col(i).cross(rb.col(j)));
+    gap = std::max(gap, std::abs(t[i]) - a[i] - reach_c.row(i).dot(b));   // this box's axis i
+    gap = std::max(gap, std::abs(c.col(i).dot(t)) - reach_c.col(i).dot(a) - b[i]);  // the other's axis i
   }
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) {  // axis i of this box across axis j of the other
+      const Eigen::Vector3d axis = Eigen::Vector3d::Unit(i).cross(c.col(j));
+      const double norm = axis.norm();
+      if (norm < 1e-9) continue;
+      const double reach = axis.cwiseAbs().dot(a) + (c.transpose() * axis).cwiseAbs().dot(b);
+      gap = std::max(gap, (std::abs(axis.dot(t)) - reach) / norm);
+    }
   return gap;
 }
 
