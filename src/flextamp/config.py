@@ -53,9 +53,9 @@ class Action:
     control_file: str = ""
     region_controls: Optional[List[float]] = None
     grasps: List[Tuple[str, List[float]]] = field(default_factory=list)            # (name, controls)
-    pose: Optional[List[float]] = None                                              # x y z qx qy qz qw
+    pose: Optional[List[float]] = None             # world x y z qx qy qz qw (written x y z ax ay az angle)
     grasp_transforms: List[Tuple[str, List[float]]] = field(default_factory=list)  # (name, x y z qx qy qz qw)
-    pose_region: Optional[List[float]] = None                                       # xmin xmax ymin ymax z qx qy qz qw
+    pose_region: Optional[List[float]] = None      # world xmin xmax ymin ymax z qx qy qz qw (written ... z ax ay az angle)
     confs: List[List[float]] = field(default_factory=list)                          # Move: from, to
 
     @property
@@ -150,15 +150,31 @@ def _index(element, file):
     return value
 
 
+def _quaternion(element, file, axis_angle, what=None):
+    """The quaternion x y z w of an element's axis-angle; a zero axis is refused with the line,
+    here rather than by the server mid-run."""
+    try:
+        return list(quaternion_from_axis_angle(*axis_angle))
+    except ValueError as error:
+        raise ConfigError(f"{file}:{element.sourceline}: {what or '<' + element.tag + '>'}: {error}") from None
+
+
+def _pose(element, file):
+    """A world pose written x y z ax ay az angle, as <Initial>'s objects (the published files copy
+    them: `1 0 0 0` is no rotation), as x y z qx qy qz qw."""
+    values = _numbers(element, file, 7)
+    return values[:3] + _quaternion(element, file, values[3:])
+
+
 def _pose_region(element, file, warnings):
     values = _numbers(element, file)
     if len(values) < 9:
         raise ConfigError(f"{file}:{element.sourceline}: <Poseregion> needs 9 numbers "
-                          f"(xmin xmax ymin ymax z qx qy qz qw), has {len(values)}")
+                          f"(xmin xmax ymin ymax z ax ay az angle), has {len(values)}")
     if len(values) > 9:  # the original client reads the first nine; a published file gives 14
         warnings.append(f"{file}:{element.sourceline}: <Poseregion> has {len(values)} numbers: "
-                        "the first nine are used (xmin xmax ymin ymax z qx qy qz qw)")
-    return values[:9]
+                        "the first nine are used (xmin xmax ymin ymax z ax ay az angle)")
+    return values[:5] + _quaternion(element, file, values[5:9])
 
 
 def _action(element, file, warnings) -> Action:
@@ -179,7 +195,7 @@ def _action(element, file, warnings) -> Action:
         elif tag in ("Graspconf", "Graspcontrols"):
             a.grasps.append((child.get("grasp", f"grasp {len(a.grasps) + 1}"), _numbers(child, file)))
         elif tag == "Pose":
-            a.pose = _numbers(child, file, 7)
+            a.pose = _pose(child, file)
         elif tag == "Grasptransf":
             a.grasp_transforms.append((child.get("grasp", f"transform {len(a.grasp_transforms) + 1}"), _numbers(child, file, 7)))
         elif tag == "Poseregion":
@@ -314,10 +330,7 @@ def read_config(path: str) -> Config:
         if e.tag == "Object":
             kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
             pose = _numbers(e, path, 7)
-            try:
-                quaternion_from_axis_angle(*pose[3:])
-            except ValueError as error:  # found here, with the line, rather than by the server mid-run
-                raise ConfigError(f'{path}:{e.sourceline}: <Object name="{e.get("name")}">: {error}') from None
+            _quaternion(e, path, pose[3:], f'<Object name="{e.get("name")}">')
             objects.append(ObjectState(e.get("name"), kautham, pose, e.sourceline))
         else:
             robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile")), _numbers(e, path), e.sourceline))

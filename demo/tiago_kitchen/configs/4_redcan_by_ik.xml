@@ -30,7 +30,7 @@
       <Obj>redcan</Obj> <Rob>0</Rob>
       <Cont>controls/arm_counterB.cntr</Cont>
       <Regioncontrols>0 0.0208 0.0854 0.6807 0.9973 0.3884 0.2707 0.5 0.9</Regioncontrols>
-      <Poseregion>0.55 0.65 -0.1 0.25 0.905 0 0 0 1</Poseregion>
+      <Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 1 1.5708</Poseregion>
     </Place>
   </Actions>
 </Config>

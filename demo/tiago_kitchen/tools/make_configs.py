@@ -4,7 +4,7 @@
 Grasp and placement configurations are computed once with the motion server's IK of the tool
 link (start `rosrun flextamp kautham_node` first), then stored in the files: instances 1-3 use
 them as given configurations; instance 4 gives only grasp transforms and a pose region (in the
-robot's base frame at the region, as the original client reads it), and the client runs the IK.
+world frame, x y z and axis-angle, as the published configurations write it), and the client runs the IK.
 Instances 5-7 (and their variants, the objects shifted along the counters) need what the first
 symbolic plan does not know: each grasp or placement is computed with the obstacles that would
 be in its way moved off the counters, then the scene is set so that they are in the way.
@@ -16,7 +16,7 @@ from pathlib import Path
 import rospy
 
 from flextamp.motion import MotionServer
-from flextamp.poses import compose, inverse, rotate
+from flextamp.poses import compose
 
 HERE = Path(__file__).resolve().parent.parent
 PROBLEM = HERE / "tiago_kitchen_base.xml"
@@ -113,21 +113,6 @@ def config_xml(comment, problem, objects, actions, feedback=""):
 """
 
 
-def in_base_frame(motion, region, box):
-    """A world pose region (xmin xmax ymin ymax z qx qy qz qw) in the robot's base frame at the
-    region; the base's yaw must be a multiple of 90 degrees, so that the box stays a box."""
-    motion.use_controls(ARM_CONTROLS[region])
-    motion.place_robots(ARM_FOLDED)
-    to_base = inverse(motion.robot_pose(0))
-    xmin, xmax, ymin, ymax, z = box[:5]
-    corners = [compose(to_base, [x, y, z, 0, 0, 0, 1])[:3] for x, y in ((xmin, ymin), (xmax, ymax))]
-    orientation = compose(to_base, [0, 0, 0] + box[5:])[3:]
-    x_axis = rotate(to_base[3:], [1, 0, 0])
-    assert all(min(abs(v), abs(abs(v) - 1)) < 1e-3 for v in x_axis), "the base's yaw is not a multiple of 90 degrees"
-    (x0, y0, z0), (x1, y1, _) = corners
-    return [round(v, 9) + 0.0 for v in [min(x0, x1), max(x0, x1), min(y0, y1), max(y0, y1), z0] + orientation]  # no -5e-17
-
-
 def axis_angle(position):
     return list(position) + [0, 0, 1, 0]
 
@@ -181,7 +166,7 @@ def main():
         "redcan_a_to_b.pddl", objects,
         [pick_xml("REDCAN", "redcan", "COUNTERA", transforms=True), MOVE,
          place_xml("REDCAN", "redcan", "COUNTERB",
-                   pose_region=in_base_frame(motion, "COUNTERB", [-0.25, 0.1, 1.4, 1.5, 0.905] + YAW["COUNTERB"]))]))
+                   pose_region=[-0.25, 0.1, 1.4, 1.5, 0.905, 0, 0, 1, math.pi / 2]))]))   # world frame, YAW["COUNTERB"]
     for shift, suffix in ((0.0, ""), (-0.1, "b")):
         write_feedback_instances(motion, out, shift, suffix)
     print(f"written: {sorted(p.name for p in out.glob('*.xml'))}")

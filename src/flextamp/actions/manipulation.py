@@ -27,13 +27,6 @@ class Manipulation(ActionHandler):
         if self.action.region_controls is None:
             raise ConfigError(f"{self.where}: needs <Regioncontrols> (the robot's configuration at the region)")
 
-    def base_frame(self):
-        """World pose (x y z qx qy qz qw) of the robot's base at the region configuration: the frame
-        of the configuration's <Pose> and <Poseregion>, as in the original client."""
-        self.run.motion.use_controls(self.action.control_file)
-        self.run.motion.place_robots(self.action.region_controls)
-        return self.run.motion.robot_pose(self.action.robot)
-
     def ik_candidates(self, link, targets) -> Iterable[Tuple[str, Optional[list], Optional[str]]]:
         """(name, controls or None, why not) for each (name, world pose of the link) target."""
         for name, target in targets:

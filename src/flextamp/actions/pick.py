@@ -2,7 +2,8 @@
 
 Grasp candidates, in order: the given grasp configurations (each refused unless it puts the link
 at the object); else inverse kinematics of object pose ∘ Grasptransf, where the object pose is
-<Pose> (in the robot's base frame at the region) or, without one, where the object is.
+<Pose> (in the world frame, as the published configurations write it) or, without one, where the
+object is.
 """
 import math
 
@@ -46,7 +47,7 @@ class Pick(Manipulation):
     def object_pose(self):
         """World pose (x y z qx qy qz qw) of the object to grasp."""
         if self.action.pose is not None:
-            return compose(self.base_frame(), self.action.pose)
+            return self.action.pose
         return from_axis_angle_pose(self.run.motion.object_pose(self.obj))
 
     def reach_problem(self, name, controls, object_pose):

@@ -2,12 +2,12 @@
 
 Placement candidates, in order: the given configurations (those made for the grasp in use when
 there are any); else inverse kinematics of placement pose ∘ the grasp's transform, the placement
-pose being <Pose>, else poses sampled in <Poseregion>, both in the robot's base frame.
+pose being <Pose>, else poses sampled in <Poseregion>, both in the world frame (as the published
+configurations write them).
 """
 from flextamp.actions import StepReport, register
 from flextamp.actions.manipulation import Manipulation, gripper_targets
 from flextamp.errors import ConfigError, StepFailure
-from flextamp.poses import compose
 
 POSE_REGION_SAMPLES = 20
 
@@ -38,10 +38,9 @@ class Place(Manipulation):
         if not transforms:
             raise ConfigError(f"{self.where}: a placement by <Pose> or <Poseregion> needs the grasp transform: "
                               "give <Grasptransf> in the Pick or the Place")
-        base = self.base_frame()
         targets = [(f"{pose_name} with grasp {name}", target)
                    for pose_name, pose in self.poses()
-                   for name, target in gripper_targets(compose(base, pose), transforms)]
+                   for name, target in gripper_targets(pose, transforms)]
         return self.ik_candidates(held.link, targets)
 
     def choices(self):

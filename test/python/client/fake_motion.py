@@ -13,6 +13,7 @@ class FakeMotion:
         self.links = links if links is not None else {15: "arm_tool_link"}  # valid link indices
         self.link_at = {}            # controls tuple -> link pose (default: at the first object)
         self.robots = 1
+        self.base = [1.0, 0.0, 0.0, 0, 0, 0, 1]   # the robot's base, wherever its controls put it
         self.current = None
         self.calls = []              # (request, arguments)
         self.refusals = {}           # request -> the reason the server gives
@@ -86,7 +87,7 @@ class FakeMotion:
     def robot_pose(self, robot):
         if robot >= self.robots:
             raise MotionError(f"GetRobotPos: no robot {robot} (the problem has {self.robots})")
-        return [1.0, 0.0, 0.0, 0, 0, 0, 1]
+        return list(self.base)
 
     def link_pose(self, robot, link, controls):
         self.robot_pose(robot)

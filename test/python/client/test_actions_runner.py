@@ -1,6 +1,8 @@
 """The runner and the action handlers on a fake motion server: validation before any motion,
 plug-in handlers, Pick's grasp sources and reach check, and the server's refusals reported as
 configuration errors at their line."""
+import math
+
 import pytest
 
 from fake_motion import FakeMotion
@@ -127,17 +129,56 @@ def test_a_later_steps_bad_element_is_found_before_any_motion(tmp_path):
 
 
 def test_pick_pose_without_transform_says_what_to_add(tmp_path):
-    config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 0 1</Pose>"))
+    config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 1 0</Pose>"))
     with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*<Pose> is the object's pose; add a <Grasptransf"):
         runner(config, ["PICK TIAGO REDCAN COUNTERA"]).run()
 
 
-def test_pick_pose_is_the_object_pose_in_the_base_frame_composed_with_each_transform(tmp_path):
-    grasp = '<Pose>0.5 0 0.9 0 0 0 1</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+# The base away from the origin and turned a quarter turn: a world-frame <Pose> must not move with it.
+BASE_AWAY = [3.0, 2.0, 0.1, 0, 0, math.sin(math.pi / 4), math.cos(math.pi / 4)]
+
+
+def test_pick_pose_is_the_object_pose_in_the_world_composed_with_each_transform(tmp_path):
+    # x y z ax ay az angle, as <Initial> writes it: the published files copy the object's pose
+    grasp = '<Pose>0.5 0 0.9 0 0 1 0</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+    motion = FakeMotion()
+    motion.base = BASE_AWAY
+    runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    # the object at 0.5 0 0.9 in the world, the gripper 0.25 above it, link 15
+    assert [c for c in motion.calls if c[0] == "ik"] == [("ik", 15, (0.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0))]
+
+
+def test_pick_pose_orientation_is_axis_angle(tmp_path):
+    # a quarter turn about z: the transform's x offset turns into y
+    grasp = '<Pose>0.5 0 0.9 0 0 1 1.5707963267948966</Pose> <Grasptransf grasp="side">-0.2 0 0 0 0 0 1</Grasptransf>'
     motion = FakeMotion()
     runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
-    # base at x = 1 (FakeMotion.robot_pose): object at 1.5 0 0.9, gripper 0.25 above it, link 15
-    assert ("ik", 15, (1.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0)) in motion.calls
+    (_, _, target), = [c for c in motion.calls if c[0] == "ik"]
+    assert target[:3] == pytest.approx((0.5, -0.2, 0.9)) and target[3:] == pytest.approx((0, 0, 0.707107, 0.707107))
+
+
+def test_a_pose_with_a_zero_axis_is_refused_at_its_line(tmp_path):
+    with pytest.raises(ConfigError, match=r"c.xml:12: <Pose>: the rotation axis \(0, 0, 0\) is zero"):
+        write(tmp_path, pick(grasp='<Pose>0.5 0 0.9 0 0 0 1</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'))
+
+
+PLACE = """<Place robot="TIAGO" object="REDCAN" region="COUNTERB">
+      <Obj>redcan</Obj> <Rob>0</Rob> <Cont>arm.cntr</Cont> <Regioncontrols>0.1 0.2</Regioncontrols>
+      <Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 1 1.5707963267948966</Poseregion>
+    </Place>"""
+
+
+def test_place_pose_region_is_sampled_in_the_world(tmp_path):
+    grasp = '<Graspconf grasp="top">0.3 0.4</Graspconf> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+    motion = FakeMotion()
+    motion.base = BASE_AWAY
+    motion.link_at[(0.3, 0.4)] = [0.8, 0.0, 1.15, 0, 0, 0, 1]   # the grasp holds the can as its transform says
+    runner(write(tmp_path, pick(grasp=grasp), extra=PLACE), ["PICK TIAGO REDCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB"], motion).run()
+    targets = [c[2] for c in motion.calls if c[0] == "ik"]
+    assert targets, "the placement is found by IK"
+    for x, y, z, *q in targets:   # the box in the world, the gripper 0.25 above the can, turned with it
+        assert -0.25 <= x <= 0.1 and 1.4 <= y <= 1.5 and z == pytest.approx(1.155)
+        assert q == pytest.approx([0, 0, 0.707107, 0.707107])
 
 
 def test_a_grasp_configuration_that_does_not_reach_the_object_is_refused_with_the_reason(tmp_path):

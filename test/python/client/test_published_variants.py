@@ -35,7 +35,7 @@ VARIANT = """<?xml version="1.0"?>
     </Move>
     <Place robot="TIAGO" region="COUNTERB" object="REDCAN">
       <Obj>3</Obj> <Rob>0</Rob> <Cont>controls/arm.cntr</Cont> <Regioncontrols>0.1 0.2</Regioncontrols>
-      <Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 0.70711 0.70711 1 2 3 4 5</Poseregion>
+      <Poseregion>-0.25 0.1 1.4 1.5 0.905 1 0 0 0 1 2 3 4 5</Poseregion>
     </Place>
   </Actions>
 </Config>
@@ -63,13 +63,14 @@ def test_every_published_variant_is_read(variant):
     pick, move, place = c.actions
     assert pick.obj == "3" and pick.link == 14 and pick.grasps == [("top", [0.5, 0.6])]
     assert move.confs == [[0.1, 0.1, 0.0], [0.9, 0.9, 0.25]]          # Init before Goal, as written or not
-    assert place.pose_region == [-0.25, 0.1, 1.4, 1.5, 0.905, 0, 0, 0.70711, 0.70711]
-    assert c.warnings == [f"{variant}:29: <Poseregion> has 14 numbers: the first nine are used (xmin xmax ymin ymax z qx qy qz qw)"]
+    # the published files' orientation `1 0 0 0` is the axis-angle of <Initial>: no rotation
+    assert place.pose_region == [-0.25, 0.1, 1.4, 1.5, 0.905, 0, 0, 0, 1]
+    assert c.warnings == [f"{variant}:29: <Poseregion> has 14 numbers: the first nine are used (xmin xmax ymin ymax z ax ay az angle)"]
 
 
 def test_a_short_pose_region_is_an_error(variant):
-    variant.write_text(VARIANT.format(directory="").replace("0.905 0 0 0.70711 0.70711 1 2 3 4 5", "0.905 0 0"))
-    with pytest.raises(ConfigError, match=r"config.xml:29: <Poseregion> needs 9 numbers \(xmin xmax ymin ymax z qx qy qz qw\), has 7"):
+    variant.write_text(VARIANT.format(directory="").replace("0.905 1 0 0 0 1 2 3 4 5", "0.905 0 0"))
+    with pytest.raises(ConfigError, match=r"config.xml:29: <Poseregion> needs 9 numbers \(xmin xmax ymin ymax z ax ay az angle\), has 7"):
         read_config(str(variant))
 
 
