@@ -167,10 +167,17 @@ class MotionServer:
 
     def link_pose(self, robot, link, controls):
         """World pose x y z qx qy qz qw of a link at a configuration; None without GetLinkPose."""
+        measured = self.gripper(robot, link, controls)
+        return measured and measured[0]
+
+    def gripper(self, robot, link, controls, obstacle=""):
+        """(world pose x y z qx qy qz qw of a link at a configuration, how far its gripper, the link
+        and the links below it, is from the obstacle's extent: 0 when in it); None without GetLinkPose."""
         if not self.has("GetLinkPose"):
             self._warn_once(f"the motion server has no {self._namespace}/GetLinkPose: links and grasps are not checked")
             return None
-        return list(self._call("GetLinkPose", robot=robot, link=str(link), config=controls).pose)
+        r = self._call("GetLinkPose", robot=robot, link=str(link), config=controls, obstacle=obstacle)
+        return list(r.pose), r.gap
 
     def attach(self, robot, link, name):
         self._call("AttachObstacle2RobotLink", robot=robot, link=link, obs=name)

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "error.h"
+#include "grasp.h"
 #include "motion_validator.h"
 #include "problem.h"
 #include "xml_input.h"
@@ -342,12 +343,21 @@ bool Session::connects(const std::vector<double>& from, const std::vector<double
   return first_collision_on_segment(scene(), from.data(), to.data(), planner().resolution(), false) < 0;
 }
 
-Eigen::Isometry3d Session::link_pose(int r, int l, const std::vector<double>& values) const {
-  const int checked_robot = robot(r), checked_link = link(checked_robot, l);
+std::vector<Eigen::Isometry3d> Session::link_poses(int r, const std::vector<double>& values) const {
   const std::vector<RobotState> states = values.empty() ? current_states_ : states_of(values, "config");
   std::vector<Eigen::Isometry3d> poses;
-  scene().robot(checked_robot).forward(states[checked_robot].root, states[checked_robot].joints.data(), poses);
-  return poses[checked_link];
+  scene().robot(r).forward(states[r].root, states[r].joints.data(), poses);
+  return poses;
+}
+
+Eigen::Isometry3d Session::link_pose(int r, int l, const std::vector<double>& values) const {
+  const int checked_robot = robot(r), checked_link = link(checked_robot, l);
+  return link_poses(checked_robot, values)[checked_link];
+}
+
+double Session::gripper_gap(int r, int l, const std::string& obstacle_name, const std::vector<double>& values) const {
+  const int checked_robot = robot(r), checked_link = link(checked_robot, l), checked_obstacle = obstacle(obstacle_name);
+  return kautham::gripper_gap(scene(), checked_robot, checked_link, checked_obstacle, link_poses(checked_robot, values));
 }
 
 int Session::ik_link(int r) const {

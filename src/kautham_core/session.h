@@ -81,6 +81,9 @@ class Session {
   bool connects(const std::vector<double>& from, const std::vector<double>& to) const;
   // World pose of a link at a configuration (controls or a row; empty: the current one).
   Eigen::Isometry3d link_pose(int robot, int link, const std::vector<double>& controls_or_row) const;
+  // How far the gripper of a link (it and the links below it) is from an obstacle's extent at a
+  // configuration (grasp.h): what a client checks before it attaches the obstacle to the link.
+  double gripper_gap(int robot, int link, const std::string& obstacle, const std::vector<double>& controls_or_row) const;
   // IK of a link (-1: the problem's IK link, see ik_link); the robots do not move.
   IKResult find_ik(int robot, int link, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget) const;
   // The link IK places when the caller names none: the problem's <InvKinematic> when it names a
@@ -99,6 +102,7 @@ class Session {
   Scene& mutable_scene();
   void scene_changed();
   void move_robots(std::vector<double> controls);
+  std::vector<Eigen::Isometry3d> link_poses(int robot, const std::vector<double>& controls_or_row) const;  // robot checked
   std::vector<RobotState> row_states(const std::vector<double>& row) const;  // checked against the limits
   std::vector<RobotState> states_of(const std::vector<double>& controls_or_row, const std::string& what) const;
   std::vector<double> free_end(const std::vector<double>& controls, const std::string& what) const;

@@ -404,8 +404,10 @@ class KauthamNode {
       res.response = true;
     });
     serve<GetLinkPose>("GetLinkPose", [this](const GetLinkPose::Request& req, GetLinkPose::Response& res) {
-      const int robot = session_.robot(req.robot);
-      res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, session_.link(robot, req.link), doubles(req.config, "config"))));
+      const int robot = session_.robot(req.robot), link = session_.link(robot, req.link);
+      const std::vector<double> config = doubles(req.config, "config");
+      res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, link, config)));
+      if (!req.obstacle.empty()) res.gap = session_.gripper_gap(robot, link, req.obstacle, config);
       res.response = true;
     });
     serve<GetLastPlanComputationTime>("GetLastPlanComputationTime",

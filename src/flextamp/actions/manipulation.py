@@ -15,7 +15,7 @@ class Held:
     """What a robot carries after a Pick."""
     obj: str                     # Kautham obstacle
     link: int
-    transform: Optional[list]    # gripper pose in the object frame, when the grasp came from one
+    transform: Optional[list]    # the link's pose in the object frame: measured at the grasp, else its Grasptransf (or None)
     grasp: str                   # the grasp's name
 
 

@@ -1,22 +1,26 @@
 """Pick: region -> grasp configuration (Transit), attach the object to <Link>, back (Transfer).
 
-Grasp candidates, in order: the given grasp configurations (each refused unless it puts the link
-at the object); else inverse kinematics of object pose ∘ Grasptransf, where the object pose is
-<Pose> (in the world frame, as the published configurations write it) or, without one, where the
-object is.
+Grasp candidates, in order: the given grasp configurations; else inverse kinematics of object
+pose ∘ Grasptransf, where the object pose is <Pose> (in the world frame, as the published
+configurations write it) or, without one, where the object is. Each is refused unless it holds the object (its gripper at the object, and its link at
+object pose ∘ the grasp's transform where it has one); the transform the attachment keeps is the
+one measured at the grasp.
 """
 import math
 
 from flextamp.actions import StepReport, register
 from flextamp.actions.manipulation import Held, Manipulation, gripper_targets
 from flextamp.errors import ConfigError, MotionError
-from flextamp.poses import angle_between, compose, from_axis_angle_pose
+from flextamp.poses import angle_between, compose, from_axis_angle_pose, inverse
 
 # A grasp configuration reaches the object when its link is within these of object pose ∘ the
-# grasp's transform; with no transform, within REACH of the object's origin.
+# grasp's transform, where it has one.
 POSITION_TOLERANCE = 0.02   # m
 ANGLE_TOLERANCE = 0.1       # rad
-REACH = 0.4                 # m: the TIAGo's tool link is 0.19-0.26 m from a can's origin when grasping; larger objects need room
+# Every grasp (given, or found by IK) holds the object: its gripper, the link and the links below it,
+# is within its extent (the box around its geometry) or at most this far from it. The demo's open
+# fingers stand about 1 cm off a can's side; the can beside it is 0.3 m away.
+HOLD_TOLERANCE = 0.02       # m
 
 
 class Pick(Manipulation):
@@ -50,42 +54,46 @@ class Pick(Manipulation):
             return self.action.pose
         return from_axis_angle_pose(self.run.motion.object_pose(self.obj))
 
-    def reach_problem(self, name, controls, object_pose):
-        """Why the grasp configuration does not put the link at the object, or None."""
+    def grasp_problem(self, name, controls, object_pose):
+        """(why the grasp configuration does not hold the object, or None; the link's pose in the
+        object frame measured there, what the attachment keeps, or None without GetLinkPose)."""
         a = self.action
-        link = self.run.motion.link_pose(a.robot, a.link, controls)
-        if link is None:
-            return None  # a server without GetLinkPose: not checked (warned once)
+        measured = self.run.motion.gripper(a.robot, a.link, controls, self.obj)
+        if measured is None:
+            return None, None  # a server without GetLinkPose: not checked (warned once)
+        link, gap = measured
         transform = dict(a.grasp_transforms).get(name)
         if transform is not None:
             wanted = compose(object_pose, transform)
             off, turn = math.dist(link[:3], wanted[:3]), angle_between(link[3:], wanted[3:])
             if off > POSITION_TOLERANCE or turn > ANGLE_TOLERANCE:
                 return (f"the link is {off:.3f} m and {turn:.2f} rad from object pose ∘ Grasptransf '{name}' "
-                        f"(tolerance {POSITION_TOLERANCE} m, {ANGLE_TOLERANCE} rad)")
-            return None
-        off = math.dist(link[:3], object_pose[:3])
-        if off > REACH:
-            return f"the link is {off:.3f} m from the object '{self.obj}' (at most {REACH} m to grasp it)"
-        return None
+                        f"(tolerance {POSITION_TOLERANCE} m, {ANGLE_TOLERANCE} rad)"), None
+        if gap > HOLD_TOLERANCE:
+            return (f"the gripper (link {a.link} and the links below it) is {gap:.3f} m from the object '{self.obj}' "
+                    f"(its extent; at most {HOLD_TOLERANCE} m to hold it)"), None
+        return None, compose(inverse(from_axis_angle_pose(self.run.motion.object_pose(self.obj))), link)
 
-    def candidates(self):
+    def candidates(self, held_transforms):
+        """(name, controls or None, why not) of every grasp; held_transforms is given the transform
+        measured at each grasp that holds the object."""
         a = self.action
         object_pose = self.object_pose()
-        if a.grasps:
-            for name, controls in a.grasps:
-                why = self.reach_problem(name, controls, object_pose)
-                yield (name, None, f"does not reach the object: {why}") if why else (name, controls, None)
-        else:
-            yield from self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
+        tried = ((name, controls, None) for name, controls in a.grasps) if a.grasps \
+            else self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
+        for name, controls, why in tried:
+            if controls is not None:
+                why, held_transforms[name] = self.grasp_problem(name, controls, object_pose)
+            yield (name, None, f"does not hold the object: {why}") if why else (name, controls, None)
 
     def choices(self):
         a, motion = self.action, self.run.motion
-        transforms = dict(a.grasp_transforms)   # the grasp's transform, when it has one
-        for name, t, states in self.feasible(self.candidates(), "grasp", "Transit", (self.obj, a.link),
+        measured = {}                            # grasp -> the link's pose in the object frame there
+        transforms = dict(a.grasp_transforms)   # the grasp's transform, when it has one and nothing was measured
+        for name, t, states in self.feasible(self.candidates(measured), "grasp", "Transit", (self.obj, a.link),
                                              lambda: motion.attach(a.robot, a.link, self.obj),
                                              lambda: motion.detach(self.obj)):
-            self.run.holding[a.robot] = Held(self.obj, a.link, transforms.get(name), name)
+            self.run.holding[a.robot] = Held(self.obj, a.link, measured.get(name) or transforms.get(name), name)
             yield StepReport(f"grasp '{name}'", t, states)
 
 

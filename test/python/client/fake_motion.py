@@ -12,6 +12,7 @@ class FakeMotion:
         self.controls = controls or {"base.cntr": 3, "arm.cntr": 2}   # control file -> number of controls
         self.links = links if links is not None else {15: "arm_tool_link"}  # valid link indices
         self.link_at = {}            # controls tuple -> link pose (default: at the first object)
+        self.gap_at = {}             # controls tuple -> how far the gripper is from the object (default: 0, in it)
         self.robots = 1
         self.base = [1.0, 0.0, 0.0, 0, 0, 0, 1]   # the robot's base, wherever its controls put it
         self.current = None
@@ -90,11 +91,14 @@ class FakeMotion:
         return list(self.base)
 
     def link_pose(self, robot, link, controls):
+        return self.gripper(robot, link, controls)[0]
+
+    def gripper(self, robot, link, controls, obstacle=""):
         self.robot_pose(robot)
         if link not in self.links:
             raise MotionError(f"GetLinkPose: no link '{link}'")
         first = self.poses[self.obstacles[1]]
-        return self.link_at.get(tuple(controls), list(first[:3]) + [0, 0, 0, 1])
+        return self.link_at.get(tuple(controls), list(first[:3]) + [0, 0, 0, 1]), self.gap_at.get(tuple(controls), 0.0)
 
     def attach(self, robot, link, name):
         self.calls.append(("attach", robot, link, name))

@@ -143,6 +143,7 @@ def test_pick_pose_is_the_object_pose_in_the_world_composed_with_each_transform(
     grasp = '<Pose>0.5 0 0.9 0 0 1 0</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
     motion = FakeMotion()
     motion.base = BASE_AWAY
+    motion.link_at[(0.5, 0.5)] = [0.5, 0.0, 1.15, 0, 0, 0, 1]   # where the IK solution puts the link
     runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     # the object at 0.5 0 0.9 in the world, the gripper 0.25 above it, link 15
     assert [c for c in motion.calls if c[0] == "ik"] == [("ik", 15, (0.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0))]
@@ -152,6 +153,7 @@ def test_pick_pose_orientation_is_axis_angle(tmp_path):
     # a quarter turn about z: the transform's x offset turns into y
     grasp = '<Pose>0.5 0 0.9 0 0 1 1.5707963267948966</Pose> <Grasptransf grasp="side">-0.2 0 0 0 0 0 1</Grasptransf>'
     motion = FakeMotion()
+    motion.link_at[(0.5, 0.5)] = [0.5, -0.2, 0.9, 0, 0, 0.70710678, 0.70710678]
     runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     (_, _, target), = [c for c in motion.calls if c[0] == "ik"]
     assert target[:3] == pytest.approx((0.5, -0.2, 0.9)) and target[3:] == pytest.approx((0, 0, 0.707107, 0.707107))
@@ -181,12 +183,34 @@ def test_place_pose_region_is_sampled_in_the_world(tmp_path):
         assert q == pytest.approx([0, 0, 0.707107, 0.707107])
 
 
-def test_a_grasp_configuration_that_does_not_reach_the_object_is_refused_with_the_reason(tmp_path):
+def test_a_grasp_configuration_whose_gripper_is_off_the_object_is_refused_with_the_distance(tmp_path):
+    # issue 25: the demo's cans swapped, the lateral grasp's gripper 0.36 m from the can it picks
     motion = FakeMotion()
-    motion.link_at[(0.3, 0.4)] = [2.0, 0.0, 0.9, 0, 0, 0, 1]   # 1.2 m from the can
-    with pytest.raises(StepFailure, match=r"lateral: does not reach the object: the link is 1.200 m from the object 'redcan'"):
+    motion.link_at[(0.3, 0.4)] = [1.16, 0.0, 0.9, 0, 0, 0, 1]
+    motion.gap_at[(0.3, 0.4)] = 0.331
+    with pytest.raises(StepFailure, match=r"lateral: does not hold the object: the gripper \(link 15 and the links below it\) "
+                                          r"is 0.331 m from the object 'redcan' \(its extent; at most 0.02 m to hold it\)"):
         runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "attach"]
+
+
+def test_a_grasp_found_by_ik_that_does_not_hold_the_object_is_refused(tmp_path):
+    grasp = '<Grasptransf grasp="far">0 0 0.6 0 0 0 1</Grasptransf>'   # a transform half a metre above the can
+    motion = FakeMotion()
+    motion.link_at[(0.5, 0.5)] = [0.8, 0.0, 1.5, 0, 0, 0, 1]
+    motion.gap_at[(0.5, 0.5)] = 0.49
+    with pytest.raises(StepFailure, match=r"far: does not hold the object: the gripper .* is 0.490 m from the object 'redcan'"):
+        runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+
+
+def test_the_place_uses_the_transform_measured_at_the_grasp(tmp_path):
+    # a Graspconf with no Grasptransf: the link 0.2 m behind the can, turned a quarter turn
+    motion = FakeMotion()
+    motion.link_at[(0.3, 0.4)] = [0.6, 0.0, 0.9, 0, 0, 0.70710678, 0.70710678]
+    place = PLACE.replace("<Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 1 1.5707963267948966</Poseregion>", "<Pose>0 1.5 0.905 0 0 1 0</Pose>")
+    runner(write(tmp_path, pick(), extra=place), ["PICK TIAGO REDCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB"], motion).run()
+    (_, _, target), = [c for c in motion.calls if c[0] == "ik"]
+    assert target == pytest.approx((-0.2, 1.5, 0.905, 0, 0, 0.707107, 0.707107), abs=1e-6)
 
 
 def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_path):

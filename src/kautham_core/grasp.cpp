@@ -1,0 +1,67 @@
+#include "grasp.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "error.h"
+#include "geometry.h"
+
+namespace kautham {
+
+namespace {
+
+// The points whose box is the shape's box, in the shape's frame.
+std::vector<Eigen::Vector3d> hull_points(const Shape& s) {
+  if (s.kind == Shape::Kind::Mesh) {
+    std::vector<Eigen::Vector3d> points;
+    for (const fcl::Vector3d& v : load_mesh(s.mesh).vertices) points.push_back(v.cwiseProduct(s.mesh_scale));
+    return points;
+  }
+  const Eigen::Vector3d half = s.kind == Shape::Kind::Box        ? 0.5 * s.size
+                               : s.kind == Shape::Kind::Cylinder ? Eigen::Vector3d(s.size[0], s.size[0], 0.5 * s.size[1])
+                                                                 : Eigen::Vector3d::Constant(s.size[0]);
+  std::vector<Eigen::Vector3d> corners;
+  for (int k = 0; k < 8; ++k) corners.push_back(half.cwiseProduct(Eigen::Vector3d(k & 1 ? 1 : -1, k & 2 ? 1 : -1, k & 4 ? 1 : -1)));
+  return corners;
+}
+
+}  // namespace
+
+Eigen::AlignedBox3d obstacle_extent(const Scene& scene, int obstacle) {
+  const std::string& name = scene.obstacle_name(obstacle);
+  const Eigen::Isometry3d to_obstacle = scene.obstacle_pose(obstacle).inverse();
+  Eigen::AlignedBox3d box;
+  for (const PlacedShape& p : scene.placed_shapes())
+    if (!p.robot && p.owner == name)
+      for (const Eigen::Vector3d& point : hull_points(p.shape)) box.extend(to_obstacle * p.pose * point);
+  if (box.isEmpty()) throw Error("obstacle " + name + " has no geometry: a grasp of it cannot be checked");
+  return box;
+}
+
+double gripper_gap(const Scene& scene, int robot, int link, int obstacle, const std::vector<Eigen::Isometry3d>& link_poses) {
+  const Eigen::AlignedBox3d extent = obstacle_extent(scene, obstacle);
+  const Eigen::Isometry3d object = scene.obstacle_pose(obstacle);
+  const Eigen::Isometry3d to_object = object.inverse();
+  double gap = extent.exteriorDistance(to_object * link_poses[link].translation());
+  Shape box;
+  box.size = extent.sizes();
+  fcl::CollisionObjectd extent_object(distance_proxy(box));
+  extent_object.setTransform(object * Eigen::Translation3d(extent.center()));
+  extent_object.computeAABB();
+  GeometryCache meshes;
+  const RobotModel& model = scene.robot(robot);
+  for (int l = 0; l < static_cast<int>(model.links.size()) && gap > 0; ++l) {
+    if (!model.is_descendant(l, link)) continue;  // the link itself included
+    for (const Shape& s : model.links[l].shapes) {
+      const Eigen::Isometry3d pose = link_poses[l] * s.origin;
+      if (extent.contains(to_object * pose.translation())) return 0;  // a part inside: no surface to measure
+      fcl::CollisionObjectd part(s.kind == Shape::Kind::Mesh ? meshes.geometry(s) : distance_proxy(s));
+      part.setTransform(pose);
+      part.computeAABB();
+      gap = std::min(gap, std::max(0.0, lower_distance_bound(part, extent_object, gap, 0)));
+    }
+  }
+  return gap;
+}
+
+}  // namespace kautham

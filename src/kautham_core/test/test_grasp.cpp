@@ -1,0 +1,55 @@
+// A grasp holds what it picks: the gripper's gap to an obstacle's extent (grasp.h), on the demo's
+// kitchen with the lateral grasp of configuration 1.
+#include <gtest/gtest.h>
+
+#include "error.h"
+#include "fixtures.h"
+#include "grasp.h"
+#include "pose.h"
+#include "session.h"
+
+using namespace kautham;
+using namespace kautham::test;
+
+namespace {
+
+const int kToolLink = 14;  // arm_tool_link; the gripper and both fingers are below it
+// Configuration 1's lateral grasp of the red can at (0.8, -0.05, 0.905), under arm_counterA.cntr.
+const std::vector<double> kLateral = {0.1232, 0.11221, 0.77921, 0.20976, 1, 0.35295, 0, 0.068543, 0.9};
+
+void open_kitchen(Session& session) {
+  session.open(demo_file("tiago_kitchen_base.xml"), {});
+  session.use_controls(session.robot_controls_file("controls/arm_counterA.cntr"), nullptr, nullptr);
+}
+
+Eigen::Isometry3d at(double x, double y, double z) { return pose_from_quaternion({x, y, z}, Eigen::Quaterniond::Identity()); }
+
+}  // namespace
+
+TEST(Grasp, AnObstaclesExtentIsTheBoxAroundItsGeometryInItsFrame) {
+  Session session;
+  open_kitchen(session);
+  const Eigen::AlignedBox3d can = obstacle_extent(session.scene(), session.obstacle("redcan"));
+  EXPECT_TRUE(can.min().isApprox(Eigen::Vector3d(-0.03, -0.03, 0), 1e-9)) << can.min().transpose();
+  EXPECT_TRUE(can.max().isApprox(Eigen::Vector3d(0.03, 0.03, 0.11), 1e-9)) << can.max().transpose();
+}
+
+TEST(Grasp, TheGripperAroundTheCanHoldsItAndNotTheOtherCan) {
+  Session session;
+  open_kitchen(session);
+  const double held = session.gripper_gap(0, kToolLink, "redcan", kLateral);
+  EXPECT_LE(held, 0.02) << held;
+  EXPECT_GT(session.gripper_gap(0, kToolLink, "greencan", kLateral), 0.1);  // 0.165 m
+  // Issue 25: the cans swapped, the same grasp is at the green can, far from the red one it picks.
+  session.set_obstacle_pose("redcan", at(0.75, -0.3, 0.905));
+  session.set_obstacle_pose("greencan", at(0.8, -0.05, 0.905));
+  EXPECT_GT(session.gripper_gap(0, kToolLink, "redcan", kLateral), 0.1);
+  EXPECT_NEAR(session.gripper_gap(0, kToolLink, "greencan", kLateral), held, 1e-9);
+}
+
+TEST(Grasp, ANamedObstacleOrLinkThatIsNotThereIsRefused) {
+  Session session;
+  open_kitchen(session);
+  EXPECT_THROW(session.gripper_gap(0, kToolLink, "bluecan", kLateral), Error);
+  EXPECT_THROW(session.gripper_gap(0, 99, "redcan", kLateral), Error);
+}
