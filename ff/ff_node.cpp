@@ -126,6 +126,7 @@ class FFNode {
     std::string error = slot.taken() ? "" : busy_message();
     ff::PlanOptions o = options(req.time_limit, req.search, error);
     o.excluded_actions = req.exclude;
+    o.allowed_actions = req.allowed;
     o.prefix = req.prefix;
     if (!req.fact_steps.empty() && req.fact_steps.size() != req.facts.size() && error.empty())
       error = "fact_steps has " + std::to_string(req.fact_steps.size()) + " entries for " + std::to_string(req.facts.size()) +

@@ -43,8 +43,9 @@ struct Candidate {
 
 class Grounder {
  public:
-  Grounder(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded)
-      : task_(task), budget_(budget), transient_{budget}, static_true_(task.init), excluded_(normalised(excluded)) {
+  Grounder(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded, const std::vector<std::string>& allowed)
+      : task_(task), budget_(budget), transient_{budget}, static_true_(task.init), excluded_(normalised(excluded)),
+        allowed_(normalised(allowed)) {
     fluent_.assign(task.predicates.size(), false);
     for (const auto& a : task.actions) {
       literal_precondition_.push_back(is_conjunction_of_literals(a.precondition));
@@ -669,6 +670,15 @@ class Grounder {
     }
     // Ground actions the caller excludes (a TAMP client's geometrically infeasible steps) are
     // dropped before relevance, as if their schema had no such binding.
+    // With an allowed set (a TAMP client's: the ground actions its configuration binds to geometry),
+    // only its members stay; a member that is no ground action is no mistake (the configuration
+    // may bind steps this task never needs), so it is not warned of.
+    if (!allowed_.empty()) {
+      const std::unordered_set<std::string> allowed(allowed_.begin(), allowed_.end());
+      actions.erase(std::remove_if(actions.begin(), actions.end(), [&](const GroundAction& a) {
+        return a.schema >= 0 && !allowed.count(a.name);
+      }), actions.end());
+    }
     if (!excluded_.empty()) {
       std::unordered_map<std::string, bool> matched;  // excluded name -> some ground action has it
       for (const std::string& name : excluded_) matched.emplace(name, false);
@@ -772,6 +782,7 @@ class Grounder {
   std::vector<bool> literal_precondition_, unconditional_effects_;  // per schema: the fast paths of instantiate_action
   StaticAtoms static_true_;
   std::vector<std::string> excluded_;  // ground action names, normalised
+  std::vector<std::string> allowed_;   // ground action names, normalised; empty: every one
   std::unordered_map<std::vector<int>, std::vector<int>, IntVectorHash> static_index_;
   std::unordered_map<std::vector<int>, int, IntVectorHash> atom_ids_;
   std::vector<pddl::Atom> atoms_;
@@ -794,8 +805,9 @@ class Grounder {
 
 }  // namespace
 
-GroundTask ground(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded_actions) {
-  return Grounder(task, budget, excluded_actions).run();
+GroundTask ground(const pddl::Task& task, Budget* budget, const std::vector<std::string>& excluded_actions,
+                  const std::vector<std::string>& allowed_actions) {
+  return Grounder(task, budget, excluded_actions, allowed_actions).run();
 }
 
 }  // namespace ff

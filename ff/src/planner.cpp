@@ -63,7 +63,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
     result.parse_time = seconds_since(clock);
     clock = std::chrono::steady_clock::now();
     grounding = true;
-    task = ground(lifted, &budget, options.excluded_actions);
+    task = ground(lifted, &budget, options.excluded_actions, options.allowed_actions);
     result.warnings.insert(result.warnings.end(), task.warnings.begin(), task.warnings.end());
   } catch (const Error& e) {
     return stop(PlanStatus::InputError, e.what());

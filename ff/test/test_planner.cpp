@@ -453,6 +453,24 @@ TEST(Planner, ExcludedGroundActionsAreNotUsed) {
   EXPECT_NE(std::find(none.warnings.begin(), none.warnings.end(), "no ground action 'FLY A B' to exclude"), none.warnings.end());
 }
 
+// Issue 25, item 2: a TAMP client allows only the ground actions its configuration binds; a replan
+// takes a bound way round, or there is none. Names that are no ground action are no warning.
+TEST(Planner, OnlyAllowedGroundActionsAreUsed) {
+  const std::string& domain = test::kRoadsDomain;
+  const std::string& problem = test::kRoadsProblem;
+  PlanOptions o;
+  o.allowed_actions = {"drive a c", "DRIVE  C B", "DRIVE B A", "FLY A B"};  // DRIVE A B is not bound
+  const PlanResult around = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(around.plan, (std::vector<std::string>{"DRIVE A C", "DRIVE C B"})) << around.message;
+  EXPECT_TRUE(around.warnings.empty()) << around.warnings.front();
+  o.excluded_actions = {"DRIVE C B"};  // with exclusions: nothing bound is left
+  const PlanResult none = plan_and_validate(domain, problem, o);
+  EXPECT_EQ(none.status, PlanStatus::Unsolvable) << none.message;
+  o = PlanOptions();
+  o.allowed_actions = {"DRIVE A B", "DRIVE A C"};
+  EXPECT_EQ(plan_and_validate(domain, problem, o).plan, std::vector<std::string>{"DRIVE A B"});
+}
+
 // Issue 24, item 5: names that match nothing give a few short warnings and a count, quickly.
 TEST(Planner, ManyOrHugeExcludedNamesGiveAFewShortWarnings) {
   const std::string& domain = test::kRoadsDomain;

@@ -66,12 +66,7 @@ def bind(config: Config, step: str, handlers: Dict[str, type], domain_actions: D
     parameters = domain_actions.get(kind, [])
     matches = []
     for a in elements:
-        try:
-            served = handler.serves(a, element_arguments(a, handler.roles, parameters), args)
-        except ConfigError as e:
-            raise ConfigError(f"{config.file}:{a.line}: {e}")
-        if served is not None:
-            matches.append(served)
+        matches += [served for arguments, served in _variants(config, handler, a, parameters) if arguments == args]
     if len(matches) > 1:
         raise ConfigError(f"{config.file}: the plan step '{step}' is bound by more than one element, at lines "
                           f"{', '.join(str(a.line) for a in matches)}: keep one")
@@ -80,6 +75,25 @@ def bind(config: Config, step: str, handlers: Dict[str, type], domain_actions: D
         raise ConfigError(f"{config.file}: no action element <{words[0].capitalize()}> with arguments {' '.join(args)} "
                           f"for the plan step '{step}'" + (f" (the <{elements[0].tag}> elements bind: {known})" if elements else ""))
     return matches[0], handler
+
+
+def _variants(config, handler, action, parameters):
+    """handler.variants of the element, its arguments read by its roles; errors at its line."""
+    try:
+        return handler.variants(action, element_arguments(action, handler.roles, parameters))
+    except ConfigError as e:
+        raise ConfigError(f"{config.file}:{action.line}: {e}")
+
+
+def bound_steps(config: Config, handlers: Dict[str, type], domain_actions: Dict[str, list]) -> List[str]:
+    """Every ground action ("PICK TIAGO REDCAN COUNTERA") some element of a registered action type
+    binds: the only steps a plan may hold for the configuration to execute it."""
+    steps = []
+    for a in config.actions:
+        handler = handlers.get(a.kind)
+        if handler is not None:
+            steps += [" ".join([a.kind.upper()] + arguments) for arguments, _ in _variants(config, handler, a, domain_actions.get(a.kind, []))]
+    return list(dict.fromkeys(steps))
 
 
 def unbound_tags(config: Config, handlers) -> List[Action]:

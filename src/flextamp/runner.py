@@ -24,7 +24,7 @@ from typing import Callable, List, Optional
 
 from flextamp import actions
 from flextamp.actions import Step, StepReport
-from flextamp.binding import bind, role_order, unbound_tags
+from flextamp.binding import bind, bound_steps, role_order, unbound_tags
 from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
@@ -164,11 +164,18 @@ class TampRunner:
                 self._validated.add(key)
         return steps
 
+    @functools.cached_property
+    def bound_steps(self) -> List[str]:
+        """The ground actions the configuration binds: the only ones the task planner may use."""
+        return bound_steps(self.config, self.handlers, self.domain.actions)
+
     def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=()):
-        """A plan; when replanning, ff is given the ground actions to leave out, the executed prefix
+        """A plan of steps the configuration binds (ff is told which: a plan of others could not be
+        executed); when replanning, ff is given the ground actions to leave out, the executed prefix
         (kept: the plan goes on from where it led) and the facts learned along it."""
         start = time.monotonic()
-        replanning = {k: list(v) for k, v in (("exclude", exclude), ("prefix", prefix), ("facts", facts)) if v}
+        replanning = {k: list(v) for k, v in (("allowed", self.bound_steps), ("exclude", exclude), ("prefix", prefix),
+                                              ("facts", facts)) if v}
         plan = self.task_planner(problem, domain, **replanning)
         elapsed = time.monotonic() - start
         self.task_planning_time += elapsed

@@ -3,7 +3,8 @@
 The client parses no PDDL: `describe` asks ff what the domain declares, and a replan is the
 original files with the executed prefix (the plan steps already done, which ff applies to the
 initial state before it searches), the facts learned along it and the ground actions to leave out,
-all request fields; the plan answered holds the steps after the prefix. The original /FFPlan
+all request fields, as is the set of ground actions the configuration binds (the only ones a plan
+may use); the plan answered holds the steps after the prefix. The original /FFPlan
 service can do none of this: the client needs ff_node. domain and problem are file paths (ff_node
 would take PDDL text too, by ff::pddl::is_text). A failure is classified by PlanPDDL's status
 (errors.planning_failure). Each call has a deadline (`timeout`), and PlanPDDL is given that much
@@ -25,10 +26,11 @@ class TaskPlanner:
         self._plan = rospy.ServiceProxy(f"{namespace}/PlanPDDL", srv.PlanPDDL, persistent=True)
         self._describe = rospy.ServiceProxy(f"{namespace}/DescribeDomain", srv.DescribeDomain, persistent=True)
 
-    def __call__(self, problem, domain, exclude=(), prefix=(), facts=()):
-        """The plan's steps after the prefix; facts: (number of prefix steps after which it holds, atom)."""
+    def __call__(self, problem, domain, allowed=(), exclude=(), prefix=(), facts=()):
+        """The plan's steps after the prefix, of the allowed ground actions only (empty: any);
+        facts: (number of prefix steps after which it holds, atom)."""
         response = self._call(self._plan, domain=domain, problem=problem, time_limit=self._timeout, search="",
-                              exclude=list(exclude), prefix=list(prefix), facts=[f for _, f in facts],
+                              allowed=list(allowed), exclude=list(exclude), prefix=list(prefix), facts=[f for _, f in facts],
                               fact_steps=[k for k, _ in facts])
         if not response.success:
             raise planning_failure(response.status, response.message, problem)

@@ -34,6 +34,9 @@ struct PlanOptions {
   // Ground actions the plan must not use ("PICK TIAGO REDCAN COUNTERA", any case): what a TAMP
   // client found geometrically infeasible.
   std::vector<std::string> excluded_actions;
+  // The only ground actions the plan may use (same form); empty: every one. What a TAMP client's
+  // configuration binds to geometry: a plan of other steps could not be executed.
+  std::vector<std::string> allowed_actions;
   // The steps already done ("ACTION ARG ...", as a plan writes them): applied in order to the
   // initial state, each of which must be applicable, and the search starts from the state they
   // reach; the plan holds the steps after them (a TAMP client replanning after a failure).

@@ -40,7 +40,9 @@ struct GroundTask {
 // complementary facts, disjunctions split, then only relaxed-reachable facts and actions kept.
 // Throws ff::Error when a formula's disjunctive normal form grows past 100,000 disjuncts, and
 // LimitReached when the budget (may be null) runs out. Ground actions named in excluded_actions
-// ("PICK TIAGO REDCAN COUNTERA", any case and spacing) are left out.
-GroundTask ground(const pddl::Task& task, Budget* budget = nullptr, const std::vector<std::string>& excluded_actions = {});
+// ("PICK TIAGO REDCAN COUNTERA", any case and spacing) are left out, and so, when allowed_actions
+// is not empty, are those it does not name.
+GroundTask ground(const pddl::Task& task, Budget* budget = nullptr, const std::vector<std::string>& excluded_actions = {},
+                  const std::vector<std::string>& allowed_actions = {});
 
 }  // namespace ff

@@ -22,7 +22,7 @@ import importlib
 import importlib.util
 import os
 from dataclasses import dataclass
-from typing import Dict, Iterator, List, Optional
+from typing import Dict, Iterator, List, Tuple
 
 from flextamp.config import Action
 from flextamp.errors import ConfigError, MotionError
@@ -74,9 +74,10 @@ class ActionHandler:
         self.where = action.where(run.config.file)
 
     @classmethod
-    def serves(cls, action: Action, arguments: List[str], step_arguments: List[str]) -> Optional[Action]:
-        """The element (or a variant of it) standing for a step with these arguments, else None."""
-        return action if arguments == step_arguments else None
+    def variants(cls, action: Action, arguments: List[str]) -> List[Tuple[List[str], Action]]:
+        """(plan-step arguments, element) for each step the element stands for, given its own
+        arguments: by default only that step, as written."""
+        return [(arguments, action)]
 
     def validate(self):
         """What the motion server can check before planning: the control file, the robot, and

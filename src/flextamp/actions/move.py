@@ -11,13 +11,13 @@ class Move(ActionHandler):
     roles = ("robot", "region_from", "region_to")
 
     @classmethod
-    def serves(cls, action, arguments, step_arguments):
-        if arguments == step_arguments:
-            return action
-        if len(arguments) == len(step_arguments) == 3 and arguments == [step_arguments[0], step_arguments[2], step_arguments[1]] \
-                and len(action.confs) == 2:
-            return dataclasses.replace(action, confs=action.confs[::-1])
-        return None
+    def variants(cls, action, arguments):
+        """The move as written and, with its two configurations, the move back."""
+        forth = [(arguments, action)]
+        if len(arguments) != 3 or len(action.confs) != 2:
+            return forth
+        robot, there, back = arguments
+        return forth + [([robot, back, there], dataclasses.replace(action, confs=action.confs[::-1]))]
 
     def validate(self):
         if len(self.action.confs) != 2:

@@ -19,8 +19,9 @@ class FakePlanner:
         self.plans, self.excludes, self.domain = list(plans), excludes, domain
         self.requests, self.described = [], []
 
-    def __call__(self, problem, domain, exclude=(), prefix=(), facts=()):
-        self.requests.append(dict(problem=problem, domain=domain, exclude=list(exclude), prefix=list(prefix), facts=list(facts)))
+    def __call__(self, problem, domain, allowed=(), exclude=(), prefix=(), facts=()):
+        self.requests.append(dict(problem=problem, domain=domain, allowed=list(allowed), exclude=list(exclude),
+                                  prefix=list(prefix), facts=list(facts)))
         return self.plans.pop(0) if self.plans else None
 
     def describe(self, domain):

@@ -19,6 +19,9 @@ PLAN = ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB", "PLACE TIA
 REGION, LATERAL, TOP = (0.1, 0.2), (0.3, 0.4), (0.5, 0.6)            # Pick at counter A (arm.cntr)
 PLACE_LATERAL, PLACE_TOP = (0.7, 0.8), (0.9, 1.0)                     # Place at counter B
 GREEN_TOP, GREEN_AWAY = (0.11, 0.12), (0.13, 0.14)
+# The ground actions the configuration of write() binds, the Move back included.
+BOUND = ["PICK TIAGO REDCAN COUNTERA", "PICK TIAGO GREENCAN COUNTERA", "PLACE TIAGO GREENCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB",
+         "MOVE TIAGO COUNTERA COUNTERB", "MOVE TIAGO COUNTERB COUNTERA"]
 
 
 def manipulation(tag, obj, kautham, region, grasps):
@@ -28,7 +31,7 @@ def manipulation(tag, obj, kautham, region, grasps):
             f'<Cont>arm.cntr</Cont><Regioncontrols>0.1 0.2</Regioncontrols>{confs}</{tag}>')
 
 
-def write(tmp_path, feedback=""):
+def write(tmp_path, feedback="", extra=""):
     shutil.copy(DEMO / "domain.pddl", tmp_path / "d.pddl")
     shutil.copy(DEMO / "redcan_a_to_b.pddl", tmp_path / "p.pddl")
     (tmp_path / "k.xml").write_text("<Problem/>")
@@ -46,7 +49,7 @@ def write(tmp_path, feedback=""):
     <Object name="GREENCAN" kthname="greencan">0.7 0 0.9 0 0 1 0</Object>
     <Robot name="TIAGO" controlfile="base.cntr">0.5 0.5 0</Robot>
   </Initial></States>
-  <Actions>{"".join(actions)}</Actions>
+  <Actions>{"".join(actions)}{extra}</Actions>
   {feedback}
 </Config>
 """)
@@ -152,8 +155,8 @@ def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first
     run, lines = runner(write(tmp_path, OBSTRUCTS), blocked(), planner)
     result = run.run()
     request = planner.requests[1]   # the configuration's own files, the fact where it was learned
-    assert request == dict(problem=str(tmp_path / "p.pddl"), domain=str(tmp_path / "d.pddl"), exclude=[], prefix=[],
-                           facts=[(0, "(OBSTRUCTS GREENCAN REDCAN)")])
+    assert request == dict(problem=str(tmp_path / "p.pddl"), domain=str(tmp_path / "d.pddl"), allowed=BOUND, exclude=[],
+                           prefix=[], facts=[(0, "(OBSTRUCTS GREENCAN REDCAN)")])
     assert planner.described == [str(tmp_path / "d.pddl")]   # once in the run, replanning included
     assert result.plan == new_plan and run.replans == 1
     assert [r.choice for r in result.reports][:3] == ["grasp 'top'", "placement 'top'", "grasp 'lateral'"]
@@ -161,6 +164,41 @@ def test_an_obstruction_fact_is_learned_and_the_new_plan_moves_the_blocker_first
                for line in lines)
     assert [p.outcome for p in run.plans] == ["failed at step 1 (PICK TIAGO REDCAN COUNTERA)", "solved"]
     assert run.plans[1].learned == ["(OBSTRUCTS GREENCAN REDCAN)"]
+
+
+class ChoosesAmongPlans(Planner):
+    """A task planner with several plans to each request, best first, that answers the first made
+    only of allowed ground actions (all of them when none is given), as ff does."""
+
+    def __call__(self, problem, domain, allowed=(), **replanning):
+        alternatives = self.plans.pop(0)
+        self.plans.insert(0, next((p for p in alternatives if not allowed or set(p) <= set(allowed)), None))
+        return super().__call__(problem, domain, allowed=allowed, **replanning)
+
+
+def test_the_task_planner_is_given_only_ground_actions_the_configuration_binds(tmp_path):
+    # issue 25: after a step failed, a replan through counter C, which no element binds, was
+    # answered, and the run ended with a configuration error
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = motion.collisions[PLACE_TOP] = ("redcan (attached) collides with glassB", "glassB")
+    back = manipulation("Place", "REDCAN", "redcan", "COUNTERA", [("back", (0.15, 0.16))])
+    through_c = ["MOVE TIAGO COUNTERB COUNTERC", "PLACE TIAGO REDCAN COUNTERC"]
+    back_to_a = ["MOVE TIAGO COUNTERB COUNTERA", "PLACE TIAGO REDCAN COUNTERA"]
+    planner = ChoosesAmongPlans([PLAN], [through_c, back_to_a], excludes=True)
+    run, _ = runner(write(tmp_path, extra=back), motion, planner)
+    result = run.run()
+    bound = BOUND + ["PLACE TIAGO REDCAN COUNTERA"]
+    assert [r["allowed"] for r in planner.requests] == [bound, bound]
+    assert result.plan == PLAN[:2] + back_to_a and run.replans == 1
+
+
+def test_with_no_bound_alternative_the_replan_finds_no_plan(tmp_path):
+    motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
+    motion.collisions[PLACE_LATERAL] = motion.collisions[PLACE_TOP] = ("redcan (attached) collides with glassB", "glassB")
+    planner = ChoosesAmongPlans([PLAN], [["MOVE TIAGO COUNTERB COUNTERC", "PLACE TIAGO REDCAN COUNTERC"]], excludes=True)
+    run, _ = runner(write(tmp_path), motion, planner)
+    with pytest.raises(StepFailure, match=r"gave up: no task plan once it learned exclude PLACE TIAGO REDCAN COUNTERB"):
+        run.run()
 
 
 def test_without_feedback_rules_the_failed_ground_action_is_excluded(tmp_path):
