@@ -17,6 +17,9 @@ from roslib.packages import find_node
 
 from flextamp.errors import ConfigError
 from flextamp.pddl import Domain
+from flextamp import actions
+from flextamp.binding import bound_steps
+from flextamp.config import read_config
 from flextamp.srv import DescribeDomain, Plan, PlanPDDL
 from flextamp.taskplanner import TaskPlanner
 
@@ -139,6 +142,21 @@ class FFNodeTest(unittest.TestCase):
                 self.assertTrue(valid, message)
             else:
                 self.assertEqual(other.status, "unsolvable", other.message)
+
+    def test_a_replan_uses_only_the_ground_actions_the_configuration_binds(self):
+        # issue 25: with the move there excluded, ff went round by a counter C no <Move> binds
+        config = read_config(os.path.join(PKG, "demo/tiago_kitchen/configs/1_redcan_a_to_b.xml"))
+        planner = TaskPlanner(timeout=10)
+        allowed = bound_steps(config, actions.HANDLERS, planner.describe(config.domain).actions)
+        self.assertIn("MOVE TIAGO COUNTERB COUNTERA", allowed)   # the Move back, as the client binds it
+        with open(REDCAN) as f:
+            three_counters = f.read().replace("countera counterb - location", "countera counterb counterc - location")
+        exclude = ["MOVE TIAGO COUNTERA COUNTERB"]
+        around = planner(three_counters, DOMAIN, exclude=exclude)
+        self.assertIn("MOVE TIAGO COUNTERA COUNTERC", around)
+        self.assertLessEqual(set(planner(three_counters, DOMAIN, allowed=allowed)), set(allowed))
+        res = self.plan_pddl(domain=DOMAIN, problem=three_counters, exclude=exclude, allowed=allowed)
+        self.assertEqual(res.status, "unsolvable", res.message)
 
     def call_in_thread(self, **request):
         """Calls PlanPDDL on its own connection in a thread; returns (thread, results list)."""
