@@ -159,6 +159,7 @@ class FFNode {
       ff::Budget reading(default_time_limit_, memory_limit_mb_);
       ff::pddl::Task task;
       ff::pddl::parse_domain(text_of(req.domain, reading), name_of(req.domain, "<domain>"), task, &reading);
+      if (!req.problem.empty()) ff::pddl::parse_problem(text_of(req.problem, reading), name_of(req.problem, "<problem>"), task, &reading);
       describe(task, res);
       res.success = true;
       res.message = "domain " + task.domain_name + ": " + std::to_string(task.actions.size()) + " actions, " +
@@ -200,6 +201,11 @@ class FFNode {
         signature.parameter_types.push_back(type_text(task, a.variables[i].types));
       }
       res.actions.push_back(signature);
+    }
+    for (const ff::pddl::Atom& atom : task.init) {
+      std::string text = "(" + task.predicates[atom.predicate].name;
+      for (int o : atom.args) text += " " + task.objects[o].name;
+      res.init.push_back(text + ")");
     }
   }
 

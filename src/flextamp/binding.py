@@ -8,6 +8,7 @@ attribute values in document order (the ROS 2 client's rule, for actions of any 
 """
 from typing import Dict, List, Sequence, Tuple
 
+from flextamp.actions import ActionHandler
 from flextamp.config import Action, Config
 from flextamp.errors import ConfigError
 
@@ -86,13 +87,14 @@ def _variants(config, handler, action, parameters):
 
 
 def bound_steps(config: Config, handlers: Dict[str, type], domain_actions: Dict[str, list]) -> List[str]:
-    """Every ground action ("PICK TIAGO REDCAN COUNTERA") some element of a registered action type
-    binds: the only steps a plan may hold for the configuration to execute it."""
+    """Every ground action ("PICK TIAGO REDCAN COUNTERA") some element binds: the only steps a plan
+    may hold for the configuration to execute it. An element whose action type is not registered
+    stands for its attribute values in document order, so that a plan using it is refused naming
+    the missing type (not found unsolvable)."""
     steps = []
     for a in config.actions:
-        handler = handlers.get(a.kind)
-        if handler is not None:
-            steps += [" ".join([a.kind.upper()] + arguments) for arguments, _ in _variants(config, handler, a, domain_actions.get(a.kind, []))]
+        handler = handlers.get(a.kind, ActionHandler)
+        steps += [" ".join([a.kind.upper()] + arguments) for arguments, _ in _variants(config, handler, a, domain_actions.get(a.kind, []))]
     return list(dict.fromkeys(steps))
 
 

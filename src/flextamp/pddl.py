@@ -25,3 +25,4 @@ class Domain:
     actions: Dict[str, List[Tuple[str, str]]]               # action -> [(parameter name without '?', type)], in order
     predicates: Dict[str, int]                              # predicate -> number of arguments
     types: Dict[str, str] = field(default_factory=dict)     # type -> its parent ("" for object)
+    initial: List[List[str]] = field(default_factory=list)  # with a problem: its initial atoms, ["in", "redcan", "countera"]

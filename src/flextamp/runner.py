@@ -29,6 +29,7 @@ from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
 from flextamp.pddl import Domain
+from flextamp.regions import check_initial_state
 from flextamp.taskfile import Segment
 
 
@@ -143,8 +144,9 @@ class TampRunner:
 
     @functools.cached_property
     def domain(self) -> Domain:
-        """What the configuration's domain declares, as the task planner reads it (asked once)."""
-        return self.task_planner.describe(self.config.domain)
+        """What the configuration's domain declares and its problem's initial state, as the task
+        planner reads them (asked once)."""
+        return self.task_planner.describe(self.config.domain, self.config.problem)
 
     def bind_plan(self, plan, validated=0):
         """One handler per plan step, every one from `validated` on validated: before any motion is
@@ -201,6 +203,7 @@ class TampRunner:
             check_rules(self.config.feedback, self.config.file, self.handlers, self.domain.actions, self.domain.predicates)
         plan = self._task_plan(self.config.problem, self.config.domain)
         steps = self.bind_plan(plan)
+        check_initial_state(self.config, self.motion, self.domain.initial)
         if initial is None:
             objects = self.apply_initial_state()   # validating the steps moved the robots
         else:

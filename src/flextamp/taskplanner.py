@@ -13,7 +13,7 @@ import rospy
 
 from flextamp import deadline, srv
 from flextamp.errors import ConfigError, ServerLost, planning_failure
-from flextamp.pddl import Domain
+from flextamp.pddl import Domain, ground_fact
 
 
 class TaskPlanner:
@@ -36,13 +36,14 @@ class TaskPlanner:
             raise planning_failure(response.status, response.message, problem)
         return list(response.plan)
 
-    def describe(self, domain) -> Domain:
-        response = self._call(self._describe, domain=domain)
+    def describe(self, domain, problem="") -> Domain:
+        """What the domain declares and, given a problem, the problem's initial state."""
+        response = self._call(self._describe, domain=domain, problem=problem)
         if not response.success:
-            raise ConfigError(f"{response.message} (the PDDL domain named by the configuration)")
+            raise ConfigError(f"{response.message} (the PDDL {'domain or problem' if problem else 'domain'} named by the configuration)")
         return Domain(actions={a.name: list(zip(a.parameters, a.parameter_types)) for a in response.actions},
                       predicates=dict(zip(response.predicates, response.predicate_arities)),
-                      types=dict(zip(response.types, response.type_parents)))
+                      types=dict(zip(response.types, response.type_parents)), initial=[ground_fact(a) for a in response.init])
 
     def _call(self, service, **request):
         try:

@@ -225,6 +225,16 @@ class FFNodeTest(unittest.TestCase):
     def test_the_client_learns_what_the_demo_domain_declares_as_its_tests_describe_it(self):
         self.assertEqual(TaskPlanner(timeout=10).describe(DOMAIN), fake_planner().KITCHEN)
 
+    def test_describe_domain_gives_a_problems_initial_state(self):
+        res = self.describe(domain=DOMAIN, problem=REDCAN)
+        self.assertTrue(res.success, res.message)
+        self.assertEqual(res.init, ["(at tiago countera)", "(in redcan countera)", "(in greencan countera)", "(handempty)"])
+        self.assertEqual(TaskPlanner(timeout=10).describe(DOMAIN, REDCAN).initial[1], ["in", "redcan", "countera"])
+        self.assertEqual(self.describe(domain=DOMAIN).init, [])
+        refused = self.describe(domain=DOMAIN, problem=MALFORMED)
+        self.assertFalse(refused.success)
+        self.assertIn("malformed_domain.pddl:", refused.message)
+
     def test_describe_domain_gives_types_unions_and_untyped_parameters_in_order(self):
         text = ("; untyped ?y, a union for ?x\n(define (domain e) (:requirements :typing) (:types a b - object c - a)"
                 " (:predicates (p ?x - (either a b)) (q)) (:action go :parameters (?x - (either a b) ?y) :effect (q)))")

@@ -24,6 +24,6 @@ class FakePlanner:
                                   prefix=list(prefix), facts=list(facts)))
         return self.plans.pop(0) if self.plans else None
 
-    def describe(self, domain):
+    def describe(self, domain, problem=""):
         self.described.append(domain)
         return self.domain
