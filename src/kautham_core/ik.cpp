@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include <ompl/util/RandomNumbers.h>
 
@@ -24,6 +27,46 @@ Eigen::Matrix<double, 6, 1> pose_error(const Eigen::Isometry3d& target, const Ei
   const Eigen::AngleAxisd r(target.linear() * current.linear().transpose());
   e.tail<3>() = r.angle() * r.axis();
   return e;
+}
+
+// Where the part of the chain that the active controls move hangs from, and how far from there
+// the link's origin can be: the sum of the chain's link lengths (a prismatic joint's with its whole
+// travel). Infinite when the root moves (the base is among the controls) or a prismatic joint has
+// no limits.
+struct ArmReach {
+  int anchor_link = 0;
+  Eigen::Vector3d anchor = Eigen::Vector3d::Zero();  // its world position at the seed
+  double reach = std::numeric_limits<double>::infinity();
+};
+
+ArmReach arm_reach(const Scene& scene, int robot, int link, const Eigen::VectorXd& seed, const std::vector<bool>& moves_link) {
+  const RobotModel& model = scene.robot(robot);
+  std::vector<RobotState> states;
+  std::vector<Eigen::Isometry3d> at_seed, probed;
+  scene.states_from_controls(seed.data(), states);
+  model.forward(states[robot].root, states[robot].joints.data(), at_seed);
+  std::vector<bool> moves(model.links.size(), false);
+  for (int j = 0; j < seed.size(); ++j) {
+    if (!moves_link[j]) continue;
+    Eigen::VectorXd probe = seed;
+    probe[j] = probe[j] < 0.5 ? probe[j] + 0.05 : probe[j] - 0.05;
+    scene.states_from_controls(probe.data(), states);
+    model.forward(states[robot].root, states[robot].joints.data(), probed);
+    for (size_t l = 0; l < moves.size(); ++l) moves[l] = moves[l] || !probed[l].isApprox(at_seed[l], 1e-12);
+  }
+  ArmReach arm;
+  if (moves[0]) return arm;
+  double reach = 0;
+  for (int l = link; l > 0 && moves[l]; l = model.links[l].parent) {
+    const Link& k = model.links[l];
+    const bool unlimited = k.type == JointType::Prismatic && k.lower == 0 && k.upper == 0;
+    if (unlimited) return arm;
+    reach += k.joint_origin.translation().norm() + (k.type == JointType::Prismatic ? std::max(std::abs(k.lower), std::abs(k.upper)) : 0);
+    arm.anchor_link = k.parent;
+  }
+  arm.anchor = at_seed[arm.anchor_link].translation();
+  arm.reach = reach;
+  return arm;
 }
 
 }  // namespace
@@ -58,6 +101,15 @@ IKResult solve_ik(const Scene& scene, const IKRequest& req) {
     probe[j] = probe[j] < 0.5 ? probe[j] + 0.05 : probe[j] - 0.05;
     const Eigen::Isometry3d moved = link_pose(scene, req.robot, req.link, probe.data());
     moves_link[j] = !moved.isApprox(at_seed, 1e-12);
+  }
+  const ArmReach arm = arm_reach(scene, req.robot, req.link, x, moves_link);
+  const double away = (req.target.translation() - arm.anchor).norm();
+  if (away > arm.reach + req.position_tolerance) {
+    char text[256];
+    std::snprintf(text, sizeof text, "the target is %.3f m from %s, %.3f m beyond the arm's reach of %.3f m (the sum of its link lengths from there)",
+                  away, scene.robot(req.robot).links[arm.anchor_link].name.c_str(), away - arm.reach, arm.reach);
+    result.message = text;
+    return result;
   }
   while (std::chrono::steady_clock::now() < deadline) {
     ++result.attempts;

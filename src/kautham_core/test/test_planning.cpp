@@ -130,12 +130,18 @@ TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
     EXPECT_GE(c, 0.0);
     EXPECT_LE(c, 1.0);
   }
-  // Out of reach: 3 m above the robot.
+  // Out of reach, 3 m above the robot: refused at once with the distance (issue 25, item 10), not
+  // after the whole budget.
   request.target.translation() = Eigen::Vector3d(0.25, 0, 3.5);
-  request.time_budget = 0.3;
+  request.time_budget = 10;  // never spent: the bound refuses it first
   const IKResult far = solve_ik(scene, request);
   EXPECT_FALSE(far.found);
-  EXPECT_NE(far.message.find("no solution within"), std::string::npos);
+  EXPECT_EQ(far.attempts, 0) << far.message;
+  EXPECT_NE(far.message.find("m beyond the arm's reach of"), std::string::npos) << far.message;
+  // Just within the bound (a point of the sphere it draws) the search runs.
+  request.time_budget = 0.2;
+  request.target.translation() = link_pose(scene, 0, 3, q.init.data()).translation() + Eigen::Vector3d(0, 0, 0.5);  // 3: torso_fixed_link, where the arm hangs from
+  EXPECT_GT(solve_ik(scene, request).attempts, 0);
 }
 
 // The restarts draw from OMPL's random numbers: the session's seed (the node's ~seed) repeats an IK
