@@ -57,6 +57,7 @@ class Action:
     grasp_transforms: List[Tuple[str, List[float]]] = field(default_factory=list)  # (name, x y z qx qy qz qw)
     pose_region: Optional[List[float]] = None      # world xmin xmax ymin ymax z qx qy qz qw (written ... z ax ay az angle)
     confs: List[List[float]] = field(default_factory=list)                          # Move: from, to
+    lines: Dict[str, int] = field(default_factory=dict)   # child tag -> the line of its first element
 
     @property
     def kind(self):
@@ -182,6 +183,7 @@ def _action(element, file, warnings) -> Action:
     move_slots = {}
     for child in elements(element):
         tag = child.tag
+        a.lines.setdefault(tag, child.sourceline)
         if tag == "Obj":
             a.obj = (child.text or "").strip()
         elif tag == "Rob":

@@ -95,9 +95,13 @@ class ActionHandler:
         for name, controls in vectors:
             if controls is not None:
                 try:
-                    motion.collision(controls)
+                    collision = motion.collision(controls)
                 except MotionError as e:
                     raise ConfigError(f"{self.where} {name}: {e}")
+                # Every motion of the step starts and ends at the region: in collision, none can.
+                if collision and name == "Regioncontrols":
+                    raise ConfigError(f"{self.run.config.file}:{a.lines[name]}: <Regioncontrols> of {self.where}: the robot's "
+                                      f"configuration at the region is in collision: {collision}")
 
     def plan(self) -> StepReport:
         raise NotImplementedError(f"{type(self).__name__}.plan")

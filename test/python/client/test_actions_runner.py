@@ -255,3 +255,14 @@ def test_an_action_module_that_cannot_be_loaded_is_named(tmp_path):
         assert actions.HANDLERS["wave2"] is ActionHandler
     finally:
         del actions.HANDLERS["wave2"]
+
+
+def test_region_controls_in_collision_are_a_configuration_error_naming_the_pair(tmp_path):
+    # issue 25, item 11: every motion of the step starts there; the run used to replan and exit 1
+    motion = FakeMotion()
+    motion.collisions[(0.1, 0.2)] = ("tiago/arm_4_link collides with counterA", "counterA")
+    with pytest.raises(ConfigError, match=r"c.xml:11: <Regioncontrols> of .*c.xml:9: <Pick robot=\"TIAGO\" object=\"REDCAN\" "
+                                          r"region=\"COUNTERA\">: the robot's configuration at the region is in collision: "
+                                          r"tiago/arm_4_link collides with counterA"):
+        runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]

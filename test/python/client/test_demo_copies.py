@@ -36,7 +36,7 @@ def task(path):
     actions = {}
     for a in c.actions:
         key = (a.kind, tuple(element_arguments(a, HANDLERS[a.kind].roles, domain.get(a.kind, []))))
-        actions[key] = dataclasses.replace(a, attributes={}, line=0, obj=a.obj and obstacle(a.obj),
+        actions[key] = dataclasses.replace(a, attributes={}, line=0, lines={}, obj=a.obj and obstacle(a.obj),
                                            control_file=os.path.realpath(a.control_file))
     return files, objects, [(r.name, os.path.realpath(r.control_file), r.controls) for r in c.robots], actions
 
