@@ -9,7 +9,7 @@ import math
 import os
 import stat
 from dataclasses import dataclass, field
-from typing import Dict, List, Optional, Tuple
+from typing import Dict, List, Optional, Tuple, Union
 
 from lxml import etree
 
@@ -49,7 +49,7 @@ class Action:
     line: int
     obj: Optional[str] = None                  # Kautham obstacle name, or its index as written
     robot: int = 0
-    link: Optional[int] = None
+    link: Union[int, str, None] = None          # an index, or a link name until the server gives its index
     control_file: str = ""
     region_controls: Optional[List[float]] = None
     grasps: List[Tuple[str, List[float]]] = field(default_factory=list)            # (name, controls)
@@ -188,8 +188,8 @@ def _action(element, file, warnings) -> Action:
             a.obj = (child.text or "").strip()
         elif tag == "Rob":
             a.robot = _index(child, file)
-        elif tag == "Link":
-            a.link = _index(child, file)
+        elif tag == "Link":  # an index, or a link name the motion server resolves (Pick.validate)
+            a.link = _index(child, file) if child.text.strip().isdigit() else child.text.strip()
         elif tag == "Cont":
             a.control_file = (child.text or "").strip()
         elif tag == "Regioncontrols":

@@ -170,6 +170,12 @@ class MotionServer:
         measured = self.gripper(robot, link, controls)
         return measured and measured[0]
 
+    def link_index(self, robot, link, controls):
+        """The index of a link given by name or index (checked at the configuration); None without GetLinkPose."""
+        if not self.has("GetLinkPose"):
+            return None
+        return self._call("GetLinkPose", robot=robot, link=str(link), config=controls).index
+
     def gripper(self, robot, link, controls, obstacle=""):
         """(world pose x y z qx qy qz qw of a link at a configuration, how far its gripper, the link
         and the links below it, is from the obstacle's extent: 0 when in it); None without GetLinkPose."""

@@ -239,7 +239,9 @@ int Session::link(int r, const std::string& name) const {
   const int by_name = scene().robot(r).link_index(name);
   if (by_name >= 0) return by_name;
   if (!name.empty() && name.size() < 12 && std::all_of(name.begin(), name.end(), ::isdigit)) return link(r, std::stoll(name));
-  throw Error("robot " + scene().robot_name(r) + " has no link '" + excerpt(name) + "'");
+  std::string links;
+  for (size_t l = 0; l < scene().robot(r).links.size(); ++l) links += (l ? ", " : "") + std::to_string(l) + " " + scene().robot(r).links[l].name;
+  throw Error("robot " + scene().robot_name(r) + " has no link '" + excerpt(name) + "' (its links, by index: " + links + ")");
 }
 
 void Session::set_obstacle_pose(const std::string& name, const Eigen::Isometry3d& pose) {

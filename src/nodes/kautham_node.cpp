@@ -407,6 +407,7 @@ class KauthamNode {
       const int robot = session_.robot(req.robot), link = session_.link(robot, req.link);
       const std::vector<double> config = doubles(req.config, "config");
       res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, link, config)));
+      res.index = link;
       if (!req.obstacle.empty()) res.gap = session_.gripper_gap(robot, link, req.obstacle, config);
       res.response = true;
     });

@@ -233,6 +233,21 @@ class KauthamNodeTest(unittest.TestCase):
         self.assert_fails(self.call["FindIK"](pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, armType=False, maintSameWrist=False,
                                               conf=init).response, "no IK solution")
 
+    def test_get_link_pose_names_the_index_measures_the_grip_and_lists_the_links(self):
+        # issue 25, items 1 and 9
+        self.open(ARM)
+        init, goal = self.query()
+        res = self.call["GetLinkPose"](robot=0, link="arm_tool_link", config=init, obstacle="")
+        self.assertEqual((res.index, res.gap), (14, 0.0))
+        near = self.call["GetLinkPose"](robot=0, link="14", config=init, obstacle="redcan")
+        self.assertTrue(near.response, self.last_error())
+        self.assertGreater(near.gap, 0.1)   # the arm folded, the gripper away from the can
+        wrong = self.call["GetLinkPose"](robot=0, link="arm_tol_link", config=init, obstacle="")
+        self.assertFalse(wrong.response)
+        self.assertIn("has no link 'arm_tol_link' (its links, by index: 0 base_link, 1 ", wrong.message)
+        self.assertIn("14 arm_tool_link", wrong.message)
+        self.assert_fails(self.call["GetLinkPose"](robot=0, link="14", config=init, obstacle="bluecan").response, "bluecan")
+
     def test_a_path_after_an_obstacle_moves_onto_it_is_planned_again(self):
         self.open(BASE)
         self.assertTrue(self.call["SetQuery"](init=BASE_A, goal=BASE_B).response, self.last_error())
@@ -442,7 +457,8 @@ class KauthamNodeTest(unittest.TestCase):
             thread = threading.Thread(target=another_caller)
             thread.start()
             start = time.monotonic()
-            res = deadline.call(call["FindLinkIK"], 20, pos=[0, 0, 5, 0, 0, 0, 1], robIndx=0, link="arm_tool_link", conf=[],
+            # out of the arm's reach but within the quick bound (1.91 of 1.97 m from torso_fixed_link): searched
+            res = deadline.call(call["FindLinkIK"], 20, pos=[2.0, 0, 0.9, 0, 0, 0, 1], robIndx=0, link="arm_tool_link", conf=[],
                                 time_limit=limit)
             elapsed = time.monotonic() - start
             thread.join()

@@ -36,9 +36,14 @@ class Pick(Manipulation):
             raise ConfigError(f"{self.where}: needs <Obj> (the object) and <Link> (the link it attaches to)")
         _ = self.obj  # an unknown obstacle is a configuration error, found before planning
         try:
-            self.run.motion.link_pose(a.robot, a.link, a.region_controls)
+            index = self.run.motion.link_index(a.robot, a.link, a.region_controls)
         except MotionError as e:
             raise ConfigError(f"{self.where} <Link>{a.link}</Link>: {e}")
+        if index is None and isinstance(a.link, str):
+            raise ConfigError(f"{self.where} <Link>{a.link}</Link>: the motion server has no GetLinkPose to find a link by name: "
+                              "give its index")
+        if index is not None:
+            a.link = index   # what attaching takes
         if a.grasps or a.grasp_transforms:
             return
         if a.pose is not None:

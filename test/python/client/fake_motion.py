@@ -93,6 +93,14 @@ class FakeMotion:
     def link_pose(self, robot, link, controls):
         return self.gripper(robot, link, controls)[0]
 
+    def link_index(self, robot, link, controls):
+        self.robot_pose(robot)
+        index = next((i for i, name in self.links.items() if link in (i, name, str(i))), None)
+        if index is None:
+            raise MotionError(f"GetLinkPose: robot tiago has no link '{link}' (its links, by index: "
+                              + ", ".join(f"{i} {n}" for i, n in sorted(self.links.items())) + ")")
+        return index
+
     def gripper(self, robot, link, controls, obstacle=""):
         self.robot_pose(robot)
         if link not in self.links:

@@ -224,7 +224,9 @@ def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_p
 @pytest.mark.parametrize("edit, message", [
     (dict(kthname="bluecan"), r"c.xml:5: <Object name=\"REDCAN\">: no obstacle 'bluecan' in .*k.xml"),
     (dict(robot_controls="0.5 0.5"), r"c.xml:6: <Robot name=\"TIAGO\">: CheckCollision: config has 2"),
-    (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: no link '99'"),
+    (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: robot tiago has no link '99'"),
+    (dict(pick=pick(link="arm_tol_link")), r"c.xml:\d+: <Pick .*> <Link>arm_tol_link</Link>: GetLinkPose: robot tiago has no link "
+                                            r"'arm_tol_link' \(its links, by index: 15 arm_tool_link\)"),
     (dict(pick=pick(rob=5)), r"c.xml:\d+: <Pick .*> <Rob>5</Rob>: GetRobotPos: no robot 5"),
     (dict(pick=pick().replace("arm.cntr", "nothing.cntr")), r"c.xml:\d+: <Pick .*> <Cont>: SetRobControlsNoQuery: cannot open"),
 ])
@@ -266,3 +268,10 @@ def test_region_controls_in_collision_are_a_configuration_error_naming_the_pair(
                                           r"tiago/arm_4_link collides with counterA"):
         runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_link_by_name_attaches_by_its_index(tmp_path):
+    # issue 25, item 9
+    motion = FakeMotion()
+    runner(write(tmp_path, pick(link="arm_tool_link")), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert ("attach", 0, 15, "redcan") in motion.calls
