@@ -4,6 +4,8 @@
 #include <urdf_parser/urdf_parser.h>
 #include <console_bridge/console.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -187,6 +189,11 @@ Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, 
 
 RobotModel load_robot_model(const std::string& path, double scale, const std::vector<std::string>& search_dirs) {
   std::string text = read_text_file(path);
+  // urdfdom would refuse the macros as unknown elements, or read a robot without them.
+  const bool xacro_name = path.size() >= 6 && std::equal(path.end() - 6, path.end(), ".xacro", [](char a, char b) { return std::tolower(a) == b; });
+  if (xacro_name || text.find("<xacro:") != std::string::npos)
+    throw Error(path, "", std::string(xacro_name ? "is a xacro file" : "holds xacro macros (<xacro:...>)") +
+                              ", not a URDF: expand it first (rosrun xacro xacro " + path + " > robot.urdf) and name the URDF it writes");
   tinyxml2::XMLDocument doc;
   if (doc.Parse(text.c_str(), text.size()) != tinyxml2::XML_SUCCESS)
     throw Error(path, "line " + std::to_string(doc.ErrorLineNum()), std::string("malformed XML: ") + doc.ErrorName());

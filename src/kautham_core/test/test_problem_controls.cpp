@@ -245,3 +245,21 @@ TEST(ProblemFiles, HomeWithAZeroAxisIsTheIdentity) {
   Scene scene(spec);
   EXPECT_TRUE(scene.robot_home(0).isApprox(Eigen::Isometry3d(Eigen::Translation3d(0.5, 0, 0))));
 }
+
+// Issue 25, item 6: a xacro file (by its name or its macros) is refused with what to run.
+TEST(ProblemFiles, AXacroFileSaysToRunXacroFirst) {
+  TempDir dir;
+  const std::string by_name = dir.write("tiago.urdf.xacro", kTorsoRobot);
+  const std::string by_macros =
+      dir.write("macros.urdf", R"(<robot name="r" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:property name="l" value="1"/><link name="a"/></robot>)");
+  for (const std::string& file : {by_name, by_macros}) {
+    try {
+      load_robot_model(file, 1, {});
+      ADD_FAILURE() << file << " was read";
+    } catch (const Error& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind(file + ": ", 0), 0u) << what;
+      EXPECT_NE(what.find("expand it first (rosrun xacro xacro "), std::string::npos) << what;
+    }
+  }
+}
