@@ -18,6 +18,7 @@ import tempfile
 import time
 import unittest
 
+import rosnode
 import rospkg
 import rospy
 import rostest
@@ -152,7 +153,27 @@ class ClientErrorTests:
     def test_grasp_configuration_that_does_not_reach_the_object(self):
         """The can stands elsewhere on counter A: the given grasps would close on air."""
         self.bad(lambda t: t.replace("0.8 -0.05 0.905 0 0 1 0", "0.8 0.5 0.905 0 0 1 0"),
-                 r"lateral: does not reach the object: the link is [\d.]+ m from the object 'redcan'", status=1)
+                 r"lateral: does not hold the object: the gripper \(link 14 and the links below it\) is [\d.]+ m from the object 'redcan'",
+                 status=1)
+
+    def test_the_cans_swapped_the_grasps_hold_nothing(self):
+        """Issue 25, item 1: the given grasps are at the other can, which used to jump into the hand."""
+        swapped = lambda t: t.replace("0.8 -0.05 0.905", "X").replace("0.75 -0.3 0.905", "0.8 -0.05 0.905").replace("X", "0.75 -0.3 0.905")
+        self.bad(swapped, r"lateral: does not hold the object: the gripper \(link 14 and the links below it\) is 0.1\d\d m from the "
+                          r"object 'redcan' \(its extent; at most 0.02 m to hold it\)", status=1)
+
+    def test_an_object_where_the_problem_does_not_put_it_is_named(self):
+        """Issue 25, item 3: the red can on counter B, the problem keeping it on counter A."""
+        self.bad(lambda t: t.replace("0.8 -0.05 0.905 0 0 1 0", "-0.15 1.45 0.905 0 0 1 0"),
+                 r"bad.xml:\d+: <Object name=\"REDCAN\"> stands at \(-0.15, 1.45, 0.905\), [\d.]+ m from the robot's base at COUNTERB "
+                 r".* where the PDDL problem's \(in redcan countera\) puts it", planned=False)
+
+    def test_region_controls_in_collision_name_the_pair(self):
+        """Issue 25, item 11: the arm stretched into counter A at the region."""
+        self.bad(lambda t: t.replace("<Regioncontrols>0 0.0208 0.0854 0.6807 0.9973 0.3884 0.2707 0.5 0.9</Regioncontrols>",
+                                     "<Regioncontrols>0 0.5 0.5 0.5 0.5 0.5 0.5 0.5 0.9</Regioncontrols>", 1),
+                 r"bad.xml:\d+: <Regioncontrols> of .*bad.xml:\d+: <Pick .*>: the robot's configuration at the region is in collision: "
+                 r"tiago/arm_3_link collides with counterA", planned=False)
 
     def test_out_in_a_missing_folder_or_naming_a_directory_is_found_before_planning(self):
         self.bad(lambda t: t, r"--out .*nowhere/task.xml: the folder .*nowhere does not exist", out="nowhere/task.xml", planned=False)
@@ -417,6 +438,17 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         with self.assertRaisesRegex(SceneLost, r"the scene was not yours throughout: your lease lapsed"):
             motion.give_back_scene()
         self.assertIsNone(motion.collision([0.541667, 0.5, 0.0]))  # no lease now: served as any caller
+
+    def test_the_demo_script_uses_the_running_master_and_leaves_its_nodes_alone(self):
+        """Issue 25, item 14: demo.sh started a master of its own at a fixed port, whatever ROS_MASTER_URI said."""
+        tmp = self.folder()
+        result = subprocess.run(["bash", os.path.join(PKG, "scripts", "demo.sh")], capture_output=True, text=True, timeout=600,
+                                env=dict(os.environ, ROS_HOME=tmp))
+        self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+        self.assertIn(f"=== using the ROS master at {os.environ['ROS_MASTER_URI']}", result.stdout)
+        nodes = rosnode.get_node_names()
+        self.assertEqual([n for n in nodes if n.startswith("/demo_")], [], "the demo's nodes are gone, unregistered")
+        self.assertIn("/kautham_node", nodes)
 
     def test_task_planner_killed_while_planning_exits_4(self):
         tmp = self.folder()
