@@ -18,8 +18,8 @@ from flextamp.poses import angle_between, compose, from_axis_angle_pose, inverse
 POSITION_TOLERANCE = 0.02   # m
 ANGLE_TOLERANCE = 0.1       # rad
 # Every grasp (given, or found by IK) holds the object: its gripper, the link and the links below it,
-# is within its extent (the box around its geometry) or at most this far from it. The demo's open
-# fingers stand about 1 cm off a can's side; the can beside it is 0.3 m away.
+# is within its extent (the box around its geometry) or at most this far from it. The demo's grasps
+# measure 0.4 to 1.7 cm (open fingers beside a can); the can beside, 16 cm.
 HOLD_TOLERANCE = 0.02       # m
 
 
