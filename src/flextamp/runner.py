@@ -171,12 +171,28 @@ class TampRunner:
         """The ground actions the configuration binds: the only ones the task planner may use."""
         return bound_steps(self.config, self.handlers, self.domain.actions)
 
-    def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=()):
+    def _first_plan(self):
+        """The first plan, of steps the configuration binds. When there is none, the task planner is
+        asked for any plan: a step of it that no element binds is the configuration error to report
+        (binding names it and what the elements bind); with none either, the first answer stands."""
+        try:
+            return self._task_plan(self.config.problem, self.config.domain)
+        except TaskPlanningError as bound_only:
+            try:
+                plan = self._task_plan(self.config.problem, self.config.domain, only_bound=False)
+            except TaskPlanningError:
+                raise bound_only from None
+            self.bind_plan(plan)   # raises the ConfigError of the first unbound step
+            raise bound_only       # every step bound after all: the restriction was not why
+
+    def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=(), only_bound=True):
         """A plan of steps the configuration binds (ff is told which: a plan of others could not be
-        executed); when replanning, ff is given the ground actions to leave out, the executed prefix
-        (kept: the plan goes on from where it led) and the facts learned along it."""
+        executed; only_bound=False: any plan); when replanning, ff is given the ground actions to
+        leave out, the executed prefix (kept: the plan goes on from where it led) and the facts
+        learned along it."""
         start = time.monotonic()
-        replanning = {k: list(v) for k, v in (("allowed", self.bound_steps), ("exclude", exclude), ("prefix", prefix),
+        allowed = self.bound_steps if only_bound else ()
+        replanning = {k: list(v) for k, v in (("allowed", allowed), ("exclude", exclude), ("prefix", prefix),
                                               ("facts", facts)) if v}
         plan = self.task_planner(problem, domain, **replanning)
         elapsed = time.monotonic() - start
@@ -201,7 +217,7 @@ class TampRunner:
         initial = self._checkpoint()
         if self.config.feedback:
             check_rules(self.config.feedback, self.config.file, self.handlers, self.domain.actions, self.domain.predicates)
-        plan = self._task_plan(self.config.problem, self.config.domain)
+        plan = self._first_plan()
         steps = self.bind_plan(plan)
         check_initial_state(self.config, self.motion, self.domain.initial)
         if initial is None:

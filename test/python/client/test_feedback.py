@@ -192,6 +192,15 @@ def test_the_task_planner_is_given_only_ground_actions_the_configuration_binds(t
     assert result.plan == PLAN[:2] + back_to_a and run.replans == 1
 
 
+def test_with_no_bound_first_plan_the_step_no_element_binds_is_the_configuration_error(tmp_path):
+    through_c = ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERC", "MOVE TIAGO COUNTERC COUNTERB", "PLACE TIAGO REDCAN COUNTERB"]
+    planner = ChoosesAmongPlans([through_c], [through_c])
+    run, _ = runner(write(tmp_path), FakeMotion(), planner)
+    with pytest.raises(ConfigError, match=r"no action element <Move> with arguments TIAGO COUNTERA COUNTERC"):
+        run.run()
+    assert [r["allowed"] for r in planner.requests] == [BOUND, []]   # bound steps only, then any
+
+
 def test_with_no_bound_alternative_the_replan_finds_no_plan(tmp_path):
     motion = FakeMotion(obstacles=("counterA", "redcan", "greencan", "glassB"))
     motion.collisions[PLACE_LATERAL] = motion.collisions[PLACE_TOP] = ("redcan (attached) collides with glassB", "glassB")
