@@ -8,6 +8,7 @@ attribute values in document order (the ROS 2 client's rule, for actions of any 
 """
 from typing import Dict, List, Sequence, Tuple
 
+from flextamp.actions import ActionHandler
 from flextamp.config import Action, Config
 from flextamp.errors import ConfigError
 
@@ -66,12 +67,7 @@ def bind(config: Config, step: str, handlers: Dict[str, type], domain_actions: D
     parameters = domain_actions.get(kind, [])
     matches = []
     for a in elements:
-        try:
-            served = handler.serves(a, element_arguments(a, handler.roles, parameters), args)
-        except ConfigError as e:
-            raise ConfigError(f"{config.file}:{a.line}: {e}")
-        if served is not None:
-            matches.append(served)
+        matches += [served for arguments, served in _variants(config, handler, a, parameters) if arguments == args]
     if len(matches) > 1:
         raise ConfigError(f"{config.file}: the plan step '{step}' is bound by more than one element, at lines "
                           f"{', '.join(str(a.line) for a in matches)}: keep one")
@@ -80,6 +76,26 @@ def bind(config: Config, step: str, handlers: Dict[str, type], domain_actions: D
         raise ConfigError(f"{config.file}: no action element <{words[0].capitalize()}> with arguments {' '.join(args)} "
                           f"for the plan step '{step}'" + (f" (the <{elements[0].tag}> elements bind: {known})" if elements else ""))
     return matches[0], handler
+
+
+def _variants(config, handler, action, parameters):
+    """handler.variants of the element, its arguments read by its roles; errors at its line."""
+    try:
+        return handler.variants(action, element_arguments(action, handler.roles, parameters))
+    except ConfigError as e:
+        raise ConfigError(f"{config.file}:{action.line}: {e}")
+
+
+def bound_steps(config: Config, handlers: Dict[str, type], domain_actions: Dict[str, list]) -> List[str]:
+    """Every ground action ("PICK TIAGO REDCAN COUNTERA") some element binds: the only steps a plan
+    may hold for the configuration to execute it. An element whose action type is not registered
+    stands for its attribute values in document order, so that a plan using it is refused naming
+    the missing type (not found unsolvable)."""
+    steps = []
+    for a in config.actions:
+        handler = handlers.get(a.kind, ActionHandler)
+        steps += [" ".join([a.kind.upper()] + arguments) for arguments, _ in _variants(config, handler, a, domain_actions.get(a.kind, []))]
+    return list(dict.fromkeys(steps))
 
 
 def unbound_tags(config: Config, handlers) -> List[Action]:

@@ -24,11 +24,12 @@ from typing import Callable, List, Optional
 
 from flextamp import actions
 from flextamp.actions import Step, StepReport
-from flextamp.binding import bind, role_order, unbound_tags
+from flextamp.binding import bind, bound_steps, role_order, unbound_tags
 from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
 from flextamp.feedback import check_rules, learned_facts
 from flextamp.pddl import Domain
+from flextamp.regions import check_initial_state
 from flextamp.taskfile import Segment
 
 
@@ -143,8 +144,9 @@ class TampRunner:
 
     @functools.cached_property
     def domain(self) -> Domain:
-        """What the configuration's domain declares, as the task planner reads it (asked once)."""
-        return self.task_planner.describe(self.config.domain)
+        """What the configuration's domain declares and its problem's initial state, as the task
+        planner reads them (asked once)."""
+        return self.task_planner.describe(self.config.domain, self.config.problem)
 
     def bind_plan(self, plan, validated=0):
         """One handler per plan step, every one from `validated` on validated: before any motion is
@@ -164,11 +166,34 @@ class TampRunner:
                 self._validated.add(key)
         return steps
 
-    def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=()):
-        """A plan; when replanning, ff is given the ground actions to leave out, the executed prefix
-        (kept: the plan goes on from where it led) and the facts learned along it."""
+    @functools.cached_property
+    def bound_steps(self) -> List[str]:
+        """The ground actions the configuration binds: the only ones the task planner may use."""
+        return bound_steps(self.config, self.handlers, self.domain.actions)
+
+    def _first_plan(self):
+        """The first plan, of steps the configuration binds. When there is none, the task planner is
+        asked for any plan: a step of it that no element binds is the configuration error to report
+        (binding names it and what the elements bind); with none either, the first answer stands."""
+        try:
+            return self._task_plan(self.config.problem, self.config.domain)
+        except TaskPlanningError as bound_only:
+            try:
+                plan = self._task_plan(self.config.problem, self.config.domain, only_bound=False)
+            except TaskPlanningError:
+                raise bound_only from None
+            self.bind_plan(plan)   # raises the ConfigError of the first unbound step
+            raise bound_only       # every step bound after all: the restriction was not why
+
+    def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=(), only_bound=True):
+        """A plan of steps the configuration binds (ff is told which: a plan of others could not be
+        executed; only_bound=False: any plan); when replanning, ff is given the ground actions to
+        leave out, the executed prefix (kept: the plan goes on from where it led) and the facts
+        learned along it."""
         start = time.monotonic()
-        replanning = {k: list(v) for k, v in (("exclude", exclude), ("prefix", prefix), ("facts", facts)) if v}
+        allowed = self.bound_steps if only_bound else ()
+        replanning = {k: list(v) for k, v in (("allowed", allowed), ("exclude", exclude), ("prefix", prefix),
+                                              ("facts", facts)) if v}
         plan = self.task_planner(problem, domain, **replanning)
         elapsed = time.monotonic() - start
         self.task_planning_time += elapsed
@@ -192,8 +217,9 @@ class TampRunner:
         initial = self._checkpoint()
         if self.config.feedback:
             check_rules(self.config.feedback, self.config.file, self.handlers, self.domain.actions, self.domain.predicates)
-        plan = self._task_plan(self.config.problem, self.config.domain)
+        plan = self._first_plan()
         steps = self.bind_plan(plan)
+        check_initial_state(self.config, self.motion, self.domain.initial)
         if initial is None:
             objects = self.apply_initial_state()   # validating the steps moved the robots
         else:

@@ -17,6 +17,9 @@ from roslib.packages import find_node
 
 from flextamp.errors import ConfigError
 from flextamp.pddl import Domain
+from flextamp import actions
+from flextamp.binding import bound_steps
+from flextamp.config import read_config
 from flextamp.srv import DescribeDomain, Plan, PlanPDDL
 from flextamp.taskplanner import TaskPlanner
 
@@ -140,6 +143,21 @@ class FFNodeTest(unittest.TestCase):
             else:
                 self.assertEqual(other.status, "unsolvable", other.message)
 
+    def test_a_replan_uses_only_the_ground_actions_the_configuration_binds(self):
+        # issue 25: with the move there excluded, ff went round by a counter C no <Move> binds
+        config = read_config(os.path.join(PKG, "demo/tiago_kitchen/configs/1_redcan_a_to_b.xml"))
+        planner = TaskPlanner(timeout=10)
+        allowed = bound_steps(config, actions.HANDLERS, planner.describe(config.domain).actions)
+        self.assertIn("MOVE TIAGO COUNTERB COUNTERA", allowed)   # the Move back, as the client binds it
+        with open(REDCAN) as f:
+            three_counters = f.read().replace("countera counterb - location", "countera counterb counterc - location")
+        exclude = ["MOVE TIAGO COUNTERA COUNTERB"]
+        around = planner(three_counters, DOMAIN, exclude=exclude)
+        self.assertIn("MOVE TIAGO COUNTERA COUNTERC", around)
+        self.assertLessEqual(set(planner(three_counters, DOMAIN, allowed=allowed)), set(allowed))
+        res = self.plan_pddl(domain=DOMAIN, problem=three_counters, exclude=exclude, allowed=allowed)
+        self.assertEqual(res.status, "unsolvable", res.message)
+
     def call_in_thread(self, **request):
         """Calls PlanPDDL on its own connection in a thread; returns (thread, results list)."""
         results = []
@@ -206,6 +224,16 @@ class FFNodeTest(unittest.TestCase):
     # Issue 20, item 2: ff tells the client what a domain declares.
     def test_the_client_learns_what_the_demo_domain_declares_as_its_tests_describe_it(self):
         self.assertEqual(TaskPlanner(timeout=10).describe(DOMAIN), fake_planner().KITCHEN)
+
+    def test_describe_domain_gives_a_problems_initial_state(self):
+        res = self.describe(domain=DOMAIN, problem=REDCAN)
+        self.assertTrue(res.success, res.message)
+        self.assertEqual(res.init, ["(at tiago countera)", "(in redcan countera)", "(in greencan countera)", "(handempty)"])
+        self.assertEqual(TaskPlanner(timeout=10).describe(DOMAIN, REDCAN).initial[1], ["in", "redcan", "countera"])
+        self.assertEqual(self.describe(domain=DOMAIN).init, [])
+        refused = self.describe(domain=DOMAIN, problem=MALFORMED)
+        self.assertFalse(refused.success)
+        self.assertIn("malformed_domain.pddl:", refused.message)
 
     def test_describe_domain_gives_types_unions_and_untyped_parameters_in_order(self):
         text = ("; untyped ?y, a union for ?x\n(define (domain e) (:requirements :typing) (:types a b - object c - a)"

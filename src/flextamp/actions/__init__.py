@@ -22,7 +22,7 @@ import importlib
 import importlib.util
 import os
 from dataclasses import dataclass
-from typing import Dict, Iterator, List, Optional
+from typing import Dict, Iterator, List, Tuple
 
 from flextamp.config import Action
 from flextamp.errors import ConfigError, MotionError
@@ -74,9 +74,10 @@ class ActionHandler:
         self.where = action.where(run.config.file)
 
     @classmethod
-    def serves(cls, action: Action, arguments: List[str], step_arguments: List[str]) -> Optional[Action]:
-        """The element (or a variant of it) standing for a step with these arguments, else None."""
-        return action if arguments == step_arguments else None
+    def variants(cls, action: Action, arguments: List[str]) -> List[Tuple[List[str], Action]]:
+        """(plan-step arguments, element) for each step the element stands for, given its own
+        arguments: by default only that step, as written."""
+        return [(arguments, action)]
 
     def validate(self):
         """What the motion server can check before planning: the control file, the robot, and
@@ -94,9 +95,13 @@ class ActionHandler:
         for name, controls in vectors:
             if controls is not None:
                 try:
-                    motion.collision(controls)
+                    collision = motion.collision(controls)
                 except MotionError as e:
                     raise ConfigError(f"{self.where} {name}: {e}")
+                # Every motion of the step starts and ends at the region: in collision, none can.
+                if collision and name == "Regioncontrols":
+                    raise ConfigError(f"{self.run.config.file}:{a.lines[name]}: <Regioncontrols> of {self.where}: the robot's "
+                                      f"configuration at the region is in collision: {collision}")
 
     def plan(self) -> StepReport:
         raise NotImplementedError(f"{type(self).__name__}.plan")

@@ -1,6 +1,8 @@
 """The runner and the action handlers on a fake motion server: validation before any motion,
 plug-in handlers, Pick's grasp sources and reach check, and the server's refusals reported as
 configuration errors at their line."""
+import math
+
 import pytest
 
 from fake_motion import FakeMotion
@@ -127,25 +129,88 @@ def test_a_later_steps_bad_element_is_found_before_any_motion(tmp_path):
 
 
 def test_pick_pose_without_transform_says_what_to_add(tmp_path):
-    config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 0 1</Pose>"))
+    config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 1 0</Pose>"))
     with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*<Pose> is the object's pose; add a <Grasptransf"):
         runner(config, ["PICK TIAGO REDCAN COUNTERA"]).run()
 
 
-def test_pick_pose_is_the_object_pose_in_the_base_frame_composed_with_each_transform(tmp_path):
-    grasp = '<Pose>0.5 0 0.9 0 0 0 1</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+# The base away from the origin and turned a quarter turn: a world-frame <Pose> must not move with it.
+BASE_AWAY = [3.0, 2.0, 0.1, 0, 0, math.sin(math.pi / 4), math.cos(math.pi / 4)]
+
+
+def test_pick_pose_is_the_object_pose_in_the_world_composed_with_each_transform(tmp_path):
+    # x y z ax ay az angle, as <Initial> writes it: the published files copy the object's pose
+    grasp = '<Pose>0.5 0 0.9 0 0 1 0</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
     motion = FakeMotion()
+    motion.base = BASE_AWAY
+    motion.link_at[(0.5, 0.5)] = [0.5, 0.0, 1.15, 0, 0, 0, 1]   # where the IK solution puts the link
     runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
-    # base at x = 1 (FakeMotion.robot_pose): object at 1.5 0 0.9, gripper 0.25 above it, link 15
-    assert ("ik", 15, (1.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0)) in motion.calls
+    # the object at 0.5 0 0.9 in the world, the gripper 0.25 above it, link 15
+    assert [c for c in motion.calls if c[0] == "ik"] == [("ik", 15, (0.5, 0.0, 1.15, 0.0, 0.0, 0.0, 1.0))]
 
 
-def test_a_grasp_configuration_that_does_not_reach_the_object_is_refused_with_the_reason(tmp_path):
+def test_pick_pose_orientation_is_axis_angle(tmp_path):
+    # a quarter turn about z: the transform's x offset turns into y
+    grasp = '<Pose>0.5 0 0.9 0 0 1 1.5707963267948966</Pose> <Grasptransf grasp="side">-0.2 0 0 0 0 0 1</Grasptransf>'
     motion = FakeMotion()
-    motion.link_at[(0.3, 0.4)] = [2.0, 0.0, 0.9, 0, 0, 0, 1]   # 1.2 m from the can
-    with pytest.raises(StepFailure, match=r"lateral: does not reach the object: the link is 1.200 m from the object 'redcan'"):
+    motion.link_at[(0.5, 0.5)] = [0.5, -0.2, 0.9, 0, 0, 0.70710678, 0.70710678]
+    runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    (_, _, target), = [c for c in motion.calls if c[0] == "ik"]
+    assert target[:3] == pytest.approx((0.5, -0.2, 0.9)) and target[3:] == pytest.approx((0, 0, 0.707107, 0.707107))
+
+
+def test_a_pose_with_a_zero_axis_is_refused_at_its_line(tmp_path):
+    with pytest.raises(ConfigError, match=r"c.xml:12: <Pose>: the rotation axis \(0, 0, 0\) is zero"):
+        write(tmp_path, pick(grasp='<Pose>0.5 0 0.9 0 0 0 1</Pose> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'))
+
+
+PLACE = """<Place robot="TIAGO" object="REDCAN" region="COUNTERB">
+      <Obj>redcan</Obj> <Rob>0</Rob> <Cont>arm.cntr</Cont> <Regioncontrols>0.1 0.2</Regioncontrols>
+      <Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 1 1.5707963267948966</Poseregion>
+    </Place>"""
+
+
+def test_place_pose_region_is_sampled_in_the_world(tmp_path):
+    grasp = '<Graspconf grasp="top">0.3 0.4</Graspconf> <Grasptransf grasp="top">0 0 0.25 0 0 0 1</Grasptransf>'
+    motion = FakeMotion()
+    motion.base = BASE_AWAY
+    motion.link_at[(0.3, 0.4)] = [0.8, 0.0, 1.15, 0, 0, 0, 1]   # the grasp holds the can as its transform says
+    runner(write(tmp_path, pick(grasp=grasp), extra=PLACE), ["PICK TIAGO REDCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB"], motion).run()
+    targets = [c[2] for c in motion.calls if c[0] == "ik"]
+    assert targets, "the placement is found by IK"
+    for x, y, z, *q in targets:   # the box in the world, the gripper 0.25 above the can, turned with it
+        assert -0.25 <= x <= 0.1 and 1.4 <= y <= 1.5 and z == pytest.approx(1.155)
+        assert q == pytest.approx([0, 0, 0.707107, 0.707107])
+
+
+def test_a_grasp_configuration_whose_gripper_is_off_the_object_is_refused_with_the_distance(tmp_path):
+    # issue 25: the demo's cans swapped, the lateral grasp's gripper 0.36 m from the can it picks
+    motion = FakeMotion()
+    motion.link_at[(0.3, 0.4)] = [1.16, 0.0, 0.9, 0, 0, 0, 1]
+    motion.gap_at[(0.3, 0.4)] = 0.331
+    with pytest.raises(StepFailure, match=r"lateral: does not hold the object: the gripper \(link 15 and the links below it\) "
+                                          r"is 0.331 m from the object 'redcan' \(its extent; at most 0.02 m to hold it\)"):
         runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "attach"]
+
+
+def test_a_grasp_found_by_ik_that_does_not_hold_the_object_is_refused(tmp_path):
+    grasp = '<Grasptransf grasp="far">0 0 0.6 0 0 0 1</Grasptransf>'   # a transform half a metre above the can
+    motion = FakeMotion()
+    motion.link_at[(0.5, 0.5)] = [0.8, 0.0, 1.5, 0, 0, 0, 1]
+    motion.gap_at[(0.5, 0.5)] = 0.49
+    with pytest.raises(StepFailure, match=r"far: does not hold the object: the gripper .* is 0.490 m from the object 'redcan'"):
+        runner(write(tmp_path, pick(grasp=grasp)), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+
+
+def test_the_place_uses_the_transform_measured_at_the_grasp(tmp_path):
+    # a Graspconf with no Grasptransf: the link 0.2 m behind the can, turned a quarter turn
+    motion = FakeMotion()
+    motion.link_at[(0.3, 0.4)] = [0.6, 0.0, 0.9, 0, 0, 0.70710678, 0.70710678]
+    place = PLACE.replace("<Poseregion>-0.25 0.1 1.4 1.5 0.905 0 0 1 1.5707963267948966</Poseregion>", "<Pose>0 1.5 0.905 0 0 1 0</Pose>")
+    runner(write(tmp_path, pick(), extra=place), ["PICK TIAGO REDCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB"], motion).run()
+    (_, _, target), = [c for c in motion.calls if c[0] == "ik"]
+    assert target == pytest.approx((-0.2, 1.5, 0.905, 0, 0, 0.707107, 0.707107), abs=1e-6)
 
 
 def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_path):
@@ -159,7 +224,9 @@ def test_a_grasp_configuration_is_checked_against_its_transform_when_known(tmp_p
 @pytest.mark.parametrize("edit, message", [
     (dict(kthname="bluecan"), r"c.xml:5: <Object name=\"REDCAN\">: no obstacle 'bluecan' in .*k.xml"),
     (dict(robot_controls="0.5 0.5"), r"c.xml:6: <Robot name=\"TIAGO\">: CheckCollision: config has 2"),
-    (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: no link '99'"),
+    (dict(pick=pick(link=99)), r"c.xml:\d+: <Pick .*> <Link>99</Link>: GetLinkPose: robot tiago has no link '99'"),
+    (dict(pick=pick(link="arm_tol_link")), r"c.xml:\d+: <Pick .*> <Link>arm_tol_link</Link>: GetLinkPose: robot tiago has no link "
+                                            r"'arm_tol_link' \(its links, by index: 15 arm_tool_link\)"),
     (dict(pick=pick(rob=5)), r"c.xml:\d+: <Pick .*> <Rob>5</Rob>: GetRobotPos: no robot 5"),
     (dict(pick=pick().replace("arm.cntr", "nothing.cntr")), r"c.xml:\d+: <Pick .*> <Cont>: SetRobControlsNoQuery: cannot open"),
 ])
@@ -190,3 +257,21 @@ def test_an_action_module_that_cannot_be_loaded_is_named(tmp_path):
         assert actions.HANDLERS["wave2"] is ActionHandler
     finally:
         del actions.HANDLERS["wave2"]
+
+
+def test_region_controls_in_collision_are_a_configuration_error_naming_the_pair(tmp_path):
+    # issue 25, item 11: every motion of the step starts there; the run used to replan and exit 1
+    motion = FakeMotion()
+    motion.collisions[(0.1, 0.2)] = ("tiago/arm_4_link collides with counterA", "counterA")
+    with pytest.raises(ConfigError, match=r"c.xml:11: <Regioncontrols> of .*c.xml:9: <Pick robot=\"TIAGO\" object=\"REDCAN\" "
+                                          r"region=\"COUNTERA\">: the robot's configuration at the region is in collision: "
+                                          r"tiago/arm_4_link collides with counterA"):
+        runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_link_by_name_attaches_by_its_index(tmp_path):
+    # issue 25, item 9
+    motion = FakeMotion()
+    runner(write(tmp_path, pick(link="arm_tool_link")), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert ("attach", 0, 15, "redcan") in motion.calls
