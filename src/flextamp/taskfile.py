@@ -1,5 +1,4 @@
 """The task file: the initial state and the sequence of Transit and Transfer paths, written whole."""
-import math
 import os
 import re
 import tempfile
@@ -29,22 +28,22 @@ def _numbers(values):
     return " " + " ".join(repr(float(v)).removesuffix(".0") for v in values) + " "
 
 
-def check_destination(path):
-    """A task file can be written at path: its folder exists and takes new files (not read-only),
-    and no directory, device or FIFO is in the way (a rename would replace it). Checked before any
-    planning."""
+def check_destination(path, option="--out", what="the task file"):
+    """A task file (or another output: `what`, given by `option`) can be written at path: its folder
+    exists and takes new files (not read-only), and no directory, device or FIFO is in the way (a
+    rename would replace it). Checked before any planning."""
     folder = os.path.dirname(os.path.abspath(path))
     if not os.path.isdir(folder):
-        raise ConfigError(f"--out {path}: the folder {folder} does not exist")
-    what = not_regular(path)
-    if what:
-        raise ConfigError(f"--out {path}: is {what}; name a file (the task file is written whole, replacing it)")
+        raise ConfigError(f"{option} {path}: the folder {folder} does not exist")
+    kind = not_regular(path)
+    if kind:
+        raise ConfigError(f"{option} {path}: is {kind}; name a file ({what} is written whole, replacing it)")
     try:  # as the writing will: permissions alone do not tell (root, read-only mounts)
         fd, probe = tempfile.mkstemp(prefix=".flextamp-", dir=folder)
         os.close(fd)
         os.unlink(probe)
     except OSError as e:
-        raise ConfigError(f"--out {path}: cannot write in {folder}: {e.strerror}")
+        raise ConfigError(f"{option} {path}: cannot write in {folder}: {e.strerror}")
 
 
 def _same_file(a, b):
