@@ -2,7 +2,7 @@
 """TAMP client: plans a task from a TAMP configuration file and writes its task file.
 
 usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]...
-                                     [--motion /kautham_node] [--planner /ff_node] [--no-feedback]
+                                     [--motion /kautham_node] [--planner /ff_node] [--motion-planner NAME] [--no-feedback]
                                      [--max-steps N] [--max-replans N] [--time-budget S]
 
 A step that fails sends the search back to earlier steps' other choices, then the task planner is
@@ -34,6 +34,7 @@ from flextamp.taskfile import check_destination, check_not_an_input, write_task,
 from flextamp.taskplanner import TaskPlanner
 
 EXIT = {StepFailure: 1, MotionError: 1, BudgetSpent: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4, OutputError: 5}
+MOTION_REQUESTS, IK_REQUESTS = ("PlanMotion", "GetPath"), ("FindLinkIK", "FindIK")
 KIND = {BudgetSpent: "budget spent: ", ConfigError: "configuration error: ", ServerBusy: "server busy: ", SceneLost: "scene lost: ",
         ServerLost: "server lost: ", MotionError: "motion server refused: ", OutputError: "cannot write: "}
 
@@ -64,7 +65,7 @@ def run(args):
     motion.take_scene(idle_time=2 * args.timeout + 10, wait=args.timeout)
     start = time.monotonic()
     runner = TampRunner(config, motion, task_planner, seed=args.seed, feedback=args.feedback,
-                        budget=Budget(args.max_steps, args.max_replans, args.time_budget))
+                        budget=Budget(args.max_steps, args.max_replans, args.time_budget), motion_planner=args.motion_planner)
     failure, written = None, False
     try:
         result = runner.run()
@@ -106,14 +107,27 @@ def report_path(task_file):
     return os.path.splitext(task_file)[0] + ".json"
 
 
+def times(runner, wall):
+    """Where the run's wall time went: the task planner's answers, the motion server's answers to
+    motion and to IK requests (planning and the ROS round trip), and the rest (other requests, the client)."""
+    waited = runner.motion.seconds
+    out = {"task_planning": runner.task_planning_time, "motion_planning": sum(waited[s] for s in MOTION_REQUESTS),
+           "ik": sum(waited[s] for s in IK_REQUESTS)}
+    out["other"] = wall - sum(out.values())
+    return {k: round(v, 4) for k, v in out.items()}
+
+
 def write_report(path, args, runner, wall, written, failure):
-    """The plans tried, what each was told and how it ended, and the counts; written whole, also
-    when the run failed. `solved` means the task file was written."""
+    """The plans tried, what each was told and how it ended, the counts, the times and the paths
+    (those of the prefix kept when it failed); written whole, also when the run failed. `solved`
+    means the task file was written."""
     report = {"config": os.path.abspath(args.config), "task_file": os.path.abspath(args.out),
-              "solved": written, "feedback": args.feedback,
+              "solved": written, "feedback": args.feedback, "seed": args.seed, "motion_planner": args.motion_planner,
               "error": None if failure is None else f"{type(failure).__name__}: {failure}",
               "backtracks": runner.backtracks, "replans": runner.replans, "steps_tried": runner.steps_tried,
-              "wall_time": round(wall, 3), "motion_requests": dict(sorted(runner.motion.requests.items())),
+              "wall_time": round(wall, 3), "times": times(runner, wall),
+              "paths": [{"kind": s.kind, "configurations": len(s.rows), "length": round(s.length(), 6)} for s in runner.segments],
+              "motion_requests": dict(sorted(runner.motion.requests.items())),
               "plans": [vars(p) for p in runner.plans], "failures": runner.history}
     write_whole(path, (json.dumps(report, indent=1) + "\n").encode(), "the report")
 
@@ -127,6 +141,8 @@ def main():
                         help="seconds to wait for the servers, for each answer, and for a task plan (exit 4 past it)")
     parser.add_argument("--motion", default="/kautham_node", help="namespace of the motion server's services")
     parser.add_argument("--planner", default="/ff_node", help="namespace of the task planner's PlanPDDL")
+    parser.add_argument("--motion-planner", metavar="NAME",
+                        help="the motion server's planner for every motion (SetPlannerByName, e.g. omplPRM; default: the problem's)")
     parser.add_argument("--actions", action="append", default=[], metavar="MODULE",
                         help="a Python module or .py file registering action handlers (repeatable)")
     parser.add_argument("--no-feedback", dest="feedback", action="store_false",

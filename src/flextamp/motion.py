@@ -31,7 +31,7 @@ SERVICES = {
     "SetObstaclePos": srv.ObsPos, "GetObstaclePos": srv.ObsPos, "AttachObstacle2RobotLink": srv.AttachObstacle2RobotLink,
     "DetachObstacle": srv.DetachObstacle, "FindIK": srv.FindIK, "GetLastError": srv.GetLastError,
     "GetLastPlanComputationTime": srv.GetLastPlanComputationTime, "GetObstaclesNames": srv.GetObstaclesNames,
-    "GetRobotPos": srv.RobPos,
+    "GetRobotPos": srv.RobPos, "SetPlannerByName": srv.SetPlannerByName,
 }
 
 
@@ -45,6 +45,7 @@ class MotionServer:
         self._lost = False
         self._proxies = {}
         self.requests = collections.Counter()   # service name -> requests made, for the run's report
+        self.seconds = collections.Counter()    # service name -> seconds waited for its answers, for the report
         for name, kind in SERVICES.items():
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
             self._proxies[name] = rospy.ServiceProxy(f"{namespace}/{name}", kind, persistent=True)
@@ -63,28 +64,31 @@ class MotionServer:
             self._warned.add(text)
             self._warn(f"warning: {text}")
 
-    def _answer(self, name, seconds=None, **request):
+    def _answer(self, service, seconds=None, /, **request):
         """The response, within the deadline (default: the timeout); a server that does not answer is ServerLost."""
         seconds = seconds or self._timeout
-        self.requests[name] += 1
+        self.requests[service] += 1
+        began = time.monotonic()
         try:
-            return deadline.call(self._proxies[name], seconds, **request)
+            return deadline.call(self._proxies[service], seconds, **request)
         except deadline.DeadlinePassed:
             self._lost = True
-            raise ServerLost(f"the motion server did not answer {self._namespace}/{name} within {seconds:g} s (--timeout)") from None
+            raise ServerLost(f"the motion server did not answer {self._namespace}/{service} within {seconds:g} s (--timeout)") from None
         except rospy.ServiceException as e:  # the node answers every request: this is a lost connection
             self._lost = True
-            raise ServerLost(f"the motion server stopped answering ({self._namespace}/{name}: {e})") from None
+            raise ServerLost(f"the motion server stopped answering ({self._namespace}/{service}: {e})") from None
+        finally:
+            self.seconds[service] += time.monotonic() - began
 
-    def _call(self, name, **request):
-        response = self._answer(name, **request)
+    def _call(self, service, /, **request):  # positional: a request may have a field 'name'
+        response = self._answer(service, **request)
         ok = getattr(response, "response", True)
-        if ok is False or (name == "GetPath" and not response.response) or (name == "Checkpoint" and ok < 0):
+        if ok is False or (service == "GetPath" and not response.response) or (service == "Checkpoint" and ok < 0):
             reason = getattr(response, "message", "") or self._answer("GetLastError").message
-            refusal = _lease_refusal(name, reason)
+            refusal = _lease_refusal(service, reason)
             if refusal is not None:
-                raise SceneLost(f"{self._namespace}/{name}: {refusal}")
-            raise MotionError(reason or f"{name} failed")
+                raise SceneLost(f"{self._namespace}/{service}: {refusal}")
+            raise MotionError(reason or f"{service} failed")
         return response
 
     def take_scene(self, idle_time, wait, log=print):
@@ -116,6 +120,11 @@ class MotionServer:
 
     def open(self, problem, dirs=()):
         self._call("OpenProblem", problem=problem, dir=list(dirs))
+
+    def set_planner(self, name):
+        """Another of the server's planners (SetPlannerByName) for the motions that follow; the
+        problem's planner parameters stay."""
+        self._call("SetPlannerByName", name=name)
 
     def checkpoint(self):
         """An id for the scene as it is now (Checkpoint): rollback(id) puts it back."""

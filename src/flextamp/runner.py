@@ -88,8 +88,9 @@ class TampRunner:
     the summary and the report."""
 
     def __init__(self, config: Config, motion, task_planner: Callable, seed=0, log=print, handlers=None,
-                 feedback=True, budget=None):
+                 feedback=True, budget=None, motion_planner=None):
         self.config, self.motion, self.task_planner, self.log = config, motion, task_planner, log
+        self.motion_planner = motion_planner   # a planner of the motion server instead of the problem's (None: its own)
         self.can_undo = motion.has("Checkpoint") and motion.has("Rollback")
         self.handlers = actions.HANDLERS if handlers is None else handlers
         self.feedback, self.budget = feedback, budget or Budget()
@@ -99,6 +100,7 @@ class TampRunner:
         self.reports: List[StepReport] = []
         self.plans: List[PlanRecord] = []
         self.backtracks = self.replans = self.steps_tried = 0
+        self.task_planning_time = 0.0
         self.history: List[str] = []    # every failure met, one line each
         self._obstacles = None
         self._validated = set()          # (handler type, action element) validated in this run
@@ -122,6 +124,11 @@ class TampRunner:
             self.motion.open(c.kautham)
         except MotionError as e:
             raise ConfigError(f"{c.file}: <kautham> {c.kautham}: {e}")
+        if self.motion_planner:
+            try:
+                self.motion.set_planner(self.motion_planner)
+            except MotionError as e:
+                raise ConfigError(f"--motion-planner {self.motion_planner}: {e}")
         self._obstacles = None
         objects = []
         for o in c.objects:

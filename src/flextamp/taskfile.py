@@ -1,4 +1,5 @@
 """The task file: the initial state and the sequence of Transit and Transfer paths, written whole."""
+import math
 import os
 import re
 import tempfile
@@ -18,6 +19,10 @@ class Segment:
     obj: Optional[str] = None  # Transfer: the Kautham obstacle carried
     robot: int = 0
     link: int = 0
+
+    def length(self):
+        """Its length in configuration space: the rows' Euclidean steps summed (metres and radians alike)."""
+        return sum(math.dist(a, b) for a, b in zip(self.rows, self.rows[1:]))
 
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "task_file.rng")

@@ -37,6 +37,11 @@ class FakeMotion:
         self.calls.append(("open", problem))
         self.checkpoints = []
 
+    def set_planner(self, name):
+        if name not in ("omplRRTConnect", "omplPRM"):
+            raise MotionError(f"SetPlannerByName: unknown planner '{name}' (known: omplPRM, omplRRTConnect)")
+        self.calls.append(("planner", name))
+
     def checkpoint(self):
         self.checkpoints.append(copy.deepcopy(self._scene()))
         return len(self.checkpoints) - 1

@@ -55,8 +55,9 @@ def pick(obj="redcan", rob=0, link=15, grasp='<Graspconf grasp="lateral">0.3 0.4
     return PICK.format(obj=obj, rob=rob, link=link, grasp=grasp)
 
 
-def runner(config, plan, motion=None, handlers=None):
-    return TampRunner(config, motion or FakeMotion(), FakePlanner(plan, domain=DESCRIBED), log=lambda *_: None, handlers=handlers)
+def runner(config, plan, motion=None, handlers=None, motion_planner=None):
+    return TampRunner(config, motion or FakeMotion(), FakePlanner(plan, domain=DESCRIBED), log=lambda *_: None, handlers=handlers,
+                      motion_planner=motion_planner)
 
 
 def test_pick_plans_transit_then_transfer_with_the_link_of_the_element(tmp_path):
@@ -169,6 +170,16 @@ def test_what_the_server_refuses_is_a_configuration_error_at_its_line(tmp_path, 
     with pytest.raises(ConfigError, match=message):
         runner(config, ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "path"]
+
+
+def test_another_motion_planner_is_set_after_the_problem_opens_and_an_unknown_one_refused(tmp_path):
+    motion = FakeMotion()
+    runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion, motion_planner="omplPRM").run()
+    names = [c[0] for c in motion.calls]
+    assert names.index("open") < names.index("planner") < names.index("path")
+    assert ("planner", "omplPRM") in motion.calls
+    with pytest.raises(ConfigError, match=r"--motion-planner RRT: SetPlannerByName: unknown planner 'RRT'"):
+        runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], FakeMotion(), motion_planner="RRT").run()
 
 
 def test_an_object_pose_the_server_refuses_is_a_configuration_error_at_its_line(tmp_path):
