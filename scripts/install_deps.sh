@@ -12,7 +12,7 @@ PACKAGES=(
   ros-robot-state-publisher libtf2-ros-dev python3-tf2-ros rviz xvfb
   libompl-dev libfcl-dev libassimp-dev liburdfdom-dev liburdfdom-headers-dev liburdf-dev
   libcoin-dev libeigen3-dev libtinyxml2-dev libgtest-dev
-  python3-lxml python3-pytest python3-numpy python3-pil python3-matplotlib
+  python3-lxml python3-pytest python3-numpy python3-pil python3-matplotlib python3-paramiko
   colcon python3-colcon-ros python3-colcon-cmake python3-colcon-bash python3-colcon-output
   python3-colcon-parallel-executor python3-colcon-package-selection python3-colcon-defaults
 )
