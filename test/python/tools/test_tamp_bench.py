@@ -36,10 +36,14 @@ def rows(db, query):
         return c.execute(query).fetchall()
 
 
-def test_two_workers_record_every_run(tmp_path):
+def test_two_workers_record_every_run_beside_planner_arenas_tables(tmp_path):
     db, summary = tmp_path / "tamp.db", tmp_path / "summary.md"
-    out = bench(CONFIG, "--seeds", 2, "--planner", "omplRRTConnect", "--workers", 2, "--db", db, "--summary", summary)
+    made = subprocess.run([find_node("flextamp", "bench_report.py")[0], ROOT / "test/data/bench/ompl_published.log", "--db", db],
+                          capture_output=True, text=True, timeout=60)
+    assert made.returncode == 0, made.stderr
+    out = bench(CONFIG, "--seeds", 2, "--planner", "omplRRTConnect", "--workers", 2, "--db", db, "--summary", summary, "--append")
     assert out.returncode == 0, out.stdout + out.stderr
+    assert rows(db, "SELECT name FROM experiments") == [("cubicles",)] and rows(db, "SELECT count(*) FROM runs") == [(6,)]
     assert rows(db, "SELECT id, runs, workers, seeds, planners FROM tampBatches") == [
         (1, 2, "/tamp_bench_w0 /tamp_bench_w1", 2, "omplRRTConnect")]
     runs = rows(db, "SELECT seed, planner, worker, solved, exit_status, error, task_time, motion_time, ik_time, other_time, "
@@ -57,8 +61,6 @@ def test_two_workers_record_every_run(tmp_path):
     assert text.startswith("# TAMP batch: 2 runs on 2 workers in ")
     assert "| 1_redcan_a_to_b.xml | omplRRTConnect | 2/2 |" in text
     assert text in out.stdout
-    assert {name for (name,) in rows(db, "SELECT name FROM sqlite_master WHERE type = 'table'")} >= {"runs", "experiments"}, \
-        "the database bench_report.py writes, Planner Arena's tables with ours"
 
 
 def test_a_planner_the_server_does_not_know_stops_the_batch_and_writes_nothing(tmp_path):
