@@ -48,7 +48,7 @@ catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scr
   scripts/bench_report.py scripts/tamp_bench.py
   test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py test/ros/test_rviz.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(PROGRAMS scripts/worker_env.sh DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})  # the env-loader of launch/tamp_workers.launch
+install(PROGRAMS scripts/worker_env.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)  # the env-loader of launch/tamp_workers.launch, found as $(find flextamp)/scripts
 install(DIRECTORY demo launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/data DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test)
 

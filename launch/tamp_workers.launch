@@ -12,7 +12,7 @@
   <arg name="host2" default="localhost"/>
   <arg name="host3" default="localhost"/>
   <arg name="user" default="$(optenv USER)"/>  <!-- empty: ssh's own default -->
-  <arg name="env_loader" default="$(find flextamp)/../../lib/flextamp/worker_env.sh"/>
+  <arg name="env_loader" default="$(find flextamp)/scripts/worker_env.sh"/>
   <machine name="m0" address="$(arg host0)" user="$(arg user)" env-loader="$(arg env_loader)" timeout="30"/>
   <machine name="m1" address="$(arg host1)" user="$(arg user)" env-loader="$(arg env_loader)" timeout="30"/>
   <machine name="m2" address="$(arg host2)" user="$(arg user)" env-loader="$(arg env_loader)" timeout="30"/>

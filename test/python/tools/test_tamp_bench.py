@@ -101,4 +101,4 @@ def test_the_multi_machine_launch_file_puts_each_worker_set_on_its_host(monkeypa
     assert config.params["/w2/kautham_node/seed"].value == 1
     env = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/tmp")}   # a login's environment, no ROS in it
     found = subprocess.run([loader, "rospack", "find", "flextamp"], capture_output=True, text=True, env=env, timeout=60)
-    assert found.returncode == 0 and found.stdout.strip() == str(Path(loader).parents[2] / "share/flextamp"), found.stderr
+    assert found.returncode == 0 and (Path(found.stdout.strip()) / "package.xml").is_file(), found.stdout + found.stderr
