@@ -7,7 +7,8 @@ exact FCL checks Range / 5 apart), one after the other: success, median and 90th
 planning time (a failed run counts with its time limit), solve+simplify; the motion check alone on
 2,000 straight motions of one Range from random free states (motions/s, and states/s: the states
 one resolution apart that those motions hold); exact collision checks/s of random states. Then the
-ratios ours / baseline. With --markdown FILE it replaces that file's motion section.
+ratios ours / baseline; for the problems of test/data/kautham/real, their meshes' trees built with our fit
+and with FCL's (build time, distance queries). With --markdown FILE it replaces that file's motion section.
 
 usage: bench/run_motion.py [--runs N] [--markdown docs/benchmarks.md] [PROBLEM.xml ...]
 """
@@ -27,6 +28,8 @@ HEADER = ("| problem | check | controls | solved | median plan ms | p90 plan ms 
           "| motions/s | states/s | collision checks/s | random states free | load ms |\n" + "|" + " --- |" * 12)
 RATIO_HEADER = ("| problem | solved (ours / Kautham-like) | median plan time, ours / baseline "
                 "| motion check states/s, ours / baseline |\n| --- | --- | --- | --- |")
+MESH_HEADER = ("| problem | meshes | triangles | tree build ms, ours | FCL's fit | ratio | distance queries "
+               "| mean us, ours | FCL's fit | ratio |\n" + "|" + " --- |" * 10)
 IK_HEADER = ("| problem | IK of | found | median ms | p90 ms |\n| --- | --- | --- | --- | --- |")
 
 
@@ -60,9 +63,10 @@ def main():
         plan = float(ours[4]) / float(base[4]) if float(base[4]) > 0 else float("nan")
         states = float(ours[8]) / float(base[8]) if float(base[8]) > 0 else float("nan")
         ratios.append(f"| {ours[0]} | {ours[3]} / {base[3]} | {plan:.3g} | {states:.3g} |")
+    meshes = [run(args.bench, [str(ROOT / problem), "--runs", "3", "--meshes"]) for problem in args.problems if "/real/" in problem]
     ik = run(args.bench, [str(ROOT / PROBLEMS[0]), "--runs", str(args.runs), "--ik", "arm_tool_link"])
     table = (HEADER + "\n" + "\n".join(rows) + "\n\n" + RATIO_HEADER + "\n" + "\n".join(ratios) + "\n\n" +
-             IK_HEADER + "\n" + ik + "\n")
+             (MESH_HEADER + "\n" + "\n".join(meshes) + "\n\n" if meshes else "") + IK_HEADER + "\n" + ik + "\n")
     print(table)
     if args.markdown:
         replace_section(args.markdown, "motion", table)

@@ -5,7 +5,7 @@
 // link at the poses it has in N random collision-free configurations, from the query's initial
 // configuration, instead. With --meshes: the problem's meshes, their bounding-volume trees built
 // with our fit and with FCL's (build time, and the time of distance queries between robot and
-// obstacle meshes placed near each other, which both trees must answer alike), side by side.
+// obstacle meshes placed near each other), side by side.
 //   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK] [--meshes]
 #include <algorithm>
 #include <chrono>
@@ -64,8 +64,8 @@ int bench_ik(const kautham::Scene& scene, const kautham::Query& q, const std::st
 }
 
 // Bounding-volume trees of every mesh of the problem, our fit against FCL's, built in turn: build
-// ms, and distance queries of each robot mesh against each obstacle mesh at random poses where
-// their boxes nearly meet (mean microseconds; the distances must agree).
+// ms, and distance queries (within the motion check's 25 %) of each robot mesh against each
+// obstacle mesh at random poses where their boxes nearly meet (mean microseconds).
 int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
   using Fit = kautham::MeshFit;
   std::vector<std::pair<kautham::TriangleMesh, bool>> meshes;  // (mesh, a robot's)
@@ -97,7 +97,6 @@ int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
   std::uniform_real_distribution<double> u(-1, 1);
   std::map<Fit, double> query_us;
   int queries = 0;
-  double worst_disagreement = 0;
   for (size_t a = 0; a < meshes.size(); ++a)
     for (size_t b = 0; b < meshes.size(); ++b) {
       if (!meshes[a].second || meshes[b].second) continue;
@@ -109,18 +108,15 @@ int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
         const Eigen::Vector3d direction = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
         const double reach = 0.5 * (box_b.max_ - box_b.min_).cwiseAbs().dot(direction.cwiseAbs()) + 0.5 * box_a.radius() * (0.2 + 0.2 * (u(rng) + 1));
         pose_a.translation() = box_b.center() + reach * direction - pose_a.linear() * box_a.center();
-        std::map<Fit, double> distance;
         for (const Fit fit : {Fit::Axes, Fit::Fcl}) {
           fcl::CollisionObjectd oa(trees[fit][a], pose_a), ob(trees[fit][b], Eigen::Isometry3d::Identity());
           const auto start = std::chrono::steady_clock::now();
-          distance[fit] = kautham::lower_distance_bound(oa, ob, 1e9, 0.25);
+          kautham::lower_distance_bound(oa, ob, 1e9, 0.25);  // as the motion check asks (test_real_material checks both trees agree)
           query_us[fit] += 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
-        worst_disagreement = std::max(worst_disagreement, std::abs(distance[Fit::Axes] - distance[Fit::Fcl]));
         ++queries;
       }
     }
-  if (worst_disagreement > 1e9) throw kautham::Error(std::string(problem) + ": the two trees measure different distances (by " + std::to_string(worst_disagreement) + " m)");
   std::printf("| %s | %zu | %zu | %.1f | %.1f | %.2f | %d | %.1f | %.1f | %.2f |\n", std::filesystem::path(problem).filename().c_str(), meshes.size(),
               triangles, build_ms[Fit::Axes], build_ms[Fit::Fcl], build_ms[Fit::Axes] / build_ms[Fit::Fcl], queries,
               queries ? query_us[Fit::Axes] / queries : 0.0, queries ? query_us[Fit::Fcl] / queries : 0.0,
