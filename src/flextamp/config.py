@@ -58,6 +58,7 @@ class Action:
     pose_region: Optional[List[float]] = None      # world xmin xmax ymin ymax z qx qy qz qw (written ... z ax ay az angle)
     confs: List[List[float]] = field(default_factory=list)                          # Move: from, to
     lines: Dict[str, int] = field(default_factory=dict)   # child tag -> the line of its first element
+    open_roles: Tuple[str, ...] = ()   # roles left out or variables, as bound to a step (flextamp.binding)
 
     @property
     def kind(self):

@@ -104,7 +104,7 @@ class TampRunner:
         self.task_planning_time = 0.0
         self.history: List[str] = []    # every failure met, one line each
         self._obstacles = None
-        self._validated = set()          # (handler type, action element) validated in this run
+        self._validated = {}             # (handler type, action element) -> the element validated in this run
 
     def obstacle(self, ref, where):
         """The Kautham obstacle a configuration names: by name, else by index in the problem's order."""
@@ -170,13 +170,16 @@ class TampRunner:
             key = (type(s), repr(s.action))   # what validation checks depends on the element alone, not on the scene
             if key not in self._validated:
                 s.validate()
-                self._validated.add(key)
+                self._validated[key] = s.action
+            s.action = self._validated[key]   # as validated (a link name resolved): binding gives a copy per step
         return steps
 
     @functools.cached_property
     def bound_steps(self) -> List[str]:
         """The ground actions the configuration binds: the only ones the task planner may use."""
-        return bound_steps(self.config, self.handlers, self.domain.actions)
+        names = [w for atom in self.domain.initial for w in atom[1:]] + [o.name for o in self.config.objects] \
+            + [r.name for r in self.config.robots]
+        return bound_steps(self.config, self.handlers, self.domain.actions, names)
 
     def _first_plan(self):
         """The first plan, of steps the configuration binds. When there is none, the task planner is

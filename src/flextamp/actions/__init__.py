@@ -1,7 +1,8 @@
 """Action types: a registry from action tag (the PDDL action's name) to the handler that plans it.
 
 A handler is one class: `roles` (the attribute names bound by name to the PDDL parameters; empty:
-the attributes in document order), `validate()` (run for every step of the plan before any motion
+the attributes in document order), `fixed_roles` (those an element may not leave open, and why),
+`validate()` (run for every step of the plan before any motion
 is planned; raise ConfigError with `self.where`) and `plan()` (append the step's paths to
 `self.run.segments`, return a StepReport; raise StepFailure with what was tried), or instead
 `choices()`, a generator of every feasible choice for the search to backtrack over. One call
@@ -68,6 +69,7 @@ class Step:
 
 class ActionHandler:
     roles: tuple = ()
+    fixed_roles: Dict[str, str] = {}   # role -> why an element must name it (its data holds for one value)
 
     def __init__(self, run, step: Step, action: Action):
         self.run, self.step, self.action = run, step, action

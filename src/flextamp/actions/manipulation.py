@@ -21,6 +21,7 @@ class Held:
 
 class Manipulation(ActionHandler):
     roles = ("robot", "object", "region")
+    fixed_roles = {"region": "<Cont> and <Regioncontrols> are the robot's at one region"}
 
     def validate(self):
         super().validate()

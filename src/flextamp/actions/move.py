@@ -9,6 +9,7 @@ from flextamp.taskfile import Segment
 
 class Move(ActionHandler):
     roles = ("robot", "region_from", "region_to")
+    fixed_roles = {r: "its two configurations are the robot's at two regions" for r in ("region_from", "region_to")}
 
     @classmethod
     def variants(cls, action, arguments):

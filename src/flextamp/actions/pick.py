@@ -2,9 +2,10 @@
 
 Grasp candidates, in order: the given grasp configurations; else inverse kinematics of object
 pose ∘ Grasptransf, where the object pose is <Pose> (in the world frame, as the published
-configurations write it) or, without one, where the object is. Each is refused unless it holds the object (its gripper at the object, and its link at
-object pose ∘ the grasp's transform where it has one); the transform the attachment keeps is the
-one measured at the grasp.
+configurations write it) or, without one, where the object is. Each is refused unless it holds the
+object (its gripper at the object, and its link at object pose ∘ the grasp's transform where it has
+one); the transform the attachment keeps is the one measured at the grasp. An element standing for
+any object (object left out, or a variable) grasps by <Grasptransf> alone, where the object is.
 """
 import math
 
@@ -44,6 +45,12 @@ class Pick(Manipulation):
                               "give its index")
         if index is not None:
             a.link = index   # what attaching takes
+        if "object" in a.open_roles and (a.grasps or a.pose is not None):
+            given = "Graspconf" if a.grasps else "Pose"
+            raise ConfigError(f"{self.run.config.file}:{a.lines.get(given, a.lines.get('Graspcontrols'))}: <{given}> of {self.where}: "
+                              "the element stands for any object, and this holds for one object where it stands: give "
+                              "<Grasptransf> (the gripper pose in the object frame, applied where each object is) instead, "
+                              "or an element for the object")
         if a.grasps or a.grasp_transforms:
             return
         if a.pose is not None:

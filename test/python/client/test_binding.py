@@ -60,10 +60,11 @@ def test_two_elements_for_one_step_are_ambiguous(tmp_path):
         bind(c, "PICK T O R", HANDLERS, {})
 
 
-def test_a_missing_role_attribute_is_named(tmp_path):
-    c = config(tmp_path, f'<Pick robot="T" object="O">{GEOMETRY}</Pick>')
-    with pytest.raises(ConfigError, match=r"c.xml:5: <Pick> lacks the attribute\(s\) region"):
-        bind(c, "PICK T O R", HANDLERS, {})
+def test_a_region_left_open_is_named(tmp_path):
+    for region in ('', ' region="?R"'):
+        c = config(tmp_path, f'<Pick robot="T" object="O"{region}>{GEOMETRY}</Pick>')
+        with pytest.raises(ConfigError, match=r"c.xml:5: <Pick> leaves region open, and <Cont> and <Regioncontrols> are the robot's at one region"):
+            bind(c, "PICK T O R", HANDLERS, {})
 
 
 def test_a_domain_with_other_arity_is_an_error(tmp_path):
