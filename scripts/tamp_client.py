@@ -4,6 +4,7 @@
 usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]...
                                      [--motion /kautham_node] [--planner /ff_node] [--motion-planner NAME] [--no-feedback]
                                      [--max-steps N] [--max-replans N] [--time-budget S]
+                                     [--write-problem PATH]
 
 A step that fails sends the search back to earlier steps' other choices, then the task planner is
 asked again with what failed (--no-feedback: stop at the first failing step, as in the paper).
@@ -51,8 +52,13 @@ def run(args):
         print(f"warning: {w}")
     inputs = [config.file, config.domain, config.problem, config.kautham, *args.actions,
               *(r.control_file for r in config.robots), *(a.control_file for a in config.actions)]
-    for output in (args.out, report):
-        check_not_an_input(output, inputs, "an input of the run")
+    outputs = [args.out, report]
+    if args.write_problem:
+        check_destination(args.write_problem, "--write-problem", "the merged problem")
+        check_not_an_input(args.write_problem, outputs, "an output of the run", "--write-problem")
+        outputs.append(args.write_problem)
+    for output in outputs:
+        check_not_an_input(output, inputs, "an input of the run", "--write-problem" if output == args.write_problem else "--out")
     if not rosgraph.is_master_online():  # init_node would wait for it forever
         raise ServerLost(f"no ROS master at {rosgraph.get_master_uri()}")
     rospy.init_node("tamp_client", anonymous=True, disable_signals=True)  # our handlers end the run at once
@@ -65,7 +71,8 @@ def run(args):
     motion.take_scene(idle_time=2 * args.timeout + 10, wait=args.timeout)
     start = time.monotonic()
     runner = TampRunner(config, motion, task_planner, seed=args.seed, feedback=args.feedback,
-                        budget=Budget(args.max_steps, args.max_replans, args.time_budget), motion_planner=args.motion_planner)
+                        budget=Budget(args.max_steps, args.max_replans, args.time_budget), motion_planner=args.motion_planner,
+                        write_problem=args.write_problem)
     failure, written = None, False
     try:
         result = runner.run()
@@ -136,6 +143,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("config")
     parser.add_argument("--out", help="task file (default: <config>_task.xml next to the configuration)")
+    parser.add_argument("--write-problem", metavar="PATH",
+                        help="write the PDDL problem merged with the initial facts <Facts> computes from the scene")
     parser.add_argument("--seed", type=int, default=0, help="seed of the pose-region sampling")
     parser.add_argument("--timeout", type=float, default=60,
                         help="seconds to wait for the servers, for each answer, and for a task plan (exit 4 past it)")

@@ -16,6 +16,7 @@ from lxml import etree
 from flextamp.errors import ConfigError
 from flextamp.feedback import FeedbackRule, read_rules
 from flextamp.poses import quaternion_from_axis_angle
+from flextamp.scene_facts import FactsRule, read_facts
 
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
@@ -82,6 +83,7 @@ class Config:
     actions: List[Action]
     warnings: List[str] = field(default_factory=list)
     feedback: List[FeedbackRule] = field(default_factory=list)   # <Feedback>: failures -> facts
+    facts: Optional[FactsRule] = None                             # <Facts>: initial facts from the scene
 
 
 def not_regular(path) -> Optional[str]:
@@ -342,4 +344,4 @@ def read_config(path: str) -> Config:
         a.control_file = control_file(base, a.control_file)
     return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
                   graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings,
-                  read_rules(root.find("Feedback"), path))
+                  read_rules(root.find("Feedback"), path), read_facts(root.find("Facts"), path, _numbers))

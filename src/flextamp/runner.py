@@ -30,7 +30,8 @@ from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, 
 from flextamp.feedback import check_rules, learned_facts
 from flextamp.pddl import Domain
 from flextamp.regions import check_initial_state
-from flextamp.taskfile import Segment
+from flextamp.scene_facts import atom_text, check_predicates, merge, merged_problem
+from flextamp.taskfile import Segment, write_whole
 
 
 @dataclass
@@ -89,8 +90,9 @@ class TampRunner:
     the summary and the report."""
 
     def __init__(self, config: Config, motion, task_planner: Callable, seed=0, log=print, handlers=None,
-                 feedback=True, budget=None, motion_planner=None):
+                 feedback=True, budget=None, motion_planner=None, write_problem=None):
         self.config, self.motion, self.task_planner, self.log = config, motion, task_planner, log
+        self.write_problem = write_problem     # where the problem merged with the scene's facts goes (None: nowhere)
         self.motion_planner = motion_planner   # a planner of the motion server instead of the problem's (None: its own)
         self.can_undo = motion.has("Checkpoint") and motion.has("Rollback")
         self.handlers = actions.HANDLERS if handlers is None else handlers
@@ -104,6 +106,7 @@ class TampRunner:
         self.task_planning_time = 0.0
         self.history: List[str] = []    # every failure met, one line each
         self._obstacles = None
+        self.scene_facts = None          # scene_facts.Merged of <Facts>, once computed
         self._validated = {}             # (handler type, action element) -> the element validated in this run
 
     def obstacle(self, ref, where):
@@ -195,6 +198,22 @@ class TampRunner:
             self.bind_plan(plan)   # raises the ConfigError of the first unbound step
             raise bound_only       # every step bound after all: the restriction was not why
 
+    def merge_scene_facts(self):
+        """The initial facts <Facts> computes, merged with the problem's (warned where they disagree);
+        the merged problem written to write_problem when given (the problem as it is without <Facts>)."""
+        c = self.config
+        if c.facts is not None:
+            check_predicates(c.facts, c.file, self.domain.predicates)
+            self.scene_facts = merge(c.facts, c.objects, self.domain.initial, c.problem, c.file)
+            for w in self.scene_facts.warnings:
+                self.log(f"warning: {w}")
+            if self.scene_facts.added:
+                self.log(f"from the scene: {' '.join(map(atom_text, self.scene_facts.added))}")
+        if self.write_problem:
+            added = self.scene_facts.added if self.scene_facts else []
+            write_whole(self.write_problem, merged_problem(c.problem, added).encode(), "the merged problem")
+            self.log(f"merged problem: {self.write_problem}")
+
     def _task_plan(self, problem, domain, exclude=(), prefix=(), learned=(), facts=(), only_bound=True):
         """A plan of steps the configuration binds (ff is told which: a plan of others could not be
         executed; only_bound=False: any plan); when replanning, ff is given the ground actions to
@@ -202,6 +221,8 @@ class TampRunner:
         learned along it."""
         start = time.monotonic()
         allowed = self.bound_steps if only_bound else ()
+        if self.scene_facts:   # in the initial state: before any prefix step
+            facts = [(0, atom_text(a)) for a in self.scene_facts.added] + list(facts)
         replanning = {k: list(v) for k, v in (("allowed", allowed), ("exclude", exclude), ("prefix", prefix),
                                               ("facts", facts)) if v}
         plan = self.task_planner(problem, domain, **replanning)
@@ -227,6 +248,7 @@ class TampRunner:
         initial = self._checkpoint()
         if self.config.feedback:
             check_rules(self.config.feedback, self.config.file, self.handlers, self.domain.actions, self.domain.predicates)
+        self.merge_scene_facts()
         plan = self._first_plan()
         steps = self.bind_plan(plan)
         check_initial_state(self.config, self.motion, self.domain.initial)

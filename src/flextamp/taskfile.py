@@ -60,11 +60,11 @@ def _same_file(a, b):
         return False
 
 
-def check_not_an_input(path, inputs, what):
+def check_not_an_input(path, inputs, what, option="--out"):
     """An output is none of the files the run reads: they would be overwritten."""
     for given in inputs:
         if given and _same_file(path, given):
-            raise ConfigError(f"--out: {path} is {given}, {what}: it would be overwritten; name another file")
+            raise ConfigError(f"{option}: {path} is {given}, {what}: it would be overwritten; name another file")
 
 
 def write_task(path, kautham_problem, objects, segments):

@@ -4,7 +4,8 @@
 Grasp and placement configurations are computed once with the motion server's IK of the tool
 link (start `rosrun flextamp kautham_node` first), then stored in the files: instances 1-3 use
 them as given configurations; instance 4 gives only grasp transforms and a pose region (in the
-world frame, x y z and axis-angle, as the published configurations write it), and the client runs the IK.
+world frame, x y z and axis-angle, as the published configurations write it), and the client runs the IK;
+instance 8 does the same for both cans with one Pick, one Place and one Move, for any can.
 Instances 5-7 (and their variants, the objects shifted along the counters) need what the first
 symbolic plan does not know: each grasp or placement is computed with the obstacles that would
 be in its way moved off the counters, then the scene is set so that they are in the way.
@@ -44,6 +45,7 @@ FEEDBACK = """  <Feedback>
     <Collision action="place" fact="(occupied ?region)"/>
   </Feedback>
 """
+POSE_REGION_B = [-0.25, 0.1, 1.4, 1.5, 0.905, 0, 0, 1, math.pi / 2]   # world frame, YAW["COUNTERB"]
 YAW = {"COUNTERA": [0, 0, 0, 1], "COUNTERB": [0, 0, math.sin(math.pi / 4), math.cos(math.pi / 4)]}  # can frames face the robot
 
 
@@ -63,9 +65,10 @@ def ik(motion, region, target):
 
 
 def manipulation_xml(tag, obj, kautham, region, configurations, extra, link=True):
-    """A Pick or Place element: its geometry, the given configurations, then extra lines."""
+    """A Pick or Place element: its geometry, the given configurations, then extra lines. kautham
+    None: an element for any object (obj a PDDL variable), whose <Obj> <Initial> gives."""
     lines = [f'    <{tag} robot="TIAGO" object="{obj}" region="{region}">',
-             f"      <Obj>{kautham}</Obj> <Rob>0</Rob>" + (f" <Link>{TOOL_LINK}</Link>" if link else ""),
+             (f"      <Obj>{kautham}</Obj> " if kautham else "      ") + "<Rob>0</Rob>" + (f" <Link>{TOOL_LINK}</Link>" if link else ""),
              f"      <Cont>{ARM_CONTROLS[region]}</Cont>",
              f"      <Regioncontrols>{fmt(ARM_FOLDED)}</Regioncontrols>"]
     lines += [f'      <Graspconf grasp="{name}">{fmt(conf)}</Graspconf>' for name, conf in (configurations or {}).items()]
@@ -165,11 +168,22 @@ def main():
         "placements sampled in a pose region, both by inverse kinematics.",
         "redcan_a_to_b.pddl", objects,
         [pick_xml("REDCAN", "redcan", "COUNTERA", transforms=True), MOVE,
-         place_xml("REDCAN", "redcan", "COUNTERB",
-                   pose_region=[-0.25, 0.1, 1.4, 1.5, 0.905, 0, 0, 1, math.pi / 2]))]))   # world frame, YAW["COUNTERB"]
+         place_xml("REDCAN", "redcan", "COUNTERB", pose_region=POSE_REGION_B)]))
+    write_any_can_instance(out, objects)
     for shift, suffix in ((0.0, ""), (-0.1, "b")):
         write_feedback_instances(motion, out, shift, suffix)
     print(f"written: {sorted(p.name for p in out.glob('*.xml'))}")
+
+
+def write_any_can_instance(out, objects):
+    """Instance 8: instance 3's task with one element per action type, for any can (issue 21, item 4)."""
+    (out / "8_any_can.xml").write_text(config_xml(
+        "Instance 8: both cans to counter B with one element per action type: the Pick and the Place stand for "
+        "any can (object=\"?can\"), each can's Kautham name comes from Initial, grasps from grasp transforms "
+        "where the can stands, placements sampled in a pose region.",
+        "both_cans_a_to_b.pddl", objects,
+        [pick_xml("?can", None, "COUNTERA", transforms=True), MOVE,
+         place_xml("?can", None, "COUNTERB", pose_region=POSE_REGION_B)]))
 
 
 def arrange(motion, positions):
