@@ -263,13 +263,13 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertTrue(x0 <= x <= x1 and y0 <= y <= y1, f"{obj} ends at ({x:.3f}, {y:.3f}), not on {place}")
             self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
 
-    def instance(self, number, backtracks=0, replans=0):
+    def instance(self, number, backtracks=0, replans=0, options=()):
         """Planned from the nodes as they are, its task file replayed; the counts of backtracks and
         replans as stated, in the summary and in the JSON report beside the task file."""
         config = next(c for c in CONFIGS if os.path.basename(c).startswith(f"{number}_"))
         with tempfile.TemporaryDirectory() as tmp:
             out = os.path.join(tmp, "task.xml")
-            result = run_client(config, out)
+            result = run_client(config, out, *options)
             self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
             self.assertIn(f"; {backtracks} backtracks, {replans} replans, ", result.stdout)
             self.check_task_file(config, out)
@@ -481,6 +481,21 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
 
     def test_instance_4_redcan_by_ik(self):
         self.instance(4)
+
+    def test_instance_8_any_can(self):
+        """One element per action type for both cans, the cans' regions and the empty hand from the
+        scene; the merged problem is one ff plans."""
+        with tempfile.TemporaryDirectory() as tmp:
+            merged = os.path.join(tmp, "merged.pddl")
+            out, report = self.instance(8, options=("--write-problem", merged))
+            self.assertIn("from the scene: (IN REDCAN COUNTERA) (IN GREENCAN COUNTERA) (HANDEMPTY)", out)
+            self.assertEqual(sorted(s for s in report["plans"][0]["plan"] if s.startswith("PICK")),
+                             ["PICK TIAGO GREENCAN COUNTERA", "PICK TIAGO REDCAN COUNTERA"])
+            config = read_config(next(c for c in CONFIGS if os.path.basename(c).startswith("8_")))
+            ff = subprocess.run([find_node("flextamp", "ff")[0], "-o", config.domain, "-f", merged],
+                                capture_output=True, text=True, timeout=60)
+            self.assertEqual(ff.returncode, 0, ff.stdout + ff.stderr)
+            self.assertIn("PLACE TIAGO GREENCAN COUNTERB", ff.stdout.upper())
 
     # Geometric feedback: each instance and its variant with the objects shifted along the counters.
     def test_instance_5_redcan_blocked(self):

@@ -92,6 +92,14 @@ MOVE = f"""    <Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB">
     </Move>"""
 
 
+# The counter tops' extents, x and y (world frame), for the facts computed from the scene.
+SCENE_FACTS = """  <Facts in="in" handempty="handempty">
+    <Region name="COUNTERA">0.7 1.3 -0.6 0.6</Region>
+    <Region name="COUNTERB">-0.6 0.6 1.3 1.9</Region>
+  </Facts>
+"""
+
+
 def config_xml(comment, problem, objects, actions, feedback=""):
     states = "\n".join(f'      <Object name="{n}" kthname="{k}">{fmt(p)}</Object>' for n, k, p in objects)
     return f"""<?xml version="1.0"?>
@@ -176,14 +184,16 @@ def main():
 
 
 def write_any_can_instance(out, objects):
-    """Instance 8: instance 3's task with one element per action type, for any can (issue 21, item 4)."""
+    """Instance 8: instance 3's task with one element per action type, for any can, and the facts of
+    where the cans stand from the scene (issue 21, items 4 and 5)."""
     (out / "8_any_can.xml").write_text(config_xml(
         "Instance 8: both cans to counter B with one element per action type: the Pick and the Place stand for "
         "any can (object=\"?can\"), each can's Kautham name comes from Initial, grasps from grasp transforms "
-        "where the can stands, placements sampled in a pose region.",
-        "both_cans_a_to_b.pddl", objects,
+        "where the can stands, placements sampled in a pose region; the problem states only where the robot is, "
+        "the cans' regions and the empty hand come from the scene (Facts).",
+        "both_cans_from_scene.pddl", objects,
         [pick_xml("?can", None, "COUNTERA", transforms=True), MOVE,
-         place_xml("?can", None, "COUNTERB", pose_region=POSE_REGION_B)]))
+         place_xml("?can", None, "COUNTERB", pose_region=POSE_REGION_B)], SCENE_FACTS))
 
 
 def arrange(motion, positions):
