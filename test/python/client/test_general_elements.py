@@ -92,3 +92,13 @@ def test_what_a_general_element_cannot_say_is_a_configuration_error(tmp_path):
                          '<Conf>1 2 3</Conf><Conf>1 2 3</Conf></Move>')
     with pytest.raises(ConfigError, match="c.xml:10: <Move> leaves region_from open, and its two configurations are the robot's at two regions"):
         bind(c, "MOVE TIAGO COUNTERA COUNTERB", HANDLERS, {})
+
+
+def test_a_link_named_in_a_general_element_is_resolved_for_every_step_it_serves(tmp_path):
+    # binding gives each step a copy of the element: each is the one validated (its link's index)
+    pick = ANY_CAN.replace("<Link>15</Link>", "<Link>arm_tool_link</Link>")
+    place = ('<Place robot="TIAGO" object="?can" region="COUNTERB"><Rob>0</Rob><Cont>arm.cntr</Cont>'
+             '<Regioncontrols>0.1 0.2</Regioncontrols><Graspconf grasp="around">0.3 0.4</Graspconf></Place>')
+    motion, _ = run(config(tmp_path, pick, place), ["PICK TIAGO REDCAN COUNTERA", "PLACE TIAGO REDCAN COUNTERB",
+                                                    "PICK TIAGO REDCAN COUNTERA"])
+    assert [c for c in motion.calls if c[0] == "attach"] == [("attach", 0, 15, "redcan")] * 2

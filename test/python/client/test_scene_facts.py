@@ -2,6 +2,10 @@
 of <Initial> and the regions' extents, sent to the task planner as facts of the initial state, a
 given fact the scene contradicts warned about at its line, and the merged problem written whole."""
 import dataclasses
+import os
+import re
+import subprocess
+import sys
 
 import pytest
 
@@ -101,3 +105,17 @@ def test_the_merged_problem_is_written_and_the_users_left_alone(tmp_path):
 def test_a_wrong_facts_element_is_a_configuration_error_at_its_line(tmp_path, facts, message):
     with pytest.raises(ConfigError, match=message):
         run(config(tmp_path, facts))
+
+
+def test_write_problem_may_not_name_an_input_or_another_output(tmp_path):
+    # checked before any server is asked for: no ROS master needed
+    client = os.path.join(os.path.dirname(__file__), "..", "..", "..", "scripts", "tamp_client.py")
+    config(tmp_path)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path), ROS_MASTER_URI="http://localhost:1")
+    for target, message in ((tmp_path / "p.pddl", "is .*p.pddl, an input of the run: it would be overwritten"),
+                            (tmp_path / "t.xml", "is .*t.xml, an output of the run: it would be overwritten")):
+        done = subprocess.run([sys.executable, client, str(tmp_path / "c.xml"), "--out", str(tmp_path / "t.xml"),
+                               "--write-problem", str(target)], capture_output=True, text=True, env=env, timeout=60)
+        assert done.returncode == 2 and "--write-problem: " in done.stderr, done.stderr
+        assert re.search(message, done.stderr), done.stderr
+    assert (tmp_path / "p.pddl").read_text() == PROBLEM
