@@ -133,13 +133,13 @@ Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObject
     if (box_a.min_[e] - reach[e] > box_b.max_[e] || box_b.min_[e] - reach[e] > box_a.max_[e]) return {within, true};
   // A pair in contact is checked exactly, a contact step at a time, while its boxes are near: the
   // distance of two surfaces that nearly touch visits most pairs of their triangles.
-  if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact)
-    return {intersect(a, b) ? -1 : std::min(within, contact / closing), false};
+  auto exact_step = [&]() -> Advance { return {intersect(a, b) ? -1 : std::min(within, contact / closing), false}; };
+  if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact) return exact_step();
   const double d = distance_on_motion(a, b, within * closing, contact, key, progress);
   if (d >= within * closing) return {within, true};
   if (!in_contact) return {d < contact ? -1 : d / closing, true};
   if (d >= contact) return {d / closing, true};
-  return {intersect(a, b) ? -1 : std::min(within, contact / closing), false};
+  return exact_step();
 }
 
 struct AdvanceQuery {
@@ -492,14 +492,13 @@ CollisionReport CollisionWorld::check(const std::vector<RobotState>& states) con
   return report;
 }
 
-bool CollisionWorld::begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, ContactEnds ends,
+void CollisionWorld::begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact,
                                   MotionProgress& progress) const {
   progress.contacts.clear();
   progress.tight_boxes.clear();
   progress.parts.assign(moving_.size(), Coverage{});
   progress.pairs.assign(moving_pairs_.size(), Coverage{});
-  for (const auto& [states, allowed] : {std::pair{&start, ends.start}, std::pair{&end, ends.end}}) {
-    const size_t known = progress.contacts.size();
+  for (const std::vector<RobotState>* states : {&start, &end}) {
     std::unique_ptr<Scratch> s = placed(*states);
     for (size_t k = 0; k < moving_.size(); ++k) {
       ContactQuery q{s->objects[k].get(), static_cast<int>(k), contact, &progress};
@@ -510,9 +509,7 @@ bool CollisionWorld::begin_motion(const std::vector<RobotState>& start, const st
           !progress.in_contact({static_cast<int>(p), nullptr}))
         progress.contacts.push_back({static_cast<int>(p), nullptr});
     return_scratch(std::move(s));
-    if (!allowed && progress.contacts.size() > known) return false;
   }
-  return true;
 }
 
 bool Coverage::record(double t, double fraction, bool both_sides) {

@@ -66,13 +66,6 @@ struct Coverage {
   bool record(double t, double fraction, bool both_sides);
 };
 
-// Which ends of a motion may be in contact: both, for a motion on its own; of the motions of a
-// planned path, only the query's start and goal (a state a smoother put within the contact distance
-// of an obstacle is refused at once, not crawled to).
-struct ContactEnds {
-  bool start = true, end = true;
-};
-
 // Two things checked against each other on a motion: a moving part and a standing obstacle's FCL
 // object, or (other null) a pair of moving parts by index.
 struct PairKey {
@@ -155,11 +148,9 @@ class CollisionWorld {
 
   // Every collision of the robots at `states`, what they carry included (the first pair found).
   CollisionReport check(const std::vector<RobotState>& states) const;
-  // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends that
-  // `ends` allows (a grasp, an object on its support, a base on the floor) may stay in contact
-  // along it. false: a pair is that close at an end that is not allowed it (the motion is refused).
-  bool begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, ContactEnds ends,
-                    MotionProgress& progress) const;
+  // A new motion: nothing known clear yet; the pairs closer than `contact` at each of its ends
+  // (a grasp, an object on its support, a base on the floor) may stay in contact along it.
+  void begin_motion(const std::vector<RobotState>& start, const std::vector<RobotState>& end, double contact, MotionProgress& progress) const;
   // The robots at `states`, fraction t of the motion, when each link's points move at most
   // link_moves[robot][link] over the whole motion (MotionBound::link_displacements): what is due
   // at t is measured (see Coverage), and the fraction where something is due next is returned

@@ -25,8 +25,7 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   return walk(s1, s2, &last_valid);
 }
 
-double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start,
-                                  ContactEnds ends) {
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start) {
   const bool end_free = scene.check(to).free;
   if (!end_free && !from_start) return 1.0;
   const int n = scene.num_controls();
@@ -48,7 +47,7 @@ double first_collision_on_segment(const Scene& scene, const double* from, const 
   const double contact = resolution * kContactOfResolution;
   scene.states_from_controls(from, states);
   scene.states_from_controls(to, end_states);
-  if (!scene.world().begin_motion(states, end_states, contact, ends, progress)) return from_start ? 0.0 : 1.0;
+  scene.world().begin_motion(states, end_states, contact, progress);
   // Measured where something is due next, until all is clear to the end; a measurement ahead of
   // what is known clear may send the next one back (see Coverage). What is before the first
   // collision: the last state measured inside what is known clear and free itself (the end of what
@@ -71,16 +70,8 @@ double first_collision_on_segment(const Scene& scene, const double* from, const 
 }
 
 // OMPL's valid_ and invalid_ counters are not kept: they would be a data race under a parallel planner.
-bool SweptMotionValidator::may_touch(const double* v) const {
-  if (query_.empty()) return true;
-  for (const std::vector<double>& end : query_)
-    if (std::equal(end.begin(), end.end(), v)) return true;
-  return false;
-}
-
 bool SweptMotionValidator::walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
-  const double failed_at =
-      first_collision_on_segment(scene_, values(s1), values(s2), resolution_, last_valid != nullptr, {may_touch(values(s1)), may_touch(values(s2))});
+  const double failed_at = first_collision_on_segment(scene_, values(s1), values(s2), resolution_, last_valid != nullptr);
   if (failed_at >= 0 && last_valid) {
     last_valid->second = failed_at;
     if (last_valid->first) si_->getStateSpace()->interpolate(s1, s2, failed_at, last_valid->first);

@@ -11,8 +11,6 @@
 #pragma once
 #include <ompl/base/MotionValidator.h>
 
-#include <vector>
-
 #include "scene.h"
 
 namespace kautham {
@@ -25,10 +23,8 @@ int intervals_between(const Scene& scene, const double* from, const double* to, 
 
 // -1 when the straight motion between two control vectors is free (`from` is taken as free).
 // Otherwise a fraction f in [0, 1]: from_start, the motion is free from 0 to f (OMPL's last valid
-// state); else a place where it is not (the end state is checked first: sooner). Contact is allowed
-// at the ends `ends` names.
-double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start,
-                                  ContactEnds ends = {});
+// state); else a place where it is not (the end state is checked first: sooner).
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start);
 
 class SweptMotionValidator : public ompl::base::MotionValidator {
  public:
@@ -37,16 +33,11 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2, std::pair<ompl::base::State*, double>& last_valid) const override;
-  // From now on, contact is allowed only at a motion's end that is one of these (the query being
-  // planned); with none set, at both ends of every motion.
-  void set_query(const std::vector<double>& init, const std::vector<double>& goal) { query_ = {init, goal}; }
 
  private:
   bool walk(const ompl::base::State* s1, const ompl::base::State* s2, std::pair<ompl::base::State*, double>* last_valid) const;
-  bool may_touch(const double* values) const;
   const Scene& scene_;
   double resolution_;
-  std::vector<std::vector<double>> query_;
 };
 
 }  // namespace kautham

@@ -211,7 +211,6 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   ob::ScopedState<> start(ss.getStateSpace()), target(ss.getStateSpace());
   for (int i = 0; i < n; ++i) { start[i] = init[i]; target[i] = goal[i]; }
   ss.setStartAndGoalStates(start, target, 1e-9);
-  if (impl_->certify) std::static_pointer_cast<SweptMotionValidator>(impl_->certify)->set_query(init, goal);
   const auto started = std::chrono::steady_clock::now();
   auto seconds_left = [&] { return max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
   // Whether every motion of the path certifies within the time left (not: the time is up). The

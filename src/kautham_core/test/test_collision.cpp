@@ -201,28 +201,6 @@ TEST(Collision, MotionsGrazingACornerAreNotCertifiedThroughIt) {
   }
 }
 
-// A cube 10 micrometres from a box's face (well within the contact distance): a motion may end
-// there, or slide along the face, only where its ends are allowed contact; the planner allows it at
-// the query's start and goal only.
-TEST(Collision, ContactIsAllowedOnlyAtTheEndsThatMayTouch) {
-  TempDir dir;
-  dir.write("robot.urdf", body_urdf("robot", "<box size=\"0.2 0.2 0.2\"/>"));
-  dir.write("obstacle.urdf", body_urdf("obstacle", "<box size=\"0.2 0.2 0.2\"/>"));
-  Scene scene(read_problem(dir.write("p.xml", planar_problem("robot.urdf", -2, 2, {{"obstacle.urdf", "thing", 1, 0, 0}}))));
-  const double resolution = MotionPlanner(scene).resolution();
-  const double touching_x = 0.8 - 1e-5;
-  ASSERT_LT(1e-5, resolution * kContactOfResolution / 2);
-  const double away[2] = {control_for_x(0), control_for_x(0)};
-  const double touching[2] = {control_for_x(touching_x), control_for_x(0)};
-  const double slid[2] = {control_for_x(touching_x), control_for_x(0.05)};
-  ASSERT_TRUE(scene.check(touching).free && scene.check(slid).free);
-  EXPECT_LT(first_collision_on_segment(scene, away, touching, resolution, false), 0) << "into contact";
-  EXPECT_LT(first_collision_on_segment(scene, touching, slid, resolution, false), 0) << "sliding in contact";
-  EXPECT_GE(first_collision_on_segment(scene, away, touching, resolution, false, {true, false}), 0) << "into contact where not allowed";
-  EXPECT_GE(first_collision_on_segment(scene, touching, slid, resolution, false, {false, true}), 0) << "sliding from a contact not allowed";
-  EXPECT_EQ(first_collision_on_segment(scene, away, touching, resolution, true, {true, false}), 0) << "OMPL's last valid state: the start";
-}
-
 TEST(Geometry, DemoRobotVisualMeshesLoadThroughAssimp) {
   const RobotModel tiago = load_robot_model(demo_file("models/tiago.urdf"), 1, {});
   ASSERT_EQ(tiago.links.size(), 18u);
