@@ -19,15 +19,16 @@ if(FLEXTAMP_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_generation)
+find_package(catkin REQUIRED COMPONENTS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros actionlib actionlib_msgs message_generation)
 catkin_python_setup()
 
 add_message_files(DIRECTORY msg FILES ActionSignature.msg fVector.msg robconf.msg)
 file(GLOB FLEXTAMP_SRV_FILES RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/srv ${CMAKE_CURRENT_SOURCE_DIR}/srv/*.srv)
 add_service_files(DIRECTORY srv FILES ${FLEXTAMP_SRV_FILES})
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+add_action_files(DIRECTORY action FILES PlanPath.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs actionlib_msgs)
 
-catkin_package(CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros message_runtime)
+catkin_package(CATKIN_DEPENDS roscpp roslib std_msgs geometry_msgs sensor_msgs visualization_msgs tf2_ros actionlib actionlib_msgs message_runtime)
 include_directories(SYSTEM ${catkin_INCLUDE_DIRS})
 
 add_subdirectory(ff)

@@ -10,6 +10,7 @@ PACKAGES=(
   python3-std-msgs python3-geometry-msgs
   ros-sensor-msgs ros-visualization-msgs python3-sensor-msgs python3-visualization-msgs
   ros-robot-state-publisher libtf2-ros-dev python3-tf2-ros rviz xvfb
+  libactionlib-dev python3-actionlib ros-actionlib-msgs libactionlib-msgs-dev python3-actionlib-msgs
   libompl-dev libfcl-dev libassimp-dev liburdfdom-dev liburdfdom-headers-dev liburdf-dev
   libcoin-dev libeigen3-dev libtinyxml2-dev libgtest-dev
   python3-lxml python3-pytest python3-numpy python3-pil python3-matplotlib python3-paramiko

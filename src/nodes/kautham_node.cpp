@@ -5,16 +5,22 @@
 // (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
 // ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10),
 // ~mesh_cache_dir (the STL copies of meshes RViz loads, default $ROS_HOME/flextamp_meshes),
-// ~max_time_limit (s, default 60: the most one IK or planning request may take), ~lease_idle_time
+// ~max_time_limit (s, default 60: the most one IK or planning request may take), ~threads (default 4:
+// requests served at once; reads go on beside a long plan, changes wait for it), ~lease_idle_time
 // and ~max_lease_idle_time (s, default 60 and 600: LeaseScene), ~max_file_size_mb (MiB, default
 // 256: larger files are refused before they are read). What RViz shows is published by
 // ScenePublisher after every service that changes the scene or the robots.
 #include <ros/console.h>
+#include <actionlib/server/action_server.h>
 #include <ros/ros.h>
 
+#include <chrono>
 #include <cmath>
+#include <future>
 #include <map>
+#include <mutex>
 #include <set>
+#include <shared_mutex>
 #include <type_traits>
 
 #include "error.h"
@@ -50,6 +56,7 @@
 #include "flextamp/ObsPos.h"
 #include "flextamp/OpenProblem.h"
 #include "flextamp/PathDofNames.h"
+#include "flextamp/PlanPathAction.h"
 #include "flextamp/PlanMotion.h"
 #include "flextamp/ProblemOpened.h"
 #include "flextamp/RemoveObstacle.h"
@@ -122,11 +129,19 @@ const std::set<std::string> kReadsOnly = {
     "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
     "FindLinkIK", "GetLinkPose", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
     "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene", "Checkpoint"};
+// The services that only read the session (const Session calls) and LeaseScene, which must not
+// interleave with a change (Access::Reads); those that read or change only the planner or the
+// solution (Access::Plans). Every other one changes the session (Access::Changes).
+const std::set<std::string> kSharesTheScene = {
+    "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
+    "FindLinkIK", "GetLinkPose", "Connect", "GetObstaclesNames", "VisualizeScene", "LeaseScene"};
+const std::set<std::string> kUsesThePlanner = {"Solve", "GetPath", "PlanPath", "GetNumVertices", "GetNumEdges", "GetLastPlanComputationTime"};
 const size_t kCallersRemembered = 256;
 // Messages quote what callers send through kautham::excerpt: printable and at most this long
 // (a 10 MB planner name gives a short error, not a 10 MB log line).
 const size_t kMessageLength = 1000;
 const size_t kWarningsShown = 5;
+const std::chrono::milliseconds kFeedbackPeriod{200};  // PlanPath's
 
 using flextamp_nodes::SceneLease;
 
@@ -137,7 +152,10 @@ const std::set<std::string> kChangesWhatRVizShows = {
 
 class KauthamNode {
  public:
-  explicit KauthamNode(ros::NodeHandle& private_nh) : nh_(private_nh), publisher_(private_nh, session_) {
+  explicit KauthamNode(ros::NodeHandle& private_nh)
+      : nh_(private_nh), publisher_(private_nh, session_, session_mutex_),
+        plan_path_(private_nh, "PlanPath", [this](PlanPathGoal goal) { plan_path(goal); },
+                   [](PlanPathGoal) { ROS_INFO("kautham_node: PlanPath: cancel requested: seen when the solve ends"); }, false) {
     std::string level;
     nh_.param<std::string>("log_level", level, "info");
     const std::map<std::string, ros::console::levels::Level> levels = {
@@ -151,30 +169,67 @@ class KauthamNode {
     const double max_file_size_mb = param("max_file_size_mb", kautham::kDefaultMaxFileSize / double(1 << 20));
     if (max_file_size_mb > 0) kautham::set_max_file_size(static_cast<std::uintmax_t>(max_file_size_mb * (1 << 20)));
     advertise();
+    plan_path_.start();
     ROS_INFO("kautham_node: %zu services under %s", servers_.size(), nh_.getNamespace().c_str());
   }
 
  private:
+  // What a request does to the session, and so the locks it is served under (as MoveIt's scene
+  // monitor: reads shared, changes exclusive). Planning reads the scene and changes only the planner
+  // and the solution (Session::solve, path_rows): it shares the scene with the reads, holds the
+  // planner alone, and whatever else reads the planner or the solution holds it too.
+  enum class Access { None, Reads, Plans, Changes };
+  static Access access_of(const std::string& name) {
+    if (name == "GetLastError") return Access::None;
+    if (kSharesTheScene.count(name)) return Access::Reads;
+    if (kUsesThePlanner.count(name)) return Access::Plans;
+    return Access::Changes;
+  }
+
+  // Serves one request of `name` from `caller`: the body runs under the locks of its access, once
+  // the lease admits it; a failure becomes the response's failure value and reason (for the
+  // caller's GetLastError too) and an ERROR line. Nothing escapes: the node goes on.
+  template <class Response, class Body>
+  void answer(const std::string& name, const std::string& caller, Response& res, Body body) {
+    const Access access = access_of(name);
+    std::shared_lock<std::shared_mutex> shared;
+    std::unique_lock<std::shared_mutex> exclusive;
+    std::unique_lock<std::mutex> planner;
+    if (access == Access::Changes) exclusive = std::unique_lock(session_mutex_);
+    else if (access != Access::None) shared = std::shared_lock(session_mutex_);
+    if (access == Access::Plans) planner = std::unique_lock(planner_mutex_);
+    try {
+      if (name != "GetLastError" && name != "LeaseScene") {
+        std::lock_guard<std::mutex> lease(lease_mutex_);
+        lease_.admit(caller, name, kReadsOnly.count(name) == 0, SceneLease::Clock::now());
+      }
+      body();
+    } catch (const std::exception& e) {  // kautham::Error, or anything unexpected
+      const std::string error = kautham::excerpt(name + ": " + e.what(), kMessageLength);
+      remember_error(caller, error);
+      mark_failure(res, error);
+      ROS_ERROR("kautham_node: %s (caller %s)", error.c_str(), kautham::excerpt(caller, 64).c_str());
+    }
+    {
+      std::lock_guard<std::mutex> lease(lease_mutex_);
+      lease_.served(caller, SceneLease::Clock::now());
+    }
+    if (access == Access::Changes) log_warnings(name, session_.take_warnings());  // only changes give warnings
+    if (kChangesWhatRVizShows.count(name)) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
+  }
+
+  // A service: the body is given the request, the response and, when it asks, the caller.
   template <class Srv, class Body>
   void serve(const std::string& name, Body body) {
     using Event = ros::ServiceEvent<typename Srv::Request, typename Srv::Response>;
-    const bool republish = kChangesWhatRVizShows.count(name) > 0;
-    const bool changes = kReadsOnly.count(name) == 0;
-    const boost::function<bool(Event&)> callback = [this, name, body, republish, changes](Event& event) {
-      caller_ = event.getCallerName();
+    const boost::function<bool(Event&)> callback = [this, name, body](Event& event) {
+      const std::string caller = event.getCallerName();
+      const typename Srv::Request& req = event.getRequest();
       typename Srv::Response& res = event.getResponse();
-      try {
-        if (name != "GetLastError" && name != "LeaseScene") lease_.admit(caller_, name, changes, SceneLease::Clock::now());
-        body(event.getRequest(), res);
-      } catch (const std::exception& e) {  // kautham::Error, or anything unexpected: the node goes on
-        const std::string error = kautham::excerpt(name + ": " + e.what(), kMessageLength);
-        remember_error(error);
-        mark_failure(res, error);
-        ROS_ERROR("kautham_node: %s (caller %s)", error.c_str(), kautham::excerpt(caller_, 64).c_str());
-      }
-      lease_.served(caller_, SceneLease::Clock::now());
-      log_warnings(name, session_.take_warnings());
-      if (republish) publisher_.publish();  // after a failure too: a failed LoadObstacles may have added some
+      answer(name, caller, res, [&] {
+        if constexpr (std::is_invocable_v<Body, decltype(req), decltype(res), const std::string&>) body(req, res, caller);
+        else body(req, res);
+      });
       return true;
     };
     servers_.push_back(nh_.advertiseService<Event>(name, callback));
@@ -190,9 +245,10 @@ class KauthamNode {
   }
 
   // The last error of each caller, for its GetLastError (another caller's failure does not hide it).
-  void remember_error(const std::string& error) {
-    if (last_errors_.size() >= kCallersRemembered && !last_errors_.count(caller_)) last_errors_.erase(last_errors_.begin());
-    last_errors_[caller_] = error;
+  void remember_error(const std::string& caller, const std::string& error) {
+    std::lock_guard<std::mutex> lock(errors_mutex_);
+    if (last_errors_.size() >= kCallersRemembered && !last_errors_.count(caller)) last_errors_.erase(last_errors_.begin());
+    last_errors_[caller] = error;
   }
 
   // Refused with the reason, as every failure is.
@@ -268,10 +324,7 @@ class KauthamNode {
       if (!req.controls.empty()) session_.use_controls(session_.robot_controls_file(req.controls), nullptr, nullptr);
       session_.set_query(req.init, req.goal);
       session_.set_robots_config(req.init);
-      const std::vector<std::vector<double>> rows = session_.path_rows();
-      res.columns = static_cast<uint32_t>(session_.scene().row_names().size());
-      for (const std::vector<double>& row : rows) res.rows.insert(res.rows.end(), row.begin(), row.end());
-      res.planning_time = session_.last_planning_time();
+      put_path(session_.path_rows(), res);
       session_.set_robots_config(req.goal);
       res.response = true;
     });
@@ -446,17 +499,19 @@ class KauthamNode {
     serve<GetObstaclesNames>("GetObstaclesNames", [this](const GetObstaclesNames::Request&, GetObstaclesNames::Response& res) {
       for (int i = 0; i < session_.scene().num_obstacles(); ++i) res.obsnames.push_back(session_.scene().obstacle_name(i));
     });
-    serve<GetLastError>("GetLastError", [this](const GetLastError::Request&, GetLastError::Response& res) {
-      const auto error = last_errors_.find(caller_);
+    serve<GetLastError>("GetLastError", [this](const GetLastError::Request&, GetLastError::Response& res, const std::string& caller) {
+      std::lock_guard<std::mutex> lock(errors_mutex_);
+      const auto error = last_errors_.find(caller);
       res.message = error == last_errors_.end() ? "" : error->second;
     });
-    serve<LeaseScene>("LeaseScene", [this](const LeaseScene::Request& req, LeaseScene::Response& res) {
+    serve<LeaseScene>("LeaseScene", [this](const LeaseScene::Request& req, LeaseScene::Response& res, const std::string& caller) {
       const SceneLease::Clock::time_point now = SceneLease::Clock::now();
       res.idle_time = std::min(req.idle_time > 0 ? req.idle_time : param("lease_idle_time", 60.0), param("max_lease_idle_time", 600.0));
       if (!(res.idle_time > 0)) throw kautham::Error("idle_time must be a number of seconds > 0 (0: ~lease_idle_time)");
+      std::lock_guard<std::mutex> lock(lease_mutex_);
       try {
-        if (req.release) lease_.release(caller_, now);
-        else lease_.take(caller_, res.idle_time, now);
+        if (req.release) lease_.release(caller, now);
+        else lease_.take(caller, res.idle_time, now);
       } catch (const kautham::Error&) {
         res.holder = lease_.holder();
         throw;
@@ -466,14 +521,58 @@ class KauthamNode {
     });
   }
 
+  // A path as PlanMotion and PlanPath give it: the rows one after the other, and the planning time.
+  template <class Result>
+  void put_path(const std::vector<std::vector<double>>& rows, Result& res) const {
+    res.columns = static_cast<uint32_t>(session_.scene().row_names().size());
+    for (const std::vector<double>& row : rows) res.rows.insert(res.rows.end(), row.begin(), row.end());
+    res.planning_time = session_.last_planning_time();
+  }
+
+  using PlanPathGoal = actionlib::ActionServer<flextamp::PlanPathAction>::GoalHandle;
+  // PlanPath: GetPath as an action, served as GetPath is (lease, locks, reason). The plan runs on
+  // a thread of its own while this one sends feedback; a cancel is seen when the solve ends (the
+  // planner has no hook to stop it sooner).
+  void plan_path(PlanPathGoal goal) {
+    goal.setAccepted();
+    const std::string id = goal.getGoalID().id;
+    const std::string caller = id.substr(0, id.find('-'));  // actionlib's goal ids begin with the client's node name
+    const auto start = std::chrono::steady_clock::now();
+    const auto elapsed = [&start] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    flextamp::PlanPathFeedback feedback;
+    flextamp::PlanPathResult res;
+    answer("PlanPath", caller, res, [&] {
+      std::future<std::vector<std::vector<double>>> planned = std::async(std::launch::async, [this] { return session_.path_rows(); });
+      while (planned.wait_for(kFeedbackPeriod) != std::future_status::ready) {
+        feedback.elapsed = elapsed();
+        goal.publishFeedback(feedback);
+      }
+      const std::vector<std::vector<double>> rows = planned.get();
+      put_path(rows, res);
+      feedback.elapsed = elapsed();
+      feedback.states = static_cast<uint32_t>(rows.size());
+      goal.publishFeedback(feedback);
+      res.response = true;
+    });
+    const uint8_t status = goal.getGoalStatus().status;
+    if (status == actionlib_msgs::GoalStatus::PREEMPTING || status == actionlib_msgs::GoalStatus::RECALLING) {
+      res.message = "canceled: seen when the solve ended" + (res.response ? std::string(" (the path found stays the session's: GetPath)") : "; " + res.message);
+      goal.setCanceled(res, res.message);
+    } else if (res.response) {
+      goal.setSucceeded(res);
+    } else {
+      goal.setAborted(res, res.message);
+    }
+  }
+
   double param(const std::string& name, double fallback) const {
     double value = fallback;
     nh_.param(name, value, fallback);
     return value;
   }
 
-  // The most time one request may take (IK, planning), so that no caller blocks the node's one
-  // thread longer: ~max_time_limit (s, default 60). A request asking more is given the cap, with a warning.
+  // The most time one request may take (IK, planning), so that no caller holds the planner or a
+  // change of the scene longer: ~max_time_limit (s, default 60). A request asking more is given the cap, with a warning.
   double capped(double seconds, const std::string& what) {
     const double cap = param("max_time_limit", 60.0);
     if (seconds <= cap) return seconds;
@@ -513,9 +612,14 @@ class KauthamNode {
   kautham::Session session_;
   flextamp_nodes::ScenePublisher publisher_;
   std::vector<ros::ServiceServer> servers_;
+  // Lock order: session, planner, then lease or errors.
+  std::shared_mutex session_mutex_;  // the session: reads shared, changes exclusive
+  std::mutex planner_mutex_;         // the planner and the solution: one plan at a time
+  std::mutex lease_mutex_;
   SceneLease lease_;
-  std::string caller_;  // of the request being served (one at a time)
-  std::map<std::string, std::string> last_errors_;
+  std::mutex errors_mutex_;
+  std::map<std::string, std::string> last_errors_;  // per caller, for its GetLastError
+  actionlib::ActionServer<flextamp::PlanPathAction> plan_path_;  // last: its goals use all of the above
 };
 
 }  // namespace
@@ -524,6 +628,11 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "kautham_node");
   ros::NodeHandle private_nh("~");
   KauthamNode node(private_nh);
-  ros::spin();
+  int threads = 4;
+  private_nh.param("threads", threads, 4);
+  // Several threads: a long plan does not hold up the other services or the joint-state timer.
+  ros::AsyncSpinner spinner(std::max(threads, 1));
+  spinner.start();
+  ros::waitForShutdown();
   return 0;
 }

@@ -136,7 +136,7 @@ std::string rviz_config(const std::string& file) {
   return file;
 }
 
-ScenePublisher::ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session)
+ScenePublisher::ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session, std::shared_mutex& session_mutex)
     : session_(session), scene_(private_nh.advertise<visualization_msgs::MarkerArray>("scene", 1, true)) {
   double rate = 10;
   private_nh.param("publish_rate", rate, 10.0);
@@ -144,7 +144,10 @@ ScenePublisher::ScenePublisher(ros::NodeHandle& private_nh, const kautham::Sessi
   const char* home = std::getenv("HOME");
   const std::string ros_dir = ros_home ? ros_home : std::string(home ? home : "/tmp") + "/.ros";
   private_nh.param("mesh_cache_dir", mesh_cache_dir_, ros_dir + "/flextamp_meshes");
-  if (rate > 0) timer_ = private_nh.createTimer(ros::Duration(1.0 / rate), [this](const ros::TimerEvent&) { publish_robots(); });
+  if (rate > 0) timer_ = private_nh.createTimer(ros::Duration(1.0 / rate), [this, &session_mutex](const ros::TimerEvent&) {
+      const std::shared_lock<std::shared_mutex> lock(session_mutex);
+      publish_robots();
+    });
 }
 
 std::string ScenePublisher::robot_namespace(int robot) const {

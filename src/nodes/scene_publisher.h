@@ -7,6 +7,7 @@
 #include <ros/ros.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <shared_mutex>
 #include <string>
 #include <vector>
 
@@ -21,8 +22,10 @@ std::string rviz_config(const std::string& file);
 class ScenePublisher {
  public:
   // Topics and parameters under private_nh (~scene) and per robot (see robot_namespace);
-  // joint states and base tf are also republished at ~publish_rate Hz, for viewers that join late.
-  ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session);
+  // joint states and base tf are also republished at ~publish_rate Hz, for viewers that join late,
+  // by a timer that reads the session under a shared lock of session_mutex (the node's). The other
+  // calls are made by a holder of that lock.
+  ScenePublisher(ros::NodeHandle& private_nh, const kautham::Session& session, std::shared_mutex& session_mutex);
 
   // After a problem opened: the robots' descriptions.
   void opened();

@@ -511,5 +511,98 @@ class KauthamNodeTest(unittest.TestCase):
             with open(problem) as f:
                 self.assertEqual(f.read(), text)
 
+    # Issue 20, item 4: a long plan holds up no read, no joint state; PlanPath's feedback, cancel, reason.
+    def start_long_plan(self):
+        """A PlanPath with RRT*, which plans for all of its _Max Planning Time; returns once it sent feedback."""
+        import actionlib
+        from flextamp.msg import PlanPathAction, PlanPathGoal
+        self.open(ARM)
+        self.assertTrue(self.call["SetPlannerByName"](name="omplRRTStar").response, self.last_error())
+        self.assertTrue(self.call["SetPlannerParameter"](parameter="_Max Planning Time", value="4").response, self.last_error())
+        self.assertTrue(self.call["SetQuery"](*self.query()).response, self.last_error())
+        client = actionlib.SimpleActionClient(NS + "PlanPath", PlanPathAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30)))
+        feedback, fed = [], threading.Event()
+        client.send_goal(PlanPathGoal(), feedback_cb=lambda f: (feedback.append(f), fed.set()))
+        self.assertTrue(fed.wait(30), "no PlanPath feedback")
+        return client, feedback
+
+    def test_reads_and_joint_states_are_served_while_a_plan_runs(self):
+        from actionlib_msgs.msg import GoalStatus
+        from sensor_msgs.msg import JointState
+        client, feedback = self.start_long_plan()
+        states = []
+        subscriber = rospy.Subscriber("/joint_states", JointState, states.append)
+        self.addCleanup(subscriber.unregister)
+        check = rospy.ServiceProxy(NS + "CheckCollision", srv.CheckCollision)(config=ARM_INIT)
+        pose = rospy.ServiceProxy(NS + "GetLinkPose", srv.GetLinkPose)(robot=0, link="arm_tool_link", config=[], obstacle="")
+        while not states and client.get_state() == GoalStatus.ACTIVE:
+            time.sleep(0.05)
+        # Answered, and a joint state came, while the plan still runs (one thread would answer after it).
+        self.assertEqual(client.get_state(), GoalStatus.ACTIVE)
+        self.assertTrue(check.response and pose.response)
+        self.assertTrue(states)
+        self.assertTrue(client.wait_for_result(rospy.Duration(60)))
+        self.assertIn(client.get_state(), (GoalStatus.SUCCEEDED, GoalStatus.ABORTED))  # RRT* may find none in 4 s
+        self.assertTrue(all(f.states == 0 for f in feedback[:-1]))
+        self.assertEqual([f.elapsed for f in feedback], sorted(f.elapsed for f in feedback))
+
+    def test_plan_path_gives_get_paths_rows_and_feedback(self):
+        import actionlib
+        from actionlib_msgs.msg import GoalStatus
+        from flextamp.msg import PlanPathAction, PlanPathGoal
+        self.open(ARM)
+        self.assertTrue(self.call["SetQuery"](*self.query()).response, self.last_error())
+        client = actionlib.SimpleActionClient(NS + "PlanPath", PlanPathAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30)))
+        feedback = []
+        client.send_goal(PlanPathGoal(), feedback_cb=feedback.append)
+        self.assertTrue(client.wait_for_result(rospy.Duration(60)))
+        result = client.get_result()
+        self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED, result.message)
+        self.assertTrue(result.response)
+        self.assertEqual(result.columns, 24)
+        self.assertEqual(len(result.rows) % 24, 0)
+        self.assertGreaterEqual(len(result.rows) // 24, 2)
+        self.assertGreater(result.planning_time, 0)
+        self.assertAlmostEqual(result.planning_time, self.call["GetLastPlanComputationTime"]().time, places=5)
+        deadline_at = time.monotonic() + 10  # the last feedback may come after the result
+        while (not feedback or feedback[-1].states == 0) and time.monotonic() < deadline_at:
+            time.sleep(0.05)
+        self.assertEqual(feedback[-1].states, len(result.rows) // 24)
+        path = [x for row in self.call["GetPath"]().response for x in row.v]  # the same path, not planned again
+        self.assertEqual(len(path), len(result.rows))
+        for a, b in zip(path, result.rows):
+            self.assertAlmostEqual(a, b, places=4)
+
+    def test_a_canceled_plan_path_ends_canceled_and_says_so(self):
+        from actionlib_msgs.msg import GoalStatus
+        client, _ = self.start_long_plan()
+        client.cancel_goal()
+        self.assertTrue(client.wait_for_result(rospy.Duration(60)))
+        self.assertEqual(client.get_state(), GoalStatus.PREEMPTED)
+        self.assertTrue(client.get_result().message.startswith("canceled: seen when the solve ended"), client.get_result().message)
+        self.assertTrue(self.call["ProblemOpened"]().response)  # the node goes on
+
+    def test_each_answer_carries_its_own_reason(self):
+        import actionlib
+        from actionlib_msgs.msg import GoalStatus
+        from flextamp.msg import PlanPathAction, PlanPathGoal
+        self.call["CloseProblem"]()
+        client = actionlib.SimpleActionClient(NS + "PlanPath", PlanPathAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30)))
+        client.send_goal(PlanPathGoal())
+        self.assertTrue(client.wait_for_result(rospy.Duration(30)))
+        self.assertEqual(client.get_state(), GoalStatus.ABORTED)
+        result = client.get_result()
+        self.assertFalse(result.response)
+        self.assertTrue(result.message.startswith("PlanPath: "), result.message)
+        self.assertEqual(result.message, self.last_error())
+        # Another caller's failure meanwhile leaves this caller's reason as it was, and tells it its own.
+        [(ok, why)] = other_caller(("Rollback", "Rollback", {"id": 99}))
+        self.assertFalse(ok)
+        self.assertTrue(why.startswith("Rollback: "), why)
+        self.assertEqual(self.last_error(), result.message)
+
 if __name__ == "__main__":
     rostest.rosrun("flextamp", "test_kautham_node", KauthamNodeTest)
