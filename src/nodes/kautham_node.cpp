@@ -547,11 +547,7 @@ class KauthamNode {
         feedback.elapsed = elapsed();
         goal.publishFeedback(feedback);
       }
-      const std::vector<std::vector<double>> rows = planned.get();
-      put_path(rows, res);
-      feedback.elapsed = elapsed();
-      feedback.states = static_cast<uint32_t>(rows.size());
-      goal.publishFeedback(feedback);
+      put_path(planned.get(), res);
       res.response = true;
     });
     const uint8_t status = goal.getGoalStatus().status;

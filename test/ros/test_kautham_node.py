@@ -544,10 +544,10 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertTrue(states)
         self.assertTrue(client.wait_for_result(rospy.Duration(60)))
         self.assertIn(client.get_state(), (GoalStatus.SUCCEEDED, GoalStatus.ABORTED))  # RRT* may find none in 4 s
-        self.assertTrue(all(f.states == 0 for f in feedback[:-1]))
+        self.assertGreater(feedback[0].elapsed, 0)
         self.assertEqual([f.elapsed for f in feedback], sorted(f.elapsed for f in feedback))
 
-    def test_plan_path_gives_get_paths_rows_and_feedback(self):
+    def test_plan_path_gives_get_paths_rows(self):
         import actionlib
         from actionlib_msgs.msg import GoalStatus
         from flextamp.msg import PlanPathAction, PlanPathGoal
@@ -555,8 +555,7 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertTrue(self.call["SetQuery"](*self.query()).response, self.last_error())
         client = actionlib.SimpleActionClient(NS + "PlanPath", PlanPathAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(30)))
-        feedback = []
-        client.send_goal(PlanPathGoal(), feedback_cb=feedback.append)
+        client.send_goal(PlanPathGoal())  # quick: it may end before its first feedback
         self.assertTrue(client.wait_for_result(rospy.Duration(60)))
         result = client.get_result()
         self.assertEqual(client.get_state(), GoalStatus.SUCCEEDED, result.message)
@@ -566,10 +565,6 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertGreaterEqual(len(result.rows) // 24, 2)
         self.assertGreater(result.planning_time, 0)
         self.assertAlmostEqual(result.planning_time, self.call["GetLastPlanComputationTime"]().time, places=5)
-        deadline_at = time.monotonic() + 10  # the last feedback may come after the result
-        while (not feedback or feedback[-1].states == 0) and time.monotonic() < deadline_at:
-            time.sleep(0.05)
-        self.assertEqual(feedback[-1].states, len(result.rows) // 24)
         path = [x for row in self.call["GetPath"]().response for x in row.v]  # the same path, not planned again
         self.assertEqual(len(path), len(result.rows))
         for a, b in zip(path, result.rows):
