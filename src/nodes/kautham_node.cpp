@@ -10,8 +10,8 @@
 // and ~max_lease_idle_time (s, default 60 and 600: LeaseScene), ~max_file_size_mb (MiB, default
 // 256: larger files are refused before they are read). What RViz shows is published by
 // ScenePublisher after every service that changes the scene or the robots.
-#include <ros/console.h>
 #include <actionlib/server/action_server.h>
+#include <ros/console.h>
 #include <ros/ros.h>
 
 #include <chrono>
