@@ -90,8 +90,10 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
   RelaxedPlanHeuristic h(task);
   SearchResult found;
   found.status = SearchResult::Status::GaveUp;
-  const bool hill_climbing = options.mode == SearchMode::EhcThenGreedy || options.mode == SearchMode::EhcThenWeighted;
-  const bool greedy = options.mode == SearchMode::EhcThenGreedy || options.mode == SearchMode::Greedy;
+  const SearchMode mode = options.mode;
+  const bool hill_climbing = mode == SearchMode::EhcThenGreedy || mode == SearchMode::EhcThenWeighted || mode == SearchMode::EhcThenLazy;
+  const bool lazy = mode == SearchMode::EhcThenLazy || mode == SearchMode::Lazy;
+  const bool greedy = lazy || mode == SearchMode::EhcThenGreedy || mode == SearchMode::Greedy;
   if (hill_climbing) {
     result.search = "EHC";
     std::vector<std::vector<int>> agenda{task.goal};
@@ -109,6 +111,7 @@ PlanResult run(const std::string& domain, const std::string& domain_name, const 
     BestFirstSettings settings;
     settings.heuristic_weight = greedy ? 0 : kWeightedBestFirstWeight;
     if (greedy) settings.start_plan = std::move(found.plan);
+    settings.duplicates_at_expansion = lazy;
     result.search = "BFS";
     found = best_first(task, h, settings, deadline, budget.memory_limit_bytes(), options.progress);
   }
@@ -179,6 +182,10 @@ const std::vector<SearchName>& search_names() {
        "enforced hill-climbing, then greedy best-first search from the states it reached if it gives up"},
       {"bfs", SearchMode::Weighted, "best-first search on g + 10 h only"},
       {"gbfs", SearchMode::Greedy, "greedy best-first search only"},
+      {"ehc-lazy", SearchMode::EhcThenLazy,
+       "enforced hill-climbing, then greedy best-first search from the states it reached, duplicates dropped when "
+       "expanded (Fast Downward's lazy_greedy), if it gives up"},
+      {"lazy", SearchMode::Lazy, "greedy best-first search, duplicates dropped when expanded, only"},
   };
   return names;
 }

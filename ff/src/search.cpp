@@ -290,8 +290,10 @@ SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSet
   struct Parent { int state, action, depth; };
   std::vector<Parent> parents;  // per state id
   std::vector<char> expanded;
-  // Entries (key, insertion order, state): lazy evaluation, the key from the parent's h.
-  using Entry = std::tuple<long, long, int>;
+  // Entries (key, insertion order, state, -1), or (key, insertion order, parent, action) whose
+  // successor is made when taken (duplicates_at_expansion): lazy evaluation, the key from the
+  // parent's h.
+  using Entry = std::tuple<long, long, int, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open_all, open_preferred;
   long order = 0;
   auto key = [&](int parent_h, int depth) { return settings.heuristic_weight == 0 ? long(parent_h) : long(settings.heuristic_weight) * parent_h + depth; };
@@ -316,7 +318,7 @@ SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSet
         h.evaluate(state.data(), task.goal, no_added, eval);
         seed_h = eval.h;
       }
-      if (seed_h != Evaluation::kInfinity) open_all.push({key(seed_h, parents[id].depth), -static_cast<long>(i), id});
+      if (seed_h != Evaluation::kInfinity) open_all.push({key(seed_h, parents[id].depth), -static_cast<long>(i), id, -1});
     }
     previous = id;
   }
@@ -333,8 +335,17 @@ SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSet
     pick_preferred = !pick_preferred;
     if (boost > 0 && from_preferred) --boost;
     auto& open = from_preferred ? open_preferred : open_all;
-    const int s = std::get<2>(open.top());
+    const int state_or_parent = std::get<2>(open.top()), entry_action = std::get<3>(open.top());
     open.pop();
+    int s = state_or_parent;
+    if (entry_action >= 0) {
+      apply_action(task.actions[entry_action], registry.get(state_or_parent), buffer.data(), words);
+      s = registry.insert(buffer.data(), is_new);
+      if (is_new) {
+        parents.push_back({state_or_parent, entry_action, parents[state_or_parent].depth + 1});
+        expanded.push_back(0);
+      }
+    }
     if (expanded[s]) continue;
     expanded[s] = 1;
     h.evaluate(registry.get(s), task.goal, no_added, eval);
@@ -353,15 +364,19 @@ SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSet
                  " (states evaluated: " + std::to_string(h.evaluations()) + ")");
     }
     for (int a : eval.preferred) preferred_mark[a] = 1;
+    const int depth = parents[s].depth + 1;
     for (int a : eval.applicable) {
-      apply_action(task.actions[a], registry.get(s), buffer.data(), words);
-      const int child = registry.insert(buffer.data(), is_new);
-      if (!is_new) continue;
-      const int depth = parents[s].depth + 1;
-      parents.push_back({s, a, depth});
-      expanded.push_back(0);
-      open_all.push({key(eval.h, depth), order, child});
-      if (preferred_mark[a]) open_preferred.push({key(eval.h, depth), order, child});
+      Entry entry{key(eval.h, depth), order, s, a};
+      if (!settings.duplicates_at_expansion) {
+        apply_action(task.actions[a], registry.get(s), buffer.data(), words);
+        const int child = registry.insert(buffer.data(), is_new);
+        if (!is_new) continue;
+        parents.push_back({s, a, depth});
+        expanded.push_back(0);
+        entry = {key(eval.h, depth), order, child, -1};
+      }
+      open_all.push(entry);
+      if (preferred_mark[a]) open_preferred.push(entry);
       ++order;
     }
     for (int a : eval.preferred) preferred_mark[a] = 0;

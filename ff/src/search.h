@@ -63,6 +63,10 @@ SearchResult enforced_hill_climbing(const GroundTask& task, Evaluator& h,
 // evaluated when expanded) and two open lists, all successors and successors by preferred actions;
 // the preferred one is taken every other time, and kPreferredBoost times in a row after each new
 // best h (as Fast Downward's lazy search with preferred operators).
+// Duplicates are dropped when generated, or, with duplicates_at_expansion, when expanded (as Fast
+// Downward's lazy search): the open lists then hold (parent, action) pairs, the successor is made
+// when taken, and a state first reached by a non-preferred action from a poor parent is queued
+// again, preferred, when a better parent reaches it by a helpful action.
 constexpr int kPreferredBoost = 1000;
 struct BestFirstSettings {
   // Open-list key: heuristic_weight * h + g, or h alone (greedy best-first search) when 0.
@@ -71,6 +75,7 @@ struct BestFirstSettings {
   // by their own h before the search starts, so it goes on from the best of them first. The initial
   // state is always queued, so the search stays complete.
   std::vector<int> start_plan;
+  bool duplicates_at_expansion = false;
 };
 // MemoryLimit when its states and open lists would exceed memory_limit_bytes (0: no limit).
 SearchResult best_first(const GroundTask& task, Evaluator& h, const BestFirstSettings& settings, const Deadline& deadline,

@@ -110,6 +110,20 @@ TEST_F(Command, PlanFileIsWrittenWholeOnlyAsARegularFileOrANewPath) {
   EXPECT_TRUE(S_ISDIR(st.st_mode));
 }
 
+// Issue 23, item 2: where hill-climbing gives up on the craft fixture, `-s ehc-lazy` says so and
+// falls back; ff_validate, another process, accepts its plan file.
+TEST_F(Command, LazyFallbackPlanIsAcceptedByFFValidate) {
+  const std::string d = write("d.pddl", ff::test::kCraftDomain),
+                    p = write("p.pddl", ff::test::craft_task(6, 0, 1, 5, 5, 3).problem());
+  const std::string plan = (dir_ / "plan").string();
+  Outcome r = ff("-s ehc-lazy -o " + d + " -f " + p + " --plan-file " + plan);
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_NE(r.err.find("ff: enforced hill-climbing gave up"), std::string::npos) << r.err;
+  const std::string cmd = std::string("'") + FF_VALIDATE_COMMAND + "' " + d + " " + p + " " + plan + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(plan);
+}
+
 // Issue 24, item 7: the plan file is never one of the inputs.
 TEST_F(Command, APlanFileThatIsAnInputIsRefusedAndTheInputLeftAlone) {
   const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);

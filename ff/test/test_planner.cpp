@@ -244,6 +244,22 @@ TEST(Planner, HillClimbingBacksOutOfDeadEndsOfChosenOnceItems) {
   EXPECT_GE(backed_up, 4);
 }
 
+TEST(Planner, LazyFallbackFinishesWhereHillClimbingGivesUpOnChosenOnceItems) {
+  // Issue 23's shape, hill-climbing giving up (6 choices, one real product, 5 traps of 5 raw
+  // items): `ehc-lazy` goes on from its states and finds an optimal plan within a bound of states.
+  const test::CraftTask task = test::craft_task(6, 0, 1, 5, 5, 3);
+  PlanOptions o;
+  o.mode = find_search("ehc-lazy")->mode;
+  bool gave_up = false;
+  o.progress = [&](const std::string& line) { gave_up = gave_up || line.find("enforced hill-climbing gave up") == 0; };
+  const PlanResult r = plan_and_validate(test::kCraftDomain, task.problem(), o);
+  ASSERT_EQ(r.status, PlanStatus::Solved) << r.message;
+  EXPECT_TRUE(gave_up);
+  EXPECT_EQ(r.search, "BFS");
+  EXPECT_EQ(r.plan.size(), static_cast<size_t>(craft_optimal_length(task)));
+  EXPECT_LE(r.evaluated_states, 3000);  // 2,299 when measured
+}
+
 TEST(Planner, ReportsTrivialAndUnsolvableGoals) {
   PlanResult trivial = plan_text(test::kCorridorDomain, test::corridor_problem("(at r1)"));
   EXPECT_EQ(trivial.status, PlanStatus::Solved);

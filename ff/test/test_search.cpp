@@ -224,7 +224,10 @@ TEST(Search, EnforcedHillClimbingAndBestFirstSolveSussman) {
   BestFirstSettings weighted;
   weighted.heuristic_weight = 10;
   SearchResult wbfs = best_first(f.task, h, weighted, none);
-  for (const SearchResult* r : {&ehc, &greedy, &wbfs}) {
+  BestFirstSettings lazy;
+  lazy.duplicates_at_expansion = true;
+  SearchResult lazy_greedy = best_first(f.task, h, lazy, none);
+  for (const SearchResult* r : {&ehc, &greedy, &wbfs, &lazy_greedy}) {
     ASSERT_EQ(r->status, SearchResult::Status::Solved);
     std::vector<Word> s = f.init, next(s.size());
     for (int a : r->plan) {
@@ -378,28 +381,19 @@ TEST(Search, BestFirstProvesUnsolvableWhenTheRelaxationCannot) {
   const Deadline none(0);
   EXPECT_EQ(enforced_hill_climbing(f.task, h, {f.task.goal}, none).status, SearchResult::Status::GaveUp);
   EXPECT_EQ(best_first(f.task, h, {}, none).status, SearchResult::Status::Unsolvable);
+  BestFirstSettings lazy;
+  lazy.duplicates_at_expansion = true;
+  EXPECT_EQ(best_first(f.task, h, lazy, none).status, SearchResult::Status::Unsolvable);
 }
 
 TEST(Search, BestFirstGoesOnFromTheStatesOfItsStartPlanAndStaysComplete) {
   // Two ways from r1 to r4: the search goes on from where the start plan led, whichever way it
-  // would have taken alone.
+  // would have taken alone; duplicates dropped when generated or when expanded alike.
   const std::string problem = "(define (problem p) (:domain corridor) (:objects r1 r2 r3 r4 - room)"
                               " (:init (at r1) (connected r1 r2) (connected r1 r3) (connected r2 r4) (connected r3 r4)) (:goal (at r4)))";
   Fixture f(test::kCorridorDomain, problem);
   RelaxedPlanHeuristic h(f.task);
   const Deadline none(0);
-  const SearchResult alone = best_first(f.task, h, {}, none);
-  ASSERT_EQ(alone.status, SearchResult::Status::Solved);
-  ASSERT_EQ(alone.plan.size(), 2u);
-  const std::string other_way = f.name(alone.plan[0]) == "MOVE R1 R2" ? "MOVE R1 R3" : "MOVE R1 R2";
-  BestFirstSettings from_plan;
-  for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
-    if (f.name(a) == other_way) from_plan.start_plan = {a};
-  ASSERT_EQ(from_plan.start_plan.size(), 1u);
-  const SearchResult continued = best_first(f.task, h, from_plan, none);
-  ASSERT_EQ(continued.status, SearchResult::Status::Solved);
-  ASSERT_EQ(continued.plan.size(), 2u);
-  EXPECT_EQ(f.name(continued.plan[0]), other_way);
   // A start plan into a dead end (through the one-way door without the key): the search goes on
   // from the initial state.
   const std::string door = R"((define (domain door) (:predicates (in-a) (in-b) (has-key))
@@ -407,14 +401,31 @@ TEST(Search, BestFirstGoesOnFromTheStatesOfItsStartPlanAndStaysComplete) {
     (:action take :parameters () :precondition (in-a) :effect (has-key))))";
   Fixture g(door, "(define (problem p) (:domain door) (:init (in-a)) (:goal (and (has-key) (in-b))))");
   RelaxedPlanHeuristic hg(g.task);
-  BestFirstSettings through_door;
-  for (int a = 0; a < static_cast<int>(g.task.actions.size()); ++a)
-    if (g.name(a) == "GO") through_door.start_plan = {a};
-  ASSERT_EQ(through_door.start_plan.size(), 1u);
-  const SearchResult around = best_first(g.task, hg, through_door, none);
-  ASSERT_EQ(around.status, SearchResult::Status::Solved);
-  EXPECT_EQ(names(g, around.plan), (std::vector<std::string>{"GO", "TAKE"}));
-  EXPECT_EQ(g.name(around.plan[0]), "TAKE");
+  for (bool at_expansion : {false, true}) {
+    SCOPED_TRACE(at_expansion ? "duplicates at expansion" : "duplicates at generation");
+    BestFirstSettings alone_settings;
+    alone_settings.duplicates_at_expansion = at_expansion;
+    const SearchResult alone = best_first(f.task, h, alone_settings, none);
+    ASSERT_EQ(alone.status, SearchResult::Status::Solved);
+    ASSERT_EQ(alone.plan.size(), 2u);
+    const std::string other_way = f.name(alone.plan[0]) == "MOVE R1 R2" ? "MOVE R1 R3" : "MOVE R1 R2";
+    BestFirstSettings from_plan = alone_settings;
+    for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
+      if (f.name(a) == other_way) from_plan.start_plan = {a};
+    ASSERT_EQ(from_plan.start_plan.size(), 1u);
+    const SearchResult continued = best_first(f.task, h, from_plan, none);
+    ASSERT_EQ(continued.status, SearchResult::Status::Solved);
+    ASSERT_EQ(continued.plan.size(), 2u);
+    EXPECT_EQ(f.name(continued.plan[0]), other_way);
+    BestFirstSettings through_door = alone_settings;
+    for (int a = 0; a < static_cast<int>(g.task.actions.size()); ++a)
+      if (g.name(a) == "GO") through_door.start_plan = {a};
+    ASSERT_EQ(through_door.start_plan.size(), 1u);
+    const SearchResult around = best_first(g.task, hg, through_door, none);
+    ASSERT_EQ(around.status, SearchResult::Status::Solved);
+    EXPECT_EQ(names(g, around.plan), (std::vector<std::string>{"GO", "TAKE"}));
+    EXPECT_EQ(g.name(around.plan[0]), "TAKE");
+  }
 }
 
 TEST(PlanImprovement, LoopsCutAndRunsShortcut) {

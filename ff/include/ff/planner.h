@@ -11,6 +11,8 @@ enum class SearchMode {
   EhcThenWeighted,  // enforced hill-climbing; if it gives up, best-first search on g + 10 h from the initial state (as FF)
   Greedy,           // greedy best-first search only
   Weighted,         // best-first search on g + 10 h only
+  EhcThenLazy,      // enforced hill-climbing; if it gives up, EhcThenGreedy's search with duplicates dropped when expanded
+  Lazy,             // greedy best-first search with duplicates dropped when expanded (Fast Downward's lazy_greedy) only
 };
 
 // The searches by the names the command line (-s) and the node (search) take; the first is the default.
