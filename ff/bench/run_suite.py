@@ -52,15 +52,19 @@ def run_one(ff, validate, domain_file, problem_file, limit, extra, keep_plan=Non
             resource.setrlimit(resource.RLIMIT_CPU, (int(limit), int(limit) + 1))
             resource.setrlimit(resource.RLIMIT_AS, (4 << 30, 4 << 30))
 
-        with subprocess.Popen([ff, "-o", domain_file, "-f", problem_file, "--plan-file", plan_file] + extra,
-                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True,
-                              preexec_fn=limits) as proc:
+        # stderr (progress lines) to a file: whether hill-climbing gave up, also when the CPU limit ends the run.
+        with open(os.path.join(tmp, "stderr"), "w+") as stderr, \
+                subprocess.Popen([ff, "-o", domain_file, "-f", problem_file, "--plan-file", plan_file] + extra,
+                                 stdout=subprocess.PIPE, stderr=stderr, text=True, preexec_fn=limits) as proc:
             stdout = proc.stdout.read()
             _, status, usage = os.wait4(proc.pid, 0)
             proc.returncode = os.waitstatus_to_exitcode(status)
+            stderr.seek(0)
+            gave_up = "enforced hill-climbing gave up" in stderr.read()
         cpu = usage.ru_utime + usage.ru_stime
         result = {"seconds": round(cpu, 3), "rss_mb": round(usage.ru_maxrss / 1024, 1),
-                  "exit": proc.returncode, "plan_length": "", "valid": "", "search": "", "evaluated": ""}
+                  "exit": proc.returncode, "plan_length": "", "valid": "", "search": "", "evaluated": "",
+                  "ehc_gave_up": "1" if gave_up else "0"}
         m = re.search(r"evaluating (\d+) states \((\w+)\)", stdout)
         if m:
             result["evaluated"], result["search"] = m.group(1), m.group(2)
@@ -175,7 +179,8 @@ def main():
         rows = list(pool.map(work, jobs))
 
     Path(args.tsv).parent.mkdir(parents=True, exist_ok=True)
-    fields = ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb"]
+    fields = ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb",
+              "ehc_gave_up"]
     with open(args.tsv, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
         w.writeheader()
