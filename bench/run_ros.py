@@ -80,7 +80,7 @@ def main():
     try:
         checks, trips, planning, rows = service_figures(args.calls)
         bench = subprocess.run([str(LIB / "kautham_bench"), str(ARM), "--runs", "5"], capture_output=True, text=True).stdout
-        rate = float(bench.split("|")[7])
+        rate = float(bench.split("|")[10])  # kautham_bench's "collision checks/s" column
         lines = ["| measure | median | p99 / p90 | in-process |", "| --- | --- | --- | --- |",
                  f"| CheckCollision round trip ({args.calls} calls, persistent rospy proxy) | {1e3 * statistics.median(checks):.3f} ms "
                  f"| p99 {1e3 * percentile(checks, 0.99):.3f} ms | {1e3 / rate:.4f} ms per check |",
