@@ -177,7 +177,7 @@ std::unique_ptr<og::SimpleSetup> MotionPlanner::benchmark_setup() const {
   return setup;
 }
 
-PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vector<double>& goal) {
+PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vector<double>& goal, const std::function<bool()>& stopped) {
   PlanOutcome out;
   const int n = scene_.num_controls();
   for (const auto& [query, what] : {std::pair{&init, "init"}, std::pair{&goal, "goal"}}) {
@@ -212,7 +212,11 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   for (int i = 0; i < n; ++i) { start[i] = init[i]; target[i] = goal[i]; }
   ss.setStartAndGoalStates(start, target, 1e-9);
   const auto started = std::chrono::steady_clock::now();
-  auto seconds_left = [&] { return max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto was_stopped = [&] { return stopped && stopped(); };
+  auto seconds_left = [&] { return was_stopped() ? 0.0 : max_time_ - std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count(); };
+  auto within = [&](double seconds) {
+    return ob::plannerOrTerminationCondition(ob::timedPlannerTerminationCondition(seconds), ob::PlannerTerminationCondition(was_stopped));
+  };
   // Whether every motion of the path certifies within the time left (not: the time is up). The
   // motions are independent: they are certified on every core (the checks are thread-safe).
   auto certified = [&](const og::PathGeometric& p) {
@@ -249,16 +253,17 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   // the time left.
   constexpr int kScreenedAttempts = 3;
   si->setMotionValidator(impl_->screen);
-  ob::PlannerStatus status = ss.solve(max_time_);
+  ob::PlannerStatus status = ss.solve(within(max_time_));
   for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !simplify_and_certify(ss.getSolutionPath()); ++attempt) {
     if (attempt == kScreenedAttempts) si->setMotionValidator(impl_->certify);
     ss.getPlanner()->clear();
     ss.getProblemDefinition()->clearSolutionPaths();
-    status = seconds_left() > 0 ? ss.solve(seconds_left()) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    status = seconds_left() > 0 ? ss.solve(within(seconds_left())) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
   }
   out.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {
-    out.message = status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION
+    out.message = was_stopped() ? "stopped (canceled) after " + std::to_string(out.planning_time) + " s, no path"
+                  : status == ob::PlannerStatus::TIMEOUT || status == ob::PlannerStatus::APPROXIMATE_SOLUTION
                       ? "no path found within _Max Planning Time = " + std::to_string(max_time_) + " s (" + planner_name_ + ")"
                       : std::string("planner failed: ") + status.asString();
     return out;

@@ -3,6 +3,7 @@
 // SweptMotionValidator (conservative advancement), or Kautham's discrete check for comparison.
 #pragma once
 #include <map>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,8 +65,9 @@ class MotionPlanner {
   static std::vector<std::string> known_planners();
 
   // Plans between two control vectors. Errors in the query (wrong length, out of [0,1], colliding
-  // ends) come back as messages, not exceptions.
-  PlanOutcome solve(const std::vector<double>& init, const std::vector<double>& goal);
+  // ends) come back as messages, not exceptions. `stopped`, when given, is asked as the time left
+  // is (OMPL asks it at every iteration): true ends the plan there, as a time-out would (a cancel).
+  PlanOutcome solve(const std::vector<double>& init, const std::vector<double>& goal, const std::function<bool()>& stopped = {});
   // The control space changed (a new control file): drop what an incremental planner kept.
   void reset();
   // Vertices and edges of the planner's graph after the last solve (0 before one).

@@ -147,11 +147,11 @@ void Session::set_query(const std::vector<double>& init, const std::vector<doubl
   solved_ = false;
 }
 
-const PlanOutcome& Session::solve() {
+const PlanOutcome& Session::solve(const std::function<bool()>& stopped) {
   scene();
   if (solved_) return solution_;
   if (init_.empty() || goal_.empty()) throw Error("no query is set");
-  PlanOutcome out = planner_->solve(init_, goal_);
+  PlanOutcome out = planner_->solve(init_, goal_, stopped);
   last_planning_time_ = out.planning_time;
   if (!out.solved) throw Error(out.message);
   solution_ = std::move(out);
@@ -159,8 +159,8 @@ const PlanOutcome& Session::solve() {
   return solution_;
 }
 
-std::vector<std::vector<double>> Session::path_rows() {
-  const PlanOutcome& out = solve();
+std::vector<std::vector<double>> Session::path_rows(const std::function<bool()>& stopped) {
+  const PlanOutcome& out = solve(stopped);
   std::vector<std::vector<double>> rows;
   std::vector<RobotState> states;
   for (const std::vector<double>& c : out.controls) {

@@ -4,6 +4,7 @@
 // change drops the solution and the planner's incremental data, a planner change and a query change
 // the solution. Every failure throws kautham::Error with the reason; the session stays usable.
 #pragma once
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -40,8 +41,9 @@ class Session {
   void set_init(const std::vector<double>& init);
   void set_goal(const std::vector<double>& goal);
   // Plans the query unless it is solved already in the scene as it is; throws why no path was found.
-  const PlanOutcome& solve();
-  std::vector<std::vector<double>> path_rows();
+  // `stopped`: see MotionPlanner::solve (a cancel).
+  const PlanOutcome& solve(const std::function<bool()>& stopped = {});
+  std::vector<std::vector<double>> path_rows(const std::function<bool()>& stopped = {});
   double last_planning_time() const { return last_planning_time_; }
 
   // Control sets, read from a file (searched like the problem's) or from XML text, not yet in use.

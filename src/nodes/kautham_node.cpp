@@ -155,7 +155,7 @@ class KauthamNode {
   explicit KauthamNode(ros::NodeHandle& private_nh)
       : nh_(private_nh), publisher_(private_nh, session_, session_mutex_),
         plan_path_(private_nh, "PlanPath", [this](PlanPathGoal goal) { plan_path(goal); },
-                   [](PlanPathGoal) { ROS_INFO("kautham_node: PlanPath: cancel requested: seen when the solve ends"); }, false) {
+                   [this](PlanPathGoal goal) { cancel(goal); }, false) {
     std::string level;
     nh_.param<std::string>("log_level", level, "info");
     const std::map<std::string, ros::console::levels::Level> levels = {
@@ -530,9 +530,18 @@ class KauthamNode {
   }
 
   using PlanPathGoal = actionlib::ActionServer<flextamp::PlanPathAction>::GoalHandle;
+  // A cancel reaches the plan of its goal at the planner's next iteration (or before it starts).
+  void cancel(PlanPathGoal goal) {
+    std::lock_guard<std::mutex> lock(canceled_mutex_);
+    canceled_.insert(goal.getGoalID().id);
+  }
+  bool is_canceled(const std::string& id) {
+    std::lock_guard<std::mutex> lock(canceled_mutex_);
+    return canceled_.count(id) > 0;
+  }
+
   // PlanPath: GetPath as an action, served as GetPath is (lease, locks, reason). The plan runs on
-  // a thread of its own while this one sends feedback; a cancel is seen when the solve ends (the
-  // planner has no hook to stop it sooner).
+  // a thread of its own while this one sends feedback; a cancel stops it at its next iteration.
   void plan_path(PlanPathGoal goal) {
     goal.setAccepted();
     const std::string id = goal.getGoalID().id;
@@ -542,7 +551,8 @@ class KauthamNode {
     flextamp::PlanPathFeedback feedback;
     flextamp::PlanPathResult res;
     answer("PlanPath", caller, res, [&] {
-      std::future<std::vector<std::vector<double>>> planned = std::async(std::launch::async, [this] { return session_.path_rows(); });
+      std::future<std::vector<std::vector<double>>> planned =
+          std::async(std::launch::async, [this, &id] { return session_.path_rows([this, &id] { return is_canceled(id); }); });
       while (planned.wait_for(kFeedbackPeriod) != std::future_status::ready) {
         feedback.elapsed = elapsed();
         goal.publishFeedback(feedback);
@@ -550,9 +560,13 @@ class KauthamNode {
       put_path(planned.get(), res);
       res.response = true;
     });
+    {
+      std::lock_guard<std::mutex> lock(canceled_mutex_);
+      canceled_.erase(id);
+    }
     const uint8_t status = goal.getGoalStatus().status;
     if (status == actionlib_msgs::GoalStatus::PREEMPTING || status == actionlib_msgs::GoalStatus::RECALLING) {
-      res.message = "canceled: seen when the solve ended" + (res.response ? std::string(" (the path found stays the session's: GetPath)") : "; " + res.message);
+      res.message = "canceled" + (res.response ? std::string(" after the path was found (it stays the session's: GetPath)") : ": " + res.message);
       goal.setCanceled(res, res.message);
     } else if (res.response) {
       goal.setSucceeded(res);
@@ -615,6 +629,8 @@ class KauthamNode {
   SceneLease lease_;
   std::mutex errors_mutex_;
   std::map<std::string, std::string> last_errors_;  // per caller, for its GetLastError
+  std::mutex canceled_mutex_;
+  std::set<std::string> canceled_;  // PlanPath goals canceled (ids; dropped when their plan ends)
   actionlib::ActionServer<flextamp::PlanPathAction> plan_path_;  // last: its goals use all of the above
 };
 

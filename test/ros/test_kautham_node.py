@@ -512,13 +512,13 @@ class KauthamNodeTest(unittest.TestCase):
                 self.assertEqual(f.read(), text)
 
     # Issue 20, item 4: a long plan holds up no read, no joint state; PlanPath's feedback, cancel, reason.
-    def start_long_plan(self):
+    def start_long_plan(self, seconds=4):
         """A PlanPath with RRT*, which plans for all of its _Max Planning Time; returns once it sent feedback."""
         import actionlib
         from flextamp.msg import PlanPathAction, PlanPathGoal
         self.open(ARM)
         self.assertTrue(self.call["SetPlannerByName"](name="omplRRTStar").response, self.last_error())
-        self.assertTrue(self.call["SetPlannerParameter"](parameter="_Max Planning Time", value="4").response, self.last_error())
+        self.assertTrue(self.call["SetPlannerParameter"](parameter="_Max Planning Time", value=str(seconds)).response, self.last_error())
         self.assertTrue(self.call["SetQuery"](*self.query()).response, self.last_error())
         client = actionlib.SimpleActionClient(NS + "PlanPath", PlanPathAction)
         self.assertTrue(client.wait_for_server(rospy.Duration(30)))
@@ -572,11 +572,13 @@ class KauthamNodeTest(unittest.TestCase):
 
     def test_a_canceled_plan_path_ends_canceled_and_says_so(self):
         from actionlib_msgs.msg import GoalStatus
-        client, _ = self.start_long_plan()
+        client, _ = self.start_long_plan(seconds=40)
         client.cancel_goal()
         self.assertTrue(client.wait_for_result(rospy.Duration(60)))
         self.assertEqual(client.get_state(), GoalStatus.PREEMPTED)
-        self.assertTrue(client.get_result().message.startswith("canceled: seen when the solve ended"), client.get_result().message)
+        message = client.get_result().message
+        self.assertTrue(message.startswith("canceled: ") and "stopped (canceled) after" in message, message)
+        self.assertLess(self.call["GetLastPlanComputationTime"]().time, 40, "the plan ran to its limit: the cancel did not stop it")
         self.assertTrue(self.call["ProblemOpened"]().response)  # the node goes on
 
     def test_each_answer_carries_its_own_reason(self):
