@@ -3,6 +3,7 @@
 #include <tinyxml2.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 
 #include "error.h"
@@ -18,6 +19,30 @@ namespace {
 bool exists(const std::string& path) {
   std::error_code error;
   return fs::exists(path, error) && !error;
+}
+// The folder of ROS package `name` on ROS_PACKAGE_PATH (each entry a package or a tree holding
+// packages, three levels down at most, as catkin workspaces lay them out), or empty.
+std::string ros_package_dir(const std::string& name) {
+  const char* path = std::getenv("ROS_PACKAGE_PATH");
+  if (!path || name.empty()) return "";
+  std::string entries = path;
+  for (size_t start = 0; start <= entries.size();) {
+    const size_t end = std::min(entries.find(':', start), entries.size());
+    const fs::path root = entries.substr(start, end - start);
+    start = end + 1;
+    std::error_code error;
+    if (root.empty() || !fs::is_directory(root, error)) continue;
+    if (root.filename() == name && exists((root / "package.xml").string())) return root.string();
+    for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, error);
+         !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
+      if (it.depth() >= 3 || !it->is_directory(error) || it->path().filename().string().rfind('.', 0) == 0) {
+        it.disable_recursion_pending();
+        continue;
+      }
+      if (it->path().filename() == name && exists((it->path() / "package.xml").string())) return it->path().string();
+    }
+  }
+  return "";
 }
 }  // namespace
 
@@ -37,8 +62,13 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
   } else {
     std::vector<std::string> candidates{stripped};
     const size_t slash = stripped.find('/');
-    if (name.rfind(package, 0) == 0 && slash != std::string::npos) candidates.push_back(stripped.substr(slash + 1));
-    for (const std::string& dir : dirs)
+    std::vector<std::string> roots = dirs;
+    if (name.rfind(package, 0) == 0 && slash != std::string::npos) {
+      candidates.push_back(stripped.substr(slash + 1));
+      // Then the package where ROS has it, as a robot description's meshes are found there.
+      if (const std::string found = ros_package_dir(stripped.substr(0, slash)); !found.empty()) roots.push_back(found);
+    }
+    for (const std::string& dir : roots)
       for (const std::string& c : candidates) {
         const fs::path p = fs::path(dir) / c;
         if (exists(p.string())) {
@@ -51,6 +81,7 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
   }
   std::string searched;
   for (const std::string& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
+  if (name.rfind(package, 0) == 0) searched += std::string(searched.empty() ? "" : ", ") + "and the packages on ROS_PACKAGE_PATH";
   throw Error(referrer + ": file '" + excerpt(name, 200) + "' not found" + (fs::path(stripped).is_absolute() ? "" : " (searched " + searched + ")"));
 }
 

@@ -73,7 +73,8 @@ ProblemSpec read_problem_text(const std::string& xml, const std::vector<std::str
 // A <Planner> element (alone, or within a <Problem>) from XML text, or from the file it names.
 PlannerSpec read_planner(const std::string& file_or_xml, const std::vector<std::string>& dirs);
 
-// Finds a file along the search path; throws naming what referred to it.
+// Finds a file along the search path (package://PKG/path as PKG/path, then path, in each folder,
+// then in the package PKG on ROS_PACKAGE_PATH); throws naming what referred to it.
 std::string resolve_file(const std::string& name, const std::vector<std::string>& dirs, const std::string& referrer);
 
 }  // namespace kautham

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "error.h"
 #include "fixtures.h"
 #include "planner.h"
@@ -123,6 +125,27 @@ TEST(ProblemErrors, EveryBadInputIsNamed) {
 }
 
 // Kautham keeps one of two obstacles of the same name; every one stays here, the later ones renamed.
+// A robot description's meshes by package:// URIs, the package in a catkin workspace on
+// ROS_PACKAGE_PATH (not beside the problem): found there, and named when it is not.
+TEST(ProblemFiles, PackageUrisAreFoundOnTheRosPackagePath) {
+  TempDir dir;
+  dir.write("ws/src/my_robot/package.xml", "<package format=\"2\"><name>my_robot</name></package>");
+  const std::string mesh = dir.write("ws/src/my_robot/meshes/plate.stl",
+      "solid p\nfacet normal 0 0 1 outer loop vertex 0 0 0 vertex 0.1 0 0 vertex 0 0.1 0 endloop endfacet\nendsolid p\n");
+  dir.write("problem/plate.urdf", body_urdf("plate", "<mesh filename=\"package://my_robot/meshes/plate.stl\"/>"));
+  const std::string problem = dir.write("problem/p.xml", planar_problem("plate.urdf", -1, 1, {}));
+  const char* before = std::getenv("ROS_PACKAGE_PATH");
+  const std::string saved = before ? before : "";
+  ::setenv("ROS_PACKAGE_PATH", dir.path("elsewhere").c_str(), 1);
+  EXPECT_NE(error_of([&] { Scene scene(read_problem(problem)); }).find("and the packages on ROS_PACKAGE_PATH"), std::string::npos);
+  ::setenv("ROS_PACKAGE_PATH", (dir.path("elsewhere") + ":" + dir.path("ws")).c_str(), 1);
+  const ProblemSpec spec = read_problem(problem);
+  Scene scene(spec);
+  EXPECT_EQ(fs::weakly_canonical(scene.robot(0).links[0].shapes.at(0).mesh), fs::weakly_canonical(mesh));
+  if (before) ::setenv("ROS_PACKAGE_PATH", saved.c_str(), 1);
+  else ::unsetenv("ROS_PACKAGE_PATH");
+}
+
 TEST(ProblemFiles, ObstaclesOfOneNameAreKeptAndRenamed) {
   TempDir dir;
   dir.write("tiago.urdf", kTorsoRobot);
