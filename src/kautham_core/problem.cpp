@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
+#include <map>
 
 #include "error.h"
 #include "pose.h"
@@ -25,6 +27,13 @@ bool exists(const std::string& path) {
 std::string ros_package_dir(const std::string& name) {
   const char* path = std::getenv("ROS_PACKAGE_PATH");
   if (!path || name.empty()) return "";
+  // Crawled once per package and path (a robot's meshes are many files of one package).
+  static std::mutex mutex;
+  static std::map<std::pair<std::string, std::string>, std::string> known;
+  std::lock_guard<std::mutex> lock(mutex);
+  const auto key = std::make_pair(std::string(path), name);
+  if (auto it = known.find(key); it != known.end()) return it->second;
+  std::string& dir = known[key];
   std::string entries = path;
   for (size_t start = 0; start <= entries.size();) {
     const size_t end = std::min(entries.find(':', start), entries.size());
@@ -32,17 +41,17 @@ std::string ros_package_dir(const std::string& name) {
     start = end + 1;
     std::error_code error;
     if (root.empty() || !fs::is_directory(root, error)) continue;
-    if (root.filename() == name && exists((root / "package.xml").string())) return root.string();
+    if (root.filename() == name && exists((root / "package.xml").string())) return dir = root.string();
     for (auto it = fs::recursive_directory_iterator(root, fs::directory_options::skip_permission_denied, error);
          !error && it != fs::recursive_directory_iterator(); it.increment(error)) {
       if (it.depth() >= 3 || !it->is_directory(error) || it->path().filename().string().rfind('.', 0) == 0) {
         it.disable_recursion_pending();
         continue;
       }
-      if (it->path().filename() == name && exists((it->path() / "package.xml").string())) return it->path().string();
+      if (it->path().filename() == name && exists((it->path() / "package.xml").string())) return dir = it->path().string();
     }
   }
-  return "";
+  return dir;
 }
 }  // namespace
 
@@ -62,22 +71,26 @@ std::string resolve_file(const std::string& name, const std::vector<std::string>
   } else {
     std::vector<std::string> candidates{stripped};
     const size_t slash = stripped.find('/');
-    std::vector<std::string> roots = dirs;
-    if (name.rfind(package, 0) == 0 && slash != std::string::npos) {
-      candidates.push_back(stripped.substr(slash + 1));
-      // Then the package where ROS has it, as a robot description's meshes are found there.
-      if (const std::string found = ros_package_dir(stripped.substr(0, slash)); !found.empty()) roots.push_back(found);
-    }
-    for (const std::string& dir : roots)
-      for (const std::string& c : candidates) {
-        const fs::path p = fs::path(dir) / c;
-        if (exists(p.string())) {
-          require_regular_file(p.string());
-          std::error_code error;
-          const fs::path canonical = fs::weakly_canonical(p, error);
-          return (error ? p : canonical).string();
+    const bool in_package = name.rfind(package, 0) == 0 && slash != std::string::npos;
+    if (in_package) candidates.push_back(stripped.substr(slash + 1));
+    auto found_in = [&](const std::vector<std::string>& roots) -> std::string {
+      for (const std::string& dir : roots)
+        for (const std::string& c : candidates) {
+          const fs::path p = fs::path(dir) / c;
+          if (exists(p.string())) {
+            require_regular_file(p.string());
+            std::error_code error;
+            const fs::path canonical = fs::weakly_canonical(p, error);
+            return (error ? p : canonical).string();
+          }
         }
-      }
+      return "";
+    };
+    if (std::string found = found_in(dirs); !found.empty()) return found;
+    // Then the package where ROS has it, as a robot description's meshes are found there.
+    if (in_package)
+      if (const std::string root = ros_package_dir(stripped.substr(0, slash)); !root.empty())
+        if (std::string found = found_in({root}); !found.empty()) return found;
   }
   std::string searched;
   for (const std::string& d : dirs) searched += (searched.empty() ? "" : ", ") + d;
