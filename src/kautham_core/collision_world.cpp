@@ -587,7 +587,7 @@ std::vector<PlacedShape> CollisionWorld::placed_shapes() const {
     if (r.poses.empty()) continue;
     for (size_t l = 0; l < r.model.links.size(); ++l) {
       const Link& link = r.model.links[l];
-      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
+      for (const Shape& shape : link.visuals)  // the collision geometry where there is no visual
         out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
     }
   }
@@ -596,7 +596,7 @@ std::vector<PlacedShape> CollisionWorld::placed_shapes() const {
     const Eigen::Isometry3d pose = obstacle_pose(static_cast<int>(i));
     for (size_t l = 0; l < o.model.links.size(); ++l) {
       const Link& link = o.model.links[l];
-      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
+      for (const Shape& shape : link.visuals)  // the collision geometry where there is no visual
         out.push_back({shape, pose * o.link_frames[l] * shape.origin, o.name, false, o.carrier >= 0});
     }
   }

@@ -24,6 +24,7 @@ class ControlSet {
   const std::vector<std::string>& names() const { return names_; }
   const std::string& file() const { return file_; }
   const Eigen::MatrixXd& matrix() const { return map_; }
+  const Eigen::VectorXd& offsets() const { return offset_; }
   // Whether the file names the parameter (in <Offset> or in a <Control>): a robot's base moves only
   // when its control set names one of its base DOFs.
   bool names(int parameter) const { return named_[parameter]; }

@@ -59,9 +59,8 @@ void MotionBound::link_displacements(const Parametrisation& parametrisation, con
       Displacement& d = out[robot][l];
       d.by_joints.assign(1, 0.0);
       for (const Lever& lever : levers[l].joints) {
-        const RobotDofs::Joint& joint = r.joints[lever.joint];
-        const double dq = dp[k + Parametrisation::kBaseParameters + lever.joint] * (joint.upper - joint.lower);
-        d.by_joints.push_back(d.by_joints.back() + (joint.type == JointType::Prismatic ? dq : dq * lever.distance));
+        const double dq = parametrisation.joint_change_bound(robot, lever.joint, dp);
+        d.by_joints.push_back(d.by_joints.back() + (r.joints[lever.joint].type == JointType::Prismatic ? dq : dq * lever.distance));
       }
       const double joints = d.by_joints.back();
       d.length = translation + turn + joints;

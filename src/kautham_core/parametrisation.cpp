@@ -17,7 +17,7 @@ void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d
   for (const char* base : {"X", "Y", "Z", "X1", "X2", "X3"}) parameter_names_.push_back(name + "/" + base);
   for (size_t l = 1; l < model.links.size(); ++l) {
     parameter_names_.push_back(name + "/" + model.links[l].name);
-    r.joints.push_back({model.links[l].type, model.links[l].lower, model.links[l].upper});
+    r.joints.push_back({model.links[l].type, model.links[l].lower, model.links[l].upper, model.links[l].mimic});
   }
   robots_.push_back(std::move(r));
 }
@@ -71,7 +71,7 @@ ControlSet Parametrisation::default_controls() const {
     for (int a = 0; a < 3; ++a)
       if (r.base_max[a] != r.base_min[a]) controlled.push_back(r.first_parameter + a);
     for (size_t j = 0; j < r.joints.size(); ++j)
-      if (r.joints[j].type != JointType::Fixed) controlled.push_back(r.first_parameter + kBaseParameters + static_cast<int>(j));
+      if (r.joints[j].type != JointType::Fixed && r.joints[j].mimic.leader < 0) controlled.push_back(r.first_parameter + kBaseParameters + static_cast<int>(j));
   }
   return ControlSet::one_per_parameter(parameter_names_, controlled, offsets);
 }
@@ -106,6 +106,59 @@ void Parametrisation::states_from_parameters(const Eigen::VectorXd& p, std::vect
       s.joints[j] = joint.type == JointType::Fixed ? 0.0 : joint.lower + p[k + kBaseParameters + j] * (joint.upper - joint.lower);
     }
   }
+  follow_mimics(out);
+}
+
+void Parametrisation::follow_mimics(std::vector<RobotState>& states) const {
+  for (size_t i = 0; i < robots_.size(); ++i)
+    for (size_t j = 0; j < robots_[i].joints.size(); ++j) {
+      const RobotDofs::Joint& joint = robots_[i].joints[j];
+      if (joint.mimic.leader >= 0)  // leaders never mimic: one pass
+        states[i].joints[j] = std::clamp(joint.mimic.multiplier * states[i].joints[joint.mimic.leader] + joint.mimic.offset, joint.lower, joint.upper);
+    }
+}
+
+double Parametrisation::joint_change_bound(int robot, int j, const Eigen::VectorXd& dp) const {
+  const RobotDofs& r = robots_[robot];
+  const RobotDofs::Joint& joint = r.joints[j];
+  const int moved = joint.mimic.leader >= 0 ? joint.mimic.leader : j;
+  const RobotDofs::Joint& source = r.joints[moved];
+  const double factor = joint.mimic.leader >= 0 ? std::abs(joint.mimic.multiplier) : 1.0;
+  return factor * dp[r.first_parameter + kBaseParameters + moved] * (source.upper - source.lower);
+}
+
+std::vector<std::string> Parametrisation::mimic_conflicts(const ControlSet& controls) const {
+  // A joint's value is affine in the controls (before clamping): q = lo + (hi - lo) (o + M (c - 0.5)).
+  // The file agrees with a mimic when the follower's affine map is the mimic of the leader's.
+  const Eigen::MatrixXd& map = controls.matrix();
+  const Eigen::VectorXd& offsets = controls.offsets();
+  std::vector<std::string> out;
+  for (const RobotDofs& r : robots_)
+    for (size_t j = 0; j < r.joints.size(); ++j) {
+      const RobotDofs::Joint& follower = r.joints[j];
+      const int f = r.first_parameter + kBaseParameters + static_cast<int>(j);
+      if (follower.mimic.leader < 0 || !controls.names(f)) continue;
+      const RobotDofs::Joint& leader = r.joints[follower.mimic.leader];
+      const int l = r.first_parameter + kBaseParameters + follower.mimic.leader;
+      const double f_range = follower.upper - follower.lower, l_range = leader.upper - leader.lower;
+      const Eigen::VectorXd by_file = f_range * map.row(f).transpose();
+      const Eigen::VectorXd by_mimic = follower.mimic.multiplier * l_range * map.row(l).transpose();
+      const double at_middle_file = follower.lower + f_range * offsets[f];
+      const double at_middle_mimic = follower.mimic.multiplier * (leader.lower + l_range * offsets[l]) + follower.mimic.offset;
+      const double tolerance = 1e-6 * (1 + std::abs(follower.lower) + std::abs(follower.upper));
+      std::string says;
+      for (int c = 0; c < map.cols() && says.empty(); ++c)
+        if (std::abs(by_file[c] - by_mimic[c]) > tolerance)
+          says = "control '" + controls.names()[c] + "' moves it by " + std::to_string(by_file[c]) + " over its range, the mimic by " +
+                 std::to_string(by_mimic[c]);
+      if (says.empty() && std::abs(at_middle_file - at_middle_mimic) > tolerance)
+        says = "with every control at 0.5 it is at " + std::to_string(at_middle_file) + ", the mimic puts it at " + std::to_string(at_middle_mimic);
+      if (!says.empty())
+        out.push_back(controls.file() + ": DOF '" + parameter_names_[f] +
+                      "' is driven against its URDF <mimic> (" + std::to_string(follower.mimic.multiplier) + " x '" + follower.mimic.leader_joint +
+                      "' + " + std::to_string(follower.mimic.offset) + "): " + says + "; the mimic is used");
+    }
+  return out;
 }
 
 Eigen::VectorXd Parametrisation::parameters(const std::vector<RobotState>& states) const {

@@ -25,6 +25,7 @@ struct RobotDofs {
   struct Joint {
     JointType type = JointType::Fixed;
     double lower = 0, upper = 0;
+    Mimic mimic;  // a follower's own DOF parameter is not used: it moves with its leader
   };
   std::string name;
   Eigen::Isometry3d home = Eigen::Isometry3d::Identity();
@@ -57,11 +58,20 @@ class Parametrisation {
   void set_controls(ControlSet controls) { controls_ = std::move(controls); }
   ControlSet read_controls(const std::string& path) const;  // throws kautham::Error; changes nothing
   ControlSet parse_controls(const std::string& xml) const;
-  ControlSet default_controls() const;                      // one per moving DOF
+  ControlSet default_controls() const;                      // one per moving DOF (mimic joints follow their leaders)
   ControlSet no_controls() const;                           // nothing moves
+  // What a control set says of mimic joints that their URDF <mimic> contradicts (a follower's DOF
+  // moved otherwise than its leader's mimic would move it), one warning each; the mimic is used.
+  std::vector<std::string> mimic_conflicts(const ControlSet& controls) const;
 
   void states(const double* controls, std::vector<RobotState>& states) const;
   void states_from_parameters(const Eigen::VectorXd& parameters, std::vector<RobotState>& states) const;
+  // Every mimic joint's value from its leader's (states from controls have them already; a
+  // configuration row given whole gets them here).
+  void follow_mimics(std::vector<RobotState>& states) const;
+  // A bound of how far joint j of robot r moves when the DOF parameters move by |dp|: a mimic moves
+  // |multiplier| times as far as its leader.
+  double joint_change_bound(int robot, int joint, const Eigen::VectorXd& dp) const;
   Eigen::VectorXd parameters(const std::vector<RobotState>& states) const;  // the inverse, clamped
   std::vector<double> controls_for(const std::vector<RobotState>& states) const;  // least squares, in [0,1]
   // Throws kautham::Error naming the first base coordinate outside its world-frame Limits or joint

@@ -185,6 +185,60 @@ Shape to_shape(const urdf::Geometry& g, const urdf::Pose& origin, double scale, 
   return s;
 }
 
+// A prismatic joint's values are lengths, scaled with the model; a revolute one's are angles.
+double unit_scale(const Link& link, double scale) { return link.type == JointType::Prismatic ? scale : 1.0; }
+
+// The <mimic> elements of the URDF's joints, each resolved to the first leader of its chain:
+// q_follower = multiplier * q_leader + offset, composed along the chain. A mimic whose range over
+// its leader's limits leaves its own limits is read with a warning (it stops at them).
+void read_mimics(const urdf::ModelInterface& urdf, const std::string& path, double scale, RobotModel& model) {
+  std::map<std::string, int> link_of_joint;
+  for (size_t l = 1; l < model.links.size(); ++l) link_of_joint[model.links[l].joint] = static_cast<int>(l);
+  std::map<int, Mimic> written;  // by follower link, as the URDF writes it, in the problem's units
+  for (size_t l = 1; l < model.links.size(); ++l) {
+    Link& follower = model.links[l];
+    const urdf::JointConstSharedPtr joint = urdf.getJoint(follower.joint);
+    if (!joint || !joint->mimic) continue;
+    const std::string jwhere = path + ": <joint name=\"" + excerpt(follower.joint) + "\">";
+    const auto leader = link_of_joint.find(joint->mimic->joint_name);
+    if (leader == link_of_joint.end() || leader->second == static_cast<int>(l))
+      throw Error(jwhere + ": <mimic joint=\"" + excerpt(joint->mimic->joint_name) + "\">: " +
+                  (leader == link_of_joint.end() ? "no joint of that name" : "a joint cannot mimic itself"));
+    if (follower.type == JointType::Fixed) {
+      model.warnings.push_back(jwhere + ": a fixed joint's <mimic> has no effect");
+      continue;
+    }
+    const double follower_unit = unit_scale(follower, scale);
+    written[static_cast<int>(l)] = {leader->second - 1, joint->mimic->joint_name,
+                                    joint->mimic->multiplier * follower_unit / unit_scale(model.links[leader->second], scale),
+                                    joint->mimic->offset * follower_unit};
+  }
+  for (const auto& [l, first] : written) {
+    Mimic m = first;
+    std::set<int> chain{l};
+    for (auto up = written.find(m.leader + 1); up != written.end(); up = written.find(m.leader + 1)) {
+      if (!chain.insert(up->first).second)
+        throw Error(path + ": <joint name=\"" + excerpt(model.links[l].joint) + "\">: its <mimic> chain comes back to itself through '" +
+                    excerpt(model.links[up->first].joint) + "'");
+      // q = m (m' q'' + o') + o
+      m.offset += m.multiplier * up->second.offset;
+      m.multiplier *= up->second.multiplier;
+      m.leader = up->second.leader;
+      m.leader_joint = up->second.leader_joint;
+    }
+    Link& follower = model.links[l];
+    const Link& leader = model.links[m.leader + 1];
+    const double a = m.multiplier * leader.lower + m.offset, b = m.multiplier * leader.upper + m.offset;
+    const double margin = 1e-9 * (1 + std::abs(follower.lower) + std::abs(follower.upper));
+    if (std::min(a, b) < follower.lower - margin || std::max(a, b) > follower.upper + margin)
+      model.warnings.push_back(path + ": <joint name=\"" + excerpt(follower.joint) + "\">: its <mimic> of '" + excerpt(m.leader_joint) +
+                               "' (" + std::to_string(m.multiplier) + " x + " + std::to_string(m.offset) + ") spans [" + std::to_string(std::min(a, b)) +
+                               ", " + std::to_string(std::max(a, b)) + "] over that joint's limits, beyond its own [" + std::to_string(follower.lower) +
+                               ", " + std::to_string(follower.upper) + "]: it stops at them");
+    follower.mimic = m;
+  }
+}
+
 }  // namespace
 
 RobotModel load_robot_model(const std::string& path, double scale, const std::vector<std::string>& search_dirs) {
@@ -229,21 +283,40 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
     if (l.name != names[0]) names.push_back(l.name);
   std::map<std::string, int> index;
   for (size_t i = 0; i < names.size(); ++i) index[names[i]] = static_cast<int>(i);
+  std::vector<std::string> without_visual;  // links with collision geometry and no <visual>
   for (const std::string& n : names) {
     urdf::LinkConstSharedPtr l = urdf->getLink(n);
     if (!l) throw Error(path, "<link name=\"" + excerpt(n) + "\">", "urdfdom did not read this link");
     Link link;
     link.name = n;
     const std::string where = path + ": <link name=\"" + n + "\">";
+    std::string missing_visual;  // why a visual mesh was not found
     for (const auto& v : l->visual_array)
       if (v && v->geometry) {
-        link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where));
+        try {
+          link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where + ", <visual>"));
+        } catch (const Error& e) {
+          if (v->geometry->type != urdf::Geometry::MESH) throw;  // a visual of invalid size stays an error
+          missing_visual = e.what();
+          continue;
+        }
         if (v->material) link.visuals.back().colour = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
       }
     if (!l->collision_array.empty()) {
       for (const auto& c : l->collision_array)
-        if (c && c->geometry) link.shapes.push_back(to_shape(*c->geometry, c->origin, scale, dirs, where));
+        if (c && c->geometry) link.shapes.push_back(to_shape(*c->geometry, c->origin, scale, dirs, where + ", <collision>"));
+      // The geometry checked is there: what cannot be drawn is drawn as the collision geometry.
+      if (!missing_visual.empty()) {
+        model.warnings.push_back(missing_visual + ": the link is drawn with its collision geometry");
+        link.drawn_from_collision = true;
+      } else if (l->visual_array.empty()) {
+        without_visual.push_back(n);
+        link.drawn_from_collision = true;
+      }
+      if (link.drawn_from_collision) link.visuals = link.shapes;
     } else {
+      // Without a <collision>, the visual is what is checked: a missing mesh is an error.
+      if (!missing_visual.empty()) throw Error(missing_visual + " (the link has no <collision>: its visual geometry is what is checked)");
       link.shapes = link.visuals;
     }
     if (urdf::JointConstSharedPtr j = l->parent_joint) {
@@ -271,6 +344,13 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
     }
     model.links.push_back(std::move(link));
   }
+  if (!without_visual.empty()) {
+    std::string links;
+    for (const std::string& n : without_visual) links += (links.empty() ? "'" : ", '") + excerpt(n) + "'";
+    model.warnings.push_back(path + ": link" + (without_visual.size() > 1 ? "s " : " ") + links +
+                             " ha" + (without_visual.size() > 1 ? "ve" : "s") + " collision geometry and no <visual>: drawn with the collision geometry");
+  }
+  read_mimics(*urdf, path, scale, model);
   // Parents before children, for forward kinematics.
   std::function<void(int)> visit = [&](int i) {
     model.order.push_back(i);

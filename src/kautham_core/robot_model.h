@@ -18,6 +18,15 @@ struct Shape {
 
 enum class JointType { Fixed, Revolute, Prismatic };
 
+// A joint that moves with another (URDF <mimic>): its value is multiplier * the leader's value +
+// offset, clamped to its own limits. A mimic of a mimic is resolved to the first leader of the chain
+// (the factors composed), so a leader never mimics.
+struct Mimic {
+  int leader = -1;                 // index of the leader's joint value (its child link - 1); -1: no mimic
+  std::string leader_joint;
+  double multiplier = 1, offset = 0;  // in the problem's units (prismatic values scaled)
+};
+
 struct Link {
   std::string name;
   int parent = -1;                  // index of the parent link; -1 for the root
@@ -26,8 +35,12 @@ struct Link {
   Eigen::Isometry3d joint_origin = Eigen::Isometry3d::Identity();
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
   double lower = 0, upper = 0;      // soft limits when the URDF gives them
+  Mimic mimic;
   std::vector<Shape> shapes;        // collision geometry (visual when there is none)
-  std::vector<Shape> visuals;       // visual geometry, for pictures
+  // Visual geometry, for pictures: the collision geometry when the link has no visual or a visual
+  // mesh is missing (drawn_from_collision, with a warning).
+  std::vector<Shape> visuals;
+  bool drawn_from_collision = false;
 };
 
 class RobotModel {

@@ -62,6 +62,7 @@ Scene::Scene(ProblemSpec spec) : spec_(std::move(spec)) {
   world_.rebuild();
   parametrisation_.set_controls(spec_.robot_controls.empty() ? parametrisation_.default_controls()
                                                              : parametrisation_.read_controls(spec_.robot_controls));
+  for (std::string& w : parametrisation_.mimic_conflicts(controls())) spec_.warnings.push_back(std::move(w));
   obstacle_dofs_.set_controls(spec_.obstacle_controls.empty() ? obstacle_dofs_.no_controls() : obstacle_dofs_.read_controls(spec_.obstacle_controls));
   resolve_queries();
   // Obstacles where the first query's obstacle controls put them (those their control set moves).

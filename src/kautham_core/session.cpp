@@ -172,6 +172,7 @@ std::vector<std::vector<double>> Session::path_rows(const std::function<bool()>&
 
 void Session::use_controls(const ControlSet& controls, const std::vector<double>* init, const std::vector<double>* goal) {
   Scene& s = mutable_scene();
+  for (std::string& w : s.parametrisation().mimic_conflicts(controls)) warnings_.push_back(std::move(w));
   s.set_controls(controls);
   planner_->reset();
   init_.clear();
@@ -318,6 +319,7 @@ std::vector<RobotState> Session::row_states(const std::vector<double>& row) cons
   for (size_t i = 0; i < row.size(); ++i)
     if (!std::isfinite(row[i])) throw Error("value " + std::to_string(i) + " of the row is not a finite number");
   std::vector<RobotState> states = scene().states_from_row(row);
+  scene().parametrisation().follow_mimics(states);  // the URDF's mimic wins over a row's follower value
   scene().parametrisation().check_within_limits(states);
   return states;
 }

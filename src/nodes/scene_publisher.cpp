@@ -63,12 +63,29 @@ void mesh_elements(tinyxml2::XMLElement* e, std::vector<tinyxml2::XMLElement*>& 
   }
 }
 
+// The links the core draws with their collision geometry (no <visual>, or a visual mesh missing,
+// which the core warned of) get the same in RViz: their <visual> elements are copies of their
+// <collision> ones.
+void draw_from_collision(tinyxml2::XMLDocument& doc, const kautham::RobotModel& model) {
+  for (tinyxml2::XMLElement* link = doc.RootElement()->FirstChildElement("link"); link; link = link->NextSiblingElement("link")) {
+    const int l = link->Attribute("name") ? model.link_index(link->Attribute("name")) : -1;
+    if (l < 0 || !model.links[l].drawn_from_collision) continue;
+    while (tinyxml2::XMLElement* visual = link->FirstChildElement("visual")) link->DeleteChild(visual);
+    for (const tinyxml2::XMLElement* c = link->FirstChildElement("collision"); c; c = c->NextSiblingElement("collision")) {
+      tinyxml2::XMLElement* visual = c->DeepClone(&doc)->ToElement();
+      visual->SetName("visual");
+      link->InsertEndChild(visual);
+    }
+  }
+}
+
 // The URDF text with every mesh named by a file:// URI of the file the core loads, as viewer_mesh
 // gives it (RViz resolves neither names relative to the URDF nor our search directories).
-std::string robot_description(const kautham::BodySpec& robot, const std::vector<std::string>& search_dirs,
+std::string robot_description(const kautham::BodySpec& robot, const kautham::RobotModel& model, const std::vector<std::string>& search_dirs,
                               const std::string& cache_dir) {
   tinyxml2::XMLDocument doc;
   if (doc.LoadFile(robot.urdf.c_str()) != tinyxml2::XML_SUCCESS) throw kautham::Error(robot.urdf + ": cannot be read for robot_description");
+  draw_from_collision(doc, model);
   std::vector<std::string> dirs{std::filesystem::path(robot.urdf).parent_path().string()};
   dirs.insert(dirs.end(), search_dirs.begin(), search_dirs.end());
   std::vector<tinyxml2::XMLElement*> meshes;
@@ -164,7 +181,7 @@ void ScenePublisher::opened() {
     const std::string ns = robot_namespace(r).empty() ? "" : "/" + robot_namespace(r);
     if (spec.scale != 1) ROS_WARN("kautham_node: robot %s has scale %g: robot_description is the URDF unscaled", scene.robot_name(r).c_str(), spec.scale);
     joint_states_.push_back(root.advertise<sensor_msgs::JointState>(ns + "/joint_states", 1));
-    root.setParam(ns + "/robot_description", robot_description(spec, scene.spec().search_dirs, mesh_cache_dir_));
+    root.setParam(ns + "/robot_description", robot_description(spec, scene.robot(r), scene.spec().search_dirs, mesh_cache_dir_));
   }
 }
 

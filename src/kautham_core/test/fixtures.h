@@ -33,10 +33,11 @@ class TempDir {
   fs::path path_;
 };
 
-// A one-link URDF whose link has the given geometry element.
+// A one-link URDF whose link has the given geometry element, drawn as it is checked.
 inline std::string body_urdf(const std::string& name, const std::string& geometry, const std::string& xyz = "0 0 0") {
-  return "<?xml version=\"1.0\"?><robot name=\"" + name + "\"><link name=\"body\"><collision><origin xyz=\"" + xyz +
-         "\"/><geometry>" + geometry + "</geometry></collision></link></robot>";
+  const std::string element = "<origin xyz=\"" + xyz + "\"/><geometry>" + geometry + "</geometry>";
+  return "<?xml version=\"1.0\"?><robot name=\"" + name + "\"><link name=\"body\"><visual>" + element + "</visual><collision>" + element +
+         "</collision></link></robot>";
 }
 
 // A problem with one robot moving in X and Y over [lo, hi] and the given obstacles
@@ -59,6 +60,8 @@ inline std::string planar_problem(const std::string& robot_urdf, double lo, doub
 
 // Where the demo's files are (the tests run from anywhere).
 inline std::string demo_file(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/demo/tiago_kitchen/" + name; }
+// The "real material" fixtures (test/data/kautham/real/, written by its make_fixtures.py).
+inline std::string real_file(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/real/" + name; }
 
 // The message of the kautham::Error that f throws; "" when it throws none.
 inline std::string error_of(const std::function<void()>& f) {

@@ -16,7 +16,8 @@ namespace {
 
 const char* kTorsoRobot = R"(<?xml version="1.0"?>
 <robot name="tiago">
-  <link name="base_link"><collision><geometry><cylinder radius="0.2" length="0.3"/></geometry></collision></link>
+  <link name="base_link"><visual><geometry><cylinder radius="0.2" length="0.3"/></geometry></visual>
+    <collision><geometry><cylinder radius="0.2" length="0.3"/></geometry></collision></link>
   <link name="torso_lift_link"/>
   <link name="arm_link"/>
   <joint name="torso_lift_joint" type="prismatic"><parent link="base_link"/><child link="torso_lift_link"/>

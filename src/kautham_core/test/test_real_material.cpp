@@ -25,8 +25,6 @@ using namespace kautham::test;
 
 namespace {
 
-std::string real_problem(const std::string& name) { return std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/real/" + name; }
-
 // Whether something checked against the robots (or what they carry) is closer than `distance`.
 bool touches_within(const Scene& scene, const std::vector<double>& controls, double distance) {
   return scene.clearance(controls.data(), distance) < distance;
@@ -74,7 +72,7 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
   auto shape = [](const std::string& file) {
     Shape s;
     s.kind = Shape::Kind::Mesh;
-    s.mesh = real_problem("models/meshes/objects/" + file);
+    s.mesh = real_file("models/meshes/objects/" + file);
     return s;
   };
   fcl::CollisionObjectd can(cache.geometry(shape("can.iv"))), table(cache.geometry(shape("table.dae")));
@@ -126,7 +124,7 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
 // moving the arm sideways while pinching is refused. The file allows 30 s: the open-gripper query
 // takes 0.2 to 10 s (median 2.3 s; Kautham's check 1.1 s) on an idle machine, twice that under load.
 TEST(RealMaterial, ArmGraspsACanOnATable) {
-  Scene scene(read_problem(real_problem("arm_grasp.xml")));
+  Scene scene(read_problem(real_file("arm_grasp.xml")));
   ASSERT_EQ(scene.num_controls(), 7);  // six joints, one gripper control for both fingers
   const Query& q = *scene.robot_query();
   EXPECT_TRUE(scene.check(q.init.data()).free) << scene.check(q.init.data()).describe();
@@ -146,7 +144,7 @@ TEST(RealMaterial, ArmGraspsACanOnATable) {
 // The same arm carrying the can (attached at the grasp) from the table to a second table: the can
 // rests 0.2 mm above its support at both ends.
 TEST(RealMaterial, ArmPlacesTheCanOnASecondTable) {
-  Scene scene(read_problem(real_problem("arm_place.xml")));
+  Scene scene(read_problem(real_file("arm_place.xml")));
   ASSERT_EQ(scene.num_controls(), 7);
   const Query& q = *scene.robot_query();
   expect_in_contact(scene, q.init, "can on the first table");
@@ -157,7 +155,7 @@ TEST(RealMaterial, ArmPlacesTheCanOnASecondTable) {
 // A mobile base among ten mesh columns and mesh walls, its wheels 0.5 mm above the floor slab: in
 // contact along the whole motion.
 TEST(RealMaterial, MobileBaseCrossesARoomOnItsFloor) {
-  Scene scene(read_problem(real_problem("base_columns.xml")));
+  Scene scene(read_problem(real_file("base_columns.xml")));
   ASSERT_EQ(scene.num_controls(), 3);
   const Query& q = *scene.robot_query();
   expect_in_contact(scene, q.init, "start");
@@ -168,7 +166,7 @@ TEST(RealMaterial, MobileBaseCrossesARoomOnItsFloor) {
 
 // A 2-D maze of mesh walls (one of them Open Inventor), solved by PRM.
 TEST(RealMaterial, MazeOfMeshWallsByPRM) {
-  Scene scene(read_problem(real_problem("maze_prm.xml")));
+  Scene scene(read_problem(real_file("maze_prm.xml")));
   ASSERT_EQ(scene.num_controls(), 2);
   EXPECT_EQ(scene.spec().planner, "omplPRM");
   expect_plans(scene);
@@ -176,7 +174,7 @@ TEST(RealMaterial, MazeOfMeshWallsByPRM) {
 
 // A chamfered bar 0.3 m long (COLLADA) through the 0.2 m hole of a perforated plate (STL), turning to fit.
 TEST(RealMaterial, BarTurnsThroughTheHoleOfAPlate) {
-  Scene scene(read_problem(real_problem("body_through_hole.xml")));
+  Scene scene(read_problem(real_file("body_through_hole.xml")));
   ASSERT_EQ(scene.num_controls(), 6);
   expect_plans(scene);
 }
@@ -185,7 +183,7 @@ TEST(RealMaterial, BarTurnsThroughTheHoleOfAPlate) {
 // the puck through a maze wall 0.1 m thick, the bar through the plate between its holes.
 TEST(RealMaterial, StraightMotionThroughAMeshObstacleIsRefused) {
   {
-    Scene scene(read_problem(real_problem("maze_prm.xml")));
+    Scene scene(read_problem(real_file("maze_prm.xml")));
     MotionPlanner planner(scene);
     const std::vector<double> west{0.3 / 3.6, 1.8 / 3.6}, east{1.1 / 3.6, 1.8 / 3.6};  // (0.5, 2.0) and (1.3, 2.0): wall_1 at x = 0.9
     ASSERT_TRUE(scene.check(west.data()).free);
@@ -194,7 +192,7 @@ TEST(RealMaterial, StraightMotionThroughAMeshObstacleIsRefused) {
     EXPECT_GE(first_collision_on_segment(scene, east.data(), west.data(), planner.resolution(), false), 0.0);
   }
   {
-    Scene scene(read_problem(real_problem("body_through_hole.xml")));
+    Scene scene(read_problem(real_file("body_through_hole.xml")));
     MotionPlanner planner(scene);
     // The bar along x at y = 0.2 (its Limit), z = 1, from x = -0.5 to x = 0.5: through solid plate
     // (the bar spans y 0.15 to 0.25; the middle hole ends at y = 0.1, the next one starts at 0.55).

@@ -153,6 +153,7 @@ TEST(Session, RollbackRestoresTheSceneAsCheckpointed) {
   session.open(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/kautham/real/arm_place.xml", {});
   const Scene& scene = session.scene();
   const Query q = *scene.robot_query();
+  const std::vector<std::string> file_controls = scene.controls().names();  // arm.cntr's
   const int palm = session.link(0, std::string("gripper_palm"));
   const Eigen::Isometry3d held = session.link_pose(0, palm, {}).inverse() * session.obstacle_pose("can");
   const int carrying = session.checkpoint();
@@ -164,12 +165,12 @@ TEST(Session, RollbackRestoresTheSceneAsCheckpointed) {
   const int put_down = session.checkpoint();
   session.use_default_controls(std::vector<double>(scene.parametrisation().default_controls().size(), 0.5),
                                std::vector<double>(scene.parametrisation().default_controls().size(), 0.5));
-  ASSERT_NE(session.scene().num_controls(), 7);
+  ASSERT_NE(session.scene().controls().names(), file_controls);
 
   for (int round = 0; round < 2; ++round) {
     SCOPED_TRACE("round " + std::to_string(round));
     session.rollback(carrying);
-    ASSERT_EQ(session.scene().num_controls(), 7);
+    ASSERT_EQ(session.scene().controls().names(), file_controls);
     EXPECT_TRUE(session.scene().world().is_attached(scene.obstacle_index("can")));
     // Carried as it was held: it follows the palm, at the grasp as at the goal.
     for (const std::vector<double>* at : {&q.init, &q.goal}) {

@@ -528,7 +528,9 @@ def one_link_urdf(robot, link, uri, colour, comment, scale=None):
 
 # ---------------------------------------------------------------------------------------------
 # The arm: a pedestal, six revolute joints (pan, shoulder, elbow, three wrist joints), a palm and
-# two fingers sliding apart on prismatic joints that one control drives.
+# two fingers sliding apart on prismatic joints, the right one following the left by its URDF
+# <mimic> (as a Franka Panda's second finger does); arm.cntr drives both with one control, as a
+# Kautham control file writes it, arm_mimic.cntr the left one only.
 
 BASE_Z = 0.76          # the pedestal's foot stands on the floor, the base frame is 0.76 m up
 GRASP_Z = 0.089        # the point between the fingers where a held can's axis is, palm frame
@@ -563,6 +565,7 @@ ARM_LINKS = [  # link, mesh (under meshes/arm/), colour
     ("right_finger", "gripper_finger.stl", "0.9 0.9 0.9 1"),
 ]
 MOVING = [j for j in ARM_JOINTS if j[3] != "fixed"]
+MIMICS = {"right_finger_joint": ("left_finger_joint", 1, 0)}  # follower: leader, multiplier, offset
 
 
 def boss(radius, half_length, fillet, n, axis, at=(0, 0, 0), rows=3):
@@ -600,7 +603,8 @@ def arm_urdf():
     text = ('<?xml version="1.0"?>\n'
             '<!-- A six-joint arm on a pedestal (base frame 0.76 m above its foot) with a parallel gripper: two\n'
             '     fingers on prismatic joints, the right one turned half a turn so that both open for positive\n'
-            '     values (one control drives both). Meshes as exported: STL and COLLADA, by package:// names. -->\n'
+            '     values, and following the left one by its <mimic>. Meshes as exported: STL and COLLADA, by\n'
+            '     package:// names. -->\n'
             '<robot name="arm">\n')
     for link, mesh, colour in ARM_LINKS:
         text += mesh_link(link, PACKAGE + "meshes/arm/" + mesh, colour)
@@ -611,19 +615,29 @@ def arm_urdf():
             text += '    <axis xyz="%g %g %g"/>\n' % axis
             effort, velocity = (40, 0.1) if kind == "prismatic" else (150, 3.15)
             text += f'    <limit lower="{limits[0]}" upper="{limits[1]}" effort="{effort}" velocity="{velocity}"/>\n'
+        if name in MIMICS:
+            text += '    <mimic joint="%s" multiplier="%g" offset="%g"/>\n' % MIMICS[name]
         text += '  </joint>\n'
     return text + '</robot>\n'
 
 
-def arm_cntr():
+def arm_cntr(mimic=False):
+    """The arm's controls: one per revolute joint and one for the gripper, which names both fingers
+    (as a Kautham control file does, agreeing with the mimic) or, with mimic, the left one only."""
     names = ["shoulder_pan", "shoulder_lift", "elbow", "wrist_1", "wrist_2", "wrist_3"]
-    text = ('<?xml version="1.0"?>\n<!-- The arm: one control per revolute joint, and one for the gripper that opens both\n'
-            '     fingers together (each finger\'s axis points away from the other). -->\n<ControlSet>\n')
+    if mimic:
+        what = ('one for the gripper that drives the left\n'
+                '     finger: the right one follows it by its URDF <mimic>')
+    else:
+        what = ('one for the gripper that opens both\n'
+                '     fingers together (each finger\'s axis points away from the other)')
+    text = f'<?xml version="1.0"?>\n<!-- The arm: one control per revolute joint, and {what}. -->\n<ControlSet>\n'
     for control, joint in zip(names, MOVING[:6]):
         text += f'  <Control name="{control}" eigValue="1"><DOF name="arm/{joint[2]}" value="1"/></Control>\n'
-    text += ('  <Control name="gripper" eigValue="1">\n    <DOF name="arm/left_finger" value="1"/>\n'
-             '    <DOF name="arm/right_finger" value="1"/>\n  </Control>\n</ControlSet>\n')
-    return text
+    text += '  <Control name="gripper" eigValue="1">\n    <DOF name="arm/left_finger" value="1"/>\n'
+    if not mimic:
+        text += '    <DOF name="arm/right_finger" value="1"/>\n'
+    return text + '  </Control>\n</ControlSet>\n'
 
 
 def transform(rotation=np.eye(3), offset=(0, 0, 0)):
@@ -732,6 +746,7 @@ def arm_scene():
     save(crate_mesh(), "objects/crate.wrl")
     write_text("models/arm.urdf", arm_urdf())
     write_text("controls/arm.cntr", arm_cntr())
+    write_text("controls/arm_mimic.cntr", arm_cntr(mimic=True))
     write_text("models/table.urdf", one_link_urdf("table", "top_and_legs", PACKAGE + "meshes/objects/table.dae", "0.6 0.45 0.3 1",
                                                   "A table, 0.7 x 0.9 m, its top at 0.74 m (COLLADA, Z_UP, metres)."))
     write_text("models/can.urdf", one_link_urdf("can", "body", "meshes/objects/can.iv", "0.8 0.05 0.05 1",

@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- A six-joint arm on a pedestal (base frame 0.76 m above its foot) with a parallel gripper: two
      fingers on prismatic joints, the right one turned half a turn so that both open for positive
-     values (one control drives both). Meshes as exported: STL and COLLADA, by package:// names. -->
+     values, and following the left one by its <mimic>. Meshes as exported: STL and COLLADA, by
+     package:// names. -->
 <robot name="arm">
   <link name="base_link">
     <visual><geometry><mesh filename="package://flextamp_real/meshes/arm/base_link.stl"/></geometry><material name="base_link_colour"><color rgba="0.25 0.25 0.28 1"/></material></visual>
@@ -103,5 +104,6 @@
     <origin xyz="0 -0.01 0.041000000000000002" rpy="0 0 3.1415926535897931"/>
     <axis xyz="0 1 0"/>
     <limit lower="0" upper="0.045" effort="40" velocity="0.1"/>
+    <mimic joint="left_finger_joint" multiplier="1" offset="0"/>
   </joint>
 </robot>
