@@ -21,6 +21,8 @@ PKG = rospkg.RosPack().get_path("flextamp")
 DEMO = os.path.join(PKG, "demo/tiago_kitchen")
 ARM = os.path.join(DEMO, "tiago_kitchen_arm_A.xml")
 BASE = os.path.join(DEMO, "tiago_kitchen_base.xml")
+# A mesh arm whose right finger mimics its left one (test/data/kautham/real/make_fixtures.py).
+MIMIC_ARM = os.path.join(PKG, "test/data/kautham/real/arm_grasp.xml")
 NS = "/kautham_node/"
 SERVICES = {
     "OpenProblem": srv.OpenProblem, "CloseProblem": srv.CloseProblem, "ProblemOpened": srv.ProblemOpened,
@@ -80,8 +82,8 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertFalse(response)
         self.assertIn(reason, self.last_error())
 
-    def query(self):
-        with open(ARM) as f:
+    def query(self, problem=ARM):
+        with open(problem) as f:
             text = f.read()
         init = [float(x) for x in text.split("<Init>")[1].split("</Init>")[0].split()]
         goal = [float(x) for x in text.split("<Goal>")[1].split("</Goal>")[0].split()]
@@ -105,6 +107,65 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertGreater(self.call["GetLastPlanComputationTime"]().time, 0)
         # The path's ends are the query (rows hold joint values; controls equal soft-limit fractions).
         self.assertAlmostEqual(rows[0].v[7 + 4], 0.0, places=5)  # torso down
+
+    # Issue 25, item 7: a URDF <mimic> joint moves with its leader, in GetPath's rows and in the
+    # joint states; a control file that moves it otherwise is warned of (the mimic wins).
+    def test_a_mimic_finger_moves_with_its_leader_in_paths_and_joint_states(self):
+        from rosgraph_msgs.msg import Log
+        from sensor_msgs.msg import JointState
+        gripper, travel = 6, 0.045  # the gripper control; each finger's travel (m)
+        self.open(MIMIC_ARM)
+        init, _ = self.query(MIMIC_ARM)
+        goal = list(init)
+        goal[gripper], goal[0] = 0.3, init[0] + 0.05
+        self.assertTrue(self.call["SetRobControls"](controls="controls/arm_mimic.cntr", init=init, goal=goal).response, self.last_error())
+        names = list(self.call["PathDofNames"]().dofnames)
+        left, right = names.index("arm/left_finger"), names.index("arm/right_finger")
+        rows = self.call["GetPath"]().response
+        self.assertGreaterEqual(len(rows), 2, self.last_error())
+        for row in rows:
+            self.assertAlmostEqual(row.v[right], row.v[left], places=6)
+        self.assertAlmostEqual(rows[0].v[right], init[gripper] * travel, places=6)
+        self.assertAlmostEqual(rows[-1].v[right], goal[gripper] * travel, places=6)
+
+        states = []
+        subscriber = rospy.Subscriber("/joint_states", JointState, states.append)
+        self.addCleanup(subscriber.unregister)
+        wide_open = list(init)
+        wide_open[gripper] = 1.0
+
+        def right_finger_opened():
+            """The right finger in the first joint state with the left one open, after SetRobotsConfig."""
+            del states[:]
+            self.assertTrue(self.call["SetRobotsConfig"](controls=wide_open).response, self.last_error())
+            deadline_at = time.monotonic() + 10
+            while time.monotonic() < deadline_at:
+                for m in list(states):
+                    position = dict(zip(m.name, m.position))
+                    if abs(position.get("left_finger_joint", 0) - travel) < 1e-6:
+                        return position["right_finger_joint"]
+                time.sleep(0.05)
+            self.fail("no joint state with the gripper open")
+
+        self.assertAlmostEqual(right_finger_opened(), travel, places=6)
+
+        logged = []
+        log = rospy.Subscriber("/rosout", Log, lambda m: m.name == "/kautham_node" and logged.append(m.msg))
+        self.addCleanup(log.unregister)
+        time.sleep(1)
+        against = os.path.join(os.environ.get("ROS_HOME", "/tmp"), "arm_against_mimic.cntr")
+        with open(os.path.join(PKG, "test/data/kautham/real/controls/arm_mimic.cntr")) as f:
+            text = f.read().replace('<DOF name="arm/left_finger" value="1"/>',
+                                    '<DOF name="arm/left_finger" value="1"/><DOF name="arm/right_finger" value="-1"/>')
+        with open(against, "w") as f:
+            f.write(text)
+        self.assertTrue(self.call["SetRobControlsNoQuery"](controls=against).response, self.last_error())
+        expected = f"kautham_node: SetRobControlsNoQuery: {against}: DOF 'arm/right_finger' is driven against its URDF <mimic>"
+        deadline_at = time.monotonic() + 5
+        while not [m for m in logged if m.startswith(expected)] and time.monotonic() < deadline_at:
+            time.sleep(0.1)
+        self.assertTrue([m for m in logged if m.startswith(expected)], logged[-5:])
+        self.assertAlmostEqual(right_finger_opened(), travel, places=6, msg="the mimic, not the file's -1")
 
     def test_attach_then_detach_changes_collisions(self):
         self.open(BASE)

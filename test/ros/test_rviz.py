@@ -5,6 +5,7 @@ and base tf) against the core's forward kinematics, at a configuration play_task
 import math
 import os
 import subprocess
+import tempfile
 import threading
 import unittest
 
@@ -36,6 +37,22 @@ SERVICES = {"OpenProblem": srv.OpenProblem, "GetObstaclesNames": srv.GetObstacle
             "GetLastError": srv.GetLastError}
 BASE_AT_COUNTER_A = [0.541667, 0.5, 0.0]
 TOOL_LINK = "arm_tool_link"
+REAL_MODELS = os.path.join(PKG, "test/data/kautham/real/models")  # the real arm's meshes, package://flextamp_real/...
+# A hand as robot descriptions ship one: the palm's visual mesh (a finer export) is missing, the
+# finger has no <visual>.
+HAND = """<?xml version="1.0"?>
+<robot name="hand">
+  <link name="palm">
+    <visual><geometry><mesh filename="package://flextamp_real/meshes/visual/gripper_palm_fine.dae"/></geometry></visual>
+    <collision><geometry><mesh filename="package://flextamp_real/meshes/arm/gripper_palm.dae"/></geometry></collision>
+  </link>
+  <link name="finger">
+    <collision><origin xyz="0 0.007 0.0375"/><geometry><mesh filename="package://flextamp_real/meshes/arm/gripper_finger.stl"/></geometry></collision>
+  </link>
+  <joint name="finger_joint" type="prismatic"><parent link="palm"/><child link="finger"/><origin xyz="0 0.01 0.041"/>
+    <axis xyz="0 1 0"/><limit lower="0" upper="0.045" effort="40" velocity="0.1"/></joint>
+</robot>
+"""
 TOOL_LINK_INDEX = 14
 
 
@@ -166,6 +183,26 @@ class RVizTopicsTest(unittest.TestCase):
             self.assertTrue(mesh.get("filename").startswith("file:///"), mesh.get("filename"))
             self.assertTrue(os.path.isfile(mesh.get("filename")[len("file://"):]), mesh.get("filename"))
             self.assertTrue(mesh.get("filename").endswith(".stl"), mesh.get("filename"))
+
+    def test_links_without_a_drawable_visual_are_drawn_with_their_collision_geometry(self):
+        folder = tempfile.mkdtemp(dir=os.environ.get("ROS_HOME"))
+        with open(os.path.join(folder, "hand.urdf"), "w") as f:
+            f.write(HAND)
+        problem = os.path.join(folder, "hand.xml")
+        with open(problem, "w") as f:
+            f.write('<?xml version="1.0"?><Problem name="hand"><Robot robot="hand.urdf" scale="1">'
+                    '<Home X="0" Y="0" Z="1" WX="0" WY="0" WZ="1" TH="0"/></Robot></Problem>')
+        self.markers_after("OpenProblem", problem=problem, dir=[REAL_MODELS])
+        urdf = etree.fromstring(rospy.get_param("/robot_description").encode())
+        for link in ("palm", "finger"):
+            element = urdf.find(f"link[@name='{link}']")
+            visuals, collisions = element.findall("visual"), element.findall("collision")
+            self.assertEqual(len(visuals), len(collisions), link)
+            for visual, collision in zip(visuals, collisions):
+                self.assertEqual([(e.tag, dict(e.attrib)) for e in visual.iterdescendants()],
+                                 [(e.tag, dict(e.attrib)) for e in collision.iterdescendants()], link)
+                mesh = visual.find("geometry/mesh").get("filename")
+                self.assertTrue(mesh.startswith("file:///") and os.path.isfile(mesh[len("file://"):]), mesh)
 
     def test_tool_link_tf_matches_forward_kinematics(self):
         _, segments = read_task(TASK)
