@@ -290,14 +290,14 @@ RobotModel load_robot_model(const std::string& path, double scale, const std::ve
     Link link;
     link.name = n;
     const std::string where = path + ": <link name=\"" + n + "\">";
-    std::string missing_visual;  // why a visual mesh was not found
+    std::string missing_visual;  // why visual meshes were not found
     for (const auto& v : l->visual_array)
       if (v && v->geometry) {
         try {
           link.visuals.push_back(to_shape(*v->geometry, v->origin, scale, dirs, where + ", <visual>"));
         } catch (const Error& e) {
           if (v->geometry->type != urdf::Geometry::MESH) throw;  // a visual of invalid size stays an error
-          missing_visual = e.what();
+          missing_visual += (missing_visual.empty() ? "" : "; ") + std::string(e.what());
           continue;
         }
         if (v->material) link.visuals.back().colour = {v->material->color.r, v->material->color.g, v->material->color.b, v->material->color.a};
