@@ -64,7 +64,7 @@ int bench_ik(const kautham::Scene& scene, const kautham::Query& q, const std::st
 }
 
 // Bounding-volume trees of every mesh of the problem, our fit against FCL's, built in turn: build
-// ms, and distance queries (within the motion check's 25 %) of each robot mesh against each
+// ms, and distance queries (within the motion check's factor of 2) of each robot mesh against each
 // obstacle mesh at random poses where their boxes nearly meet (mean microseconds).
 int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
   using Fit = kautham::MeshFit;
@@ -111,7 +111,7 @@ int bench_meshes(const kautham::Scene& scene, int runs, const char* problem) {
         for (const Fit fit : {Fit::Axes, Fit::Fcl}) {
           fcl::CollisionObjectd oa(trees[fit][a], pose_a), ob(trees[fit][b], Eigen::Isometry3d::Identity());
           const auto start = std::chrono::steady_clock::now();
-          kautham::lower_distance_bound(oa, ob, 1e9, 0.25);  // as the motion check asks (test_real_material checks both trees agree)
+          kautham::lower_distance_bound(oa, ob, 1e9, 1);  // as the motion check asks (test_real_material checks both trees agree)
           query_us[fit] += 1e6 * std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         ++queries;

@@ -55,8 +55,13 @@ bool intersect(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b) {
 }
 
 // How much a distance measured for the motion check may fall short of the true one (see
-// lower_distance_bound): steps a quarter shorter, queries near surfaces hundreds of times cheaper.
-constexpr double kDistanceSlack = 0.25;
+// lower_distance_bound): at 1 (half the distance), steps half as long, and queries between meshes
+// near each other 1.2x to 9x cheaper in the answers' certification than at 0.25 (measured side by
+// side, docs/benchmarks.md).
+constexpr double kDistanceSlack = 1;
+// Where a pair's distance decides more than a step: whether it is in contact, or refused as too
+// near. Rare, so measured closely.
+constexpr double kContactSlack = 0.25;
 // A pair in contact at an end of the motion is checked exactly while its boxes are this many contact
 // distances apart or nearer: a few exact checks cost less than measuring a distance that small.
 constexpr double kContactBand = 8;
@@ -137,7 +142,7 @@ Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObject
   if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact) return exact_step();
   const double d = distance_on_motion(a, b, within * closing, contact, key, progress);
   if (d >= within * closing) return {within, true};
-  if (!in_contact) return {d < contact ? -1 : d / closing, true};
+  if (!in_contact) return {d >= contact ? d / closing : distance_within(a, b, contact, 0, kContactSlack) < contact ? -1 : contact / closing, true};
   if (d >= contact) return {d / closing, true};
   return exact_step();
 }
@@ -172,7 +177,7 @@ struct ContactQuery {
 bool contacts_of(fcl::CollisionObjectd* a, fcl::CollisionObjectd* b, void* data, double& dist) {
   auto* q = static_cast<ContactQuery*>(data);
   const fcl::CollisionObjectd* other = a == q->query ? b : a;
-  if (distance_within(*q->query, *other, q->contact) < q->contact && !q->progress->in_contact({q->part, other}))
+  if (distance_within(*q->query, *other, q->contact, 0, kContactSlack) < q->contact && !q->progress->in_contact({q->part, other}))
     q->progress->contacts.push_back({q->part, other});
   dist = q->contact;
   return false;

@@ -25,7 +25,7 @@ bool SweptMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
   return walk(s1, s2, &last_valid);
 }
 
-double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start) {
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start, bool screened) {
   const bool end_free = scene.check(to).free;
   if (!end_free && !from_start) return 1.0;
   const int n = scene.num_controls();
@@ -37,7 +37,7 @@ double first_collision_on_segment(const Scene& scene, const double* from, const 
   probe.resize(n);
   // Most motions a planner tries cross an obstacle: a few exact checks by bisection find most of
   // those before the motion is certified.
-  if (!from_start)
+  if (!from_start && !screened)
     for (const double t : {0.5, 0.25, 0.75, 0.125, 0.375, 0.625, 0.875})
       if (!scene.check(at(t)).free) return t;
   thread_local std::vector<RobotState> states, end_states;
@@ -71,7 +71,7 @@ double first_collision_on_segment(const Scene& scene, const double* from, const 
 
 // OMPL's valid_ and invalid_ counters are not kept: they would be a data race under a parallel planner.
 bool SweptMotionValidator::walk(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>* last_valid) const {
-  const double failed_at = first_collision_on_segment(scene_, values(s1), values(s2), resolution_, last_valid != nullptr);
+  const double failed_at = first_collision_on_segment(scene_, values(s1), values(s2), resolution_, last_valid != nullptr, screened_);
   if (failed_at >= 0 && last_valid) {
     last_valid->second = failed_at;
     if (last_valid->first) si_->getStateSpace()->interpolate(s1, s2, failed_at, last_valid->first);

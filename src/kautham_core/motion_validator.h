@@ -23,13 +23,17 @@ int intervals_between(const Scene& scene, const double* from, const double* to, 
 
 // -1 when the straight motion between two control vectors is free (`from` is taken as free).
 // Otherwise a fraction f in [0, 1]: from_start, the motion is free from 0 to f (OMPL's last valid
-// state); else a place where it is not (the end state is checked first: sooner).
-double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start);
+// state); else a place where it is not (the end state is checked first: sooner). `screened`: the
+// motion passed Kautham's discrete check already, so exact checks between its ends would find
+// nothing: it is certified at once.
+double first_collision_on_segment(const Scene& scene, const double* from, const double* to, double resolution, bool from_start,
+                                  bool screened = false);
 
 class SweptMotionValidator : public ompl::base::MotionValidator {
  public:
-  SweptMotionValidator(const ompl::base::SpaceInformationPtr& si, const Scene& scene, double resolution)
-      : ompl::base::MotionValidator(si), scene_(scene), resolution_(resolution) {}
+  // screened: every motion it is given passed Kautham's discrete check (see first_collision_on_segment).
+  SweptMotionValidator(const ompl::base::SpaceInformationPtr& si, const Scene& scene, double resolution, bool screened = false)
+      : ompl::base::MotionValidator(si), scene_(scene), resolution_(resolution), screened_(screened) {}
 
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2) const override;
   bool checkMotion(const ompl::base::State* s1, const ompl::base::State* s2, std::pair<ompl::base::State*, double>& last_valid) const override;
@@ -38,6 +42,7 @@ class SweptMotionValidator : public ompl::base::MotionValidator {
   bool walk(const ompl::base::State* s1, const ompl::base::State* s2, std::pair<ompl::base::State*, double>* last_valid) const;
   const Scene& scene_;
   double resolution_;
+  bool screened_;
 };
 
 }  // namespace kautham

@@ -202,7 +202,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     impl_->dimension = n;
     const ob::SpaceInformationPtr& si = impl_->setup->getSpaceInformation();
     impl_->screen = std::make_shared<ob::DiscreteMotionValidator>(si);
-    impl_->certify = motion_check_ == MotionCheck::Swept ? std::make_shared<SweptMotionValidator>(si, scene_, resolution_) : nullptr;
+    impl_->certify = motion_check_ == MotionCheck::Swept ? std::make_shared<SweptMotionValidator>(si, scene_, resolution_, true) : nullptr;
   } else {
     impl_->setup->getPlanner()->clearQuery();
     impl_->setup->getProblemDefinition()->clearSolutionPaths();
@@ -255,7 +255,7 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
   si->setMotionValidator(impl_->screen);
   ob::PlannerStatus status = ss.solve(within(max_time_));
   for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !simplify_and_certify(ss.getSolutionPath()); ++attempt) {
-    if (attempt == kScreenedAttempts) si->setMotionValidator(impl_->certify);
+    if (attempt == kScreenedAttempts) si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
     ss.getPlanner()->clear();
     ss.getProblemDefinition()->clearSolutionPaths();
     status = seconds_left() > 0 ? ss.solve(within(seconds_left())) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
