@@ -3,7 +3,7 @@
 publishes the joint states, the base tf and the scene markers (the carried object where its link
 holds it) after every configuration it is given.
 
-usage: rosrun flextamp play_task.py PROBLEM.xml TASK.xml [--rate R] [--loop] [--until N]
+usage: rosrun flextamp play_task.py PROBLEM.xml TASK.xml [--rate R] [--loop] [--until N] [--dir DIR]...
 
 Needs a running kautham_node (launch/view_task.launch starts everything). The problem is opened,
 the task's initial state placed, then every configuration set in turn, R per second (default 50:
@@ -40,6 +40,8 @@ def main():
     parser.add_argument("--rate", type=float, default=50.0, help="configurations per second (default 50; the rows of a planned path are about 1 cm apart)")
     parser.add_argument("--loop", action="store_true", help="play again and again")
     parser.add_argument("--until", type=int, metavar="N", help="stop after the first N configurations")
+    parser.add_argument("--dir", action="append", default=[], metavar="DIR",
+                        help="a folder where the problem's relative and package:// files are searched first (repeatable)")
     parser.add_argument("--server", default="/kautham_node", help="the motion server's namespace")
     args = parser.parse_args(rospy.myargv()[1:])
     if not args.rate > 0 or (args.until is not None and args.until < 0):
@@ -53,13 +55,14 @@ def main():
     try:
         motion = MotionServer(args.server)
         problem = os.path.abspath(args.problem)  # the server's working directory is not ours
-        motion.open(problem)
+        dirs = [os.path.abspath(d) for d in args.dir]
+        motion.open(problem, dirs)
         while True:
             played = play(motion, objects, segments, args.rate, args.until)
             print(f"play_task: {played} configurations of {args.task}", flush=True)
             if not args.loop or rospy.is_shutdown():
                 return 0
-            motion.open(problem)  # back to the problem's own scene: nothing attached
+            motion.open(problem, dirs)  # back to the problem's own scene: nothing attached
     except rospy.ROSInterruptException:  # shut down while playing
         return 0
     except (MotionError, ServerLost, rospy.ROSException) as e:  # ROSException: no server within 30 s

@@ -1,14 +1,16 @@
 #!/usr/bin/python3
 """TAMP client: plans a task from a TAMP configuration file and writes its task file.
 
-usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]...
+usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]... [--dir DIR]...
                                      [--motion /kautham_node] [--planner /ff_node] [--motion-planner NAME] [--no-feedback]
                                      [--max-steps N] [--max-replans N] [--time-budget S]
                                      [--write-problem PATH]
 
 A step that fails sends the search back to earlier steps' other choices, then the task planner is
 asked again with what failed (--no-feedback: stop at the first failing step, as in the paper).
-Besides the task file, TASKFILE.json reports the plans tried.
+Besides the task file, TASKFILE.json reports the plans tried. --dir DIR (repeatable, as
+kautham_console takes it): where the Kautham problem's relative and package:// files (URDFs,
+meshes, control files) are searched first, by the motion server and by the client.
 
 Exit status: 0 task file written; 1 a plan step found no feasible motion (each candidate and why
 is printed); 2 configuration error (file and line); 3 the task planner found no plan; 4 a server
@@ -20,7 +22,6 @@ import argparse
 import json
 import os
 import sys
-import time
 
 import rosgraph
 import rospy
@@ -33,21 +34,22 @@ from flextamp.motion import MotionServer
 from flextamp.runner import Budget, TampRunner
 from flextamp.taskfile import check_destination, check_not_an_input, write_task, write_whole
 from flextamp.taskplanner import TaskPlanner
+from flextamp.timing import Clock
 
 EXIT = {StepFailure: 1, MotionError: 1, BudgetSpent: 1, ConfigError: 2, TaskPlanningError: 3, ServerLost: 4, OutputError: 5}
-MOTION_REQUESTS, IK_REQUESTS = ("PlanMotion", "GetPath"), ("FindLinkIK", "FindIK")
 KIND = {BudgetSpent: "budget spent: ", ConfigError: "configuration error: ", ServerBusy: "server busy: ", SceneLost: "scene lost: ",
         ServerLost: "server lost: ", MotionError: "motion server refused: ", OutputError: "cannot write: "}
 
 
 def run(args):
+    clock = Clock()
     for module in args.actions:
         actions.load(module)
     report = report_path(args.out)
     check_destination(args.out)
     check_destination(report)
     check_not_an_input(report, [args.out], "the task file (the report is written beside it, named after it)")
-    config = read_config(args.config)
+    config = read_config(args.config, args.dir)
     for w in config.warnings:
         print(f"warning: {w}")
     inputs = [config.file, config.domain, config.problem, config.kautham, *args.actions,
@@ -69,11 +71,10 @@ def run(args):
         raise ServerLost(f"{e} (are ff_node and kautham_node running?)")
     # Task planning leaves the motion server idle for up to --timeout: the lease outlasts it.
     motion.take_scene(idle_time=2 * args.timeout + 10, wait=args.timeout)
-    start = time.monotonic()
     runner = TampRunner(config, motion, task_planner, seed=args.seed, feedback=args.feedback,
                         budget=Budget(args.max_steps, args.max_replans, args.time_budget), motion_planner=args.motion_planner,
                         write_problem=args.write_problem)
-    failure, written = None, False
+    failure, written, split = None, False, None
     try:
         result = runner.run()
         motion.give_back_scene()  # never a task file from a scene another caller changed
@@ -85,19 +86,17 @@ def run(args):
     finally:
         if not written:
             give_back_quietly(motion)
+        split = clock.split(motion.calls, task_planner.calls)
         try:
-            write_report(report, args, runner, time.monotonic() - start, written, failure)
+            write_report(report, args, runner, split, written, failure)
         except OutputError as e:
             if failure is None:
                 raise
             print(f"tamp_client: also, {e}", file=sys.stderr)  # the run's own failure keeps its status
-    motion_time = sum(r.planning_time for r in result.reports)
-    wall = time.monotonic() - start
     print(f"summary: {len(result.plan)} steps, {len(result.segments)} paths, "
-          f"{sum(len(s.rows) for s in result.segments)} configurations; task planning {result.task_planning_time:.3f} s, "
-          f"motion planning {motion_time:.3f} s, wall {wall:.3f} s (ROS and the rest {wall - motion_time - result.task_planning_time:.3f} s); "
+          f"{sum(len(s.rows) for s in result.segments)} configurations; {split.line()}; "
           f"{runner.backtracks} backtracks, {runner.replans} replans, {runner.steps_tried} steps tried, "
-          f"{sum(motion.requests.values())} motion server requests")
+          f"{sum(motion.calls.requests.values())} motion server requests")
     print(f"task file: {os.path.abspath(args.out)}")
 
 
@@ -114,17 +113,7 @@ def report_path(task_file):
     return os.path.splitext(task_file)[0] + ".json"
 
 
-def times(runner, wall):
-    """Where the run's wall time went: the task planner's answers, the motion server's answers to
-    motion and to IK requests (planning and the ROS round trip), and the rest (other requests, the client)."""
-    waited = runner.motion.seconds
-    out = {"task_planning": runner.task_planning_time, "motion_planning": sum(waited[s] for s in MOTION_REQUESTS),
-           "ik": sum(waited[s] for s in IK_REQUESTS)}
-    out["other"] = wall - sum(out.values())
-    return {k: round(v, 4) for k, v in out.items()}
-
-
-def write_report(path, args, runner, wall, written, failure):
+def write_report(path, args, runner, split, written, failure):
     """The plans tried, what each was told and how it ended, the counts, the times and the paths
     (those of the prefix kept when it failed); written whole, also when the run failed. `solved`
     means the task file was written."""
@@ -132,9 +121,9 @@ def write_report(path, args, runner, wall, written, failure):
               "solved": written, "feedback": args.feedback, "seed": args.seed, "motion_planner": args.motion_planner,
               "error": None if failure is None else f"{type(failure).__name__}: {failure}",
               "backtracks": runner.backtracks, "replans": runner.replans, "steps_tried": runner.steps_tried,
-              "wall_time": round(wall, 3), "times": times(runner, wall),
+              "wall_time": round(split.wall, 3), "times": split.report(),
               "paths": [{"kind": s.kind, "configurations": len(s.rows), "length": round(s.length(), 6)} for s in runner.segments],
-              "motion_requests": dict(sorted(runner.motion.requests.items())),
+              "motion_requests": dict(sorted(runner.motion.calls.requests.items())),
               "plans": [vars(p) for p in runner.plans], "failures": runner.history}
     write_whole(path, (json.dumps(report, indent=1) + "\n").encode(), "the report")
 
@@ -148,6 +137,9 @@ def main():
     parser.add_argument("--seed", type=int, default=0, help="seed of the pose-region sampling")
     parser.add_argument("--timeout", type=float, default=60,
                         help="seconds to wait for the servers, for each answer, and for a task plan (exit 4 past it)")
+    parser.add_argument("--dir", action="append", default=[], metavar="DIR",
+                        help="a folder where the Kautham problem's relative and package:// files are searched first "
+                             "(repeatable, as kautham_console's --dir): given to the motion server, used for the control files")
     parser.add_argument("--motion", default="/kautham_node", help="namespace of the motion server's services")
     parser.add_argument("--planner", default="/ff_node", help="namespace of the task planner's PlanPDDL")
     parser.add_argument("--motion-planner", metavar="NAME",

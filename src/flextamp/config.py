@@ -84,6 +84,7 @@ class Config:
     warnings: List[str] = field(default_factory=list)
     feedback: List[FeedbackRule] = field(default_factory=list)   # <Feedback>: failures -> facts
     facts: Optional[FactsRule] = None                             # <Facts>: initial facts from the scene
+    dirs: List[str] = field(default_factory=list)   # --dir: where the problem's files are searched first (absolute)
 
 
 def not_regular(path) -> Optional[str]:
@@ -302,11 +303,13 @@ def _resolve_files(path, files):
                       f"{names}; tried:\n" + "\n".join(f"  {b}" for b in bases))
 
 
-def control_file(base, name):
-    """A control file found in the configuration's folder (the original client's base), else the
-    name as written, for the motion server to find beside its problem."""
-    found = os.path.join(base, name)
-    return found if name and os.path.isfile(found) else name
+def control_file(base, name, dirs=()):
+    """A control file found in the configuration's folder (the original client's base), else in
+    the --dir folders, else the name as written, for the motion server to find as it finds the
+    problem's files (the --dir folders, then beside its problem)."""
+    if not name:
+        return name
+    return next((f for f in (os.path.join(d, name) for d in (base, *dirs)) if os.path.isfile(f)), name)
 
 
 def parse_user_file(path, kind):
@@ -319,7 +322,10 @@ def parse_user_file(path, kind):
     return parse_xml(path)
 
 
-def read_config(path: str) -> Config:
+def read_config(path: str, dirs=()) -> Config:
+    """dirs: --dir, the folders where the Kautham problem's relative and package:// files are
+    searched first (made absolute here: the motion server runs elsewhere)."""
+    dirs = [os.path.abspath(d) for d in dirs]
     doc = parse_user_file(path, "configuration")
     schema_doc = etree.parse(SCHEMA)
     schema = etree.RelaxNG(schema_doc)
@@ -338,10 +344,10 @@ def read_config(path: str) -> Config:
             _quaternion(e, path, pose[3:], f'<Object name="{e.get("name")}">')
             objects.append(ObjectState(e.get("name"), kautham, pose, e.sourceline))
         else:
-            robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile")), _numbers(e, path), e.sourceline))
+            robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile"), dirs), _numbers(e, path), e.sourceline))
     actions = [_action(e, path, warnings) for e in elements(root.find("Actions"))]
     for a in actions:
-        a.control_file = control_file(base, a.control_file)
+        a.control_file = control_file(base, a.control_file, dirs)
     return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
                   graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings,
-                  read_rules(root.find("Feedback"), path), read_facts(root.find("Facts"), path, _numbers))
+                  read_rules(root.find("Feedback"), path), read_facts(root.find("Facts"), path, _numbers), dirs)

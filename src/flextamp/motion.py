@@ -8,12 +8,12 @@ against a server without them (Kautham's own) IK falls back to FindIK (the serve
 are not checked for reach, steps cannot be undone (the run has no backtracking or replanning), each
 with one warning, and a motion takes Kautham's six requests instead of one.
 """
-import collections
 import time
 
 import rospy
 
 from flextamp import deadline, srv
+from flextamp.timing import Calls
 from flextamp.errors import Collision, MotionError, SceneLost, ServerBusy, ServerLost
 
 LEASE_REFUSAL = "scene lease: "   # how the node's LeaseScene refusals begin, after "SERVICE: "
@@ -44,8 +44,7 @@ class MotionServer:
         self._namespace, self._warn, self._warned, self._timeout = namespace, warn, set(), timeout
         self._lost = False
         self._proxies = {}
-        self.requests = collections.Counter()   # service name -> requests made, for the run's report
-        self.seconds = collections.Counter()    # service name -> seconds waited for its answers, for the report
+        self.calls = Calls()   # per service: requests made, seconds waited for the answers (the report, the summary)
         for name, kind in SERVICES.items():
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
             self._proxies[name] = rospy.ServiceProxy(f"{namespace}/{name}", kind, persistent=True)
@@ -67,18 +66,15 @@ class MotionServer:
     def _answer(self, service, seconds=None, /, **request):
         """The response, within the deadline (default: the timeout); a server that does not answer is ServerLost."""
         seconds = seconds or self._timeout
-        self.requests[service] += 1
-        began = time.monotonic()
         try:
-            return deadline.call(self._proxies[service], seconds, **request)
+            with self.calls.timed(service):
+                return deadline.call(self._proxies[service], seconds, **request)
         except deadline.DeadlinePassed:
             self._lost = True
             raise ServerLost(f"the motion server did not answer {self._namespace}/{service} within {seconds:g} s (--timeout)") from None
         except rospy.ServiceException as e:  # the node answers every request: this is a lost connection
             self._lost = True
             raise ServerLost(f"the motion server stopped answering ({self._namespace}/{service}: {e})") from None
-        finally:
-            self.seconds[service] += time.monotonic() - began
 
     def _call(self, service, /, **request):  # positional: a request may have a field 'name'
         response = self._answer(service, **request)

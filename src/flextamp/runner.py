@@ -125,7 +125,7 @@ class TampRunner:
         error at the element's line."""
         c = self.config
         try:
-            self.motion.open(c.kautham)
+            self.motion.open(c.kautham, c.dirs)
         except MotionError as e:
             raise ConfigError(f"{c.file}: <kautham> {c.kautham}: {e}")
         if self.motion_planner:

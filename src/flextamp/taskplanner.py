@@ -14,6 +14,7 @@ import rospy
 from flextamp import deadline, srv
 from flextamp.errors import ConfigError, ServerLost, planning_failure
 from flextamp.pddl import Domain, ground_fact
+from flextamp.timing import Calls
 
 
 class TaskPlanner:
@@ -21,6 +22,7 @@ class TaskPlanner:
 
     def __init__(self, namespace="/ff_node", timeout=60.0):
         self._timeout = timeout
+        self.calls = Calls()   # PlanPDDL and DescribeDomain: requests, seconds waited (the summary)
         for name in ("PlanPDDL", "DescribeDomain"):
             rospy.wait_for_service(f"{namespace}/{name}", timeout=timeout)
         self._plan = rospy.ServiceProxy(f"{namespace}/PlanPDDL", srv.PlanPDDL, persistent=True)
@@ -29,7 +31,7 @@ class TaskPlanner:
     def __call__(self, problem, domain, allowed=(), exclude=(), prefix=(), facts=()):
         """The plan's steps after the prefix, of the allowed ground actions only (empty: any);
         facts: (number of prefix steps after which it holds, atom)."""
-        response = self._call(self._plan, domain=domain, problem=problem, time_limit=self._timeout, search="",
+        response = self._call("PlanPDDL", self._plan, domain=domain, problem=problem, time_limit=self._timeout, search="",
                               allowed=list(allowed), exclude=list(exclude), prefix=list(prefix), facts=[f for _, f in facts],
                               fact_steps=[k for k, _ in facts])
         if not response.success:
@@ -38,16 +40,17 @@ class TaskPlanner:
 
     def describe(self, domain, problem="") -> Domain:
         """What the domain declares and, given a problem, the problem's initial state."""
-        response = self._call(self._describe, domain=domain, problem=problem)
+        response = self._call("DescribeDomain", self._describe, domain=domain, problem=problem)
         if not response.success:
             raise ConfigError(f"{response.message} (the PDDL {'domain or problem' if problem else 'domain'} named by the configuration)")
         return Domain(actions={a.name: list(zip(a.parameters, a.parameter_types)) for a in response.actions},
                       predicates=dict(zip(response.predicates, response.predicate_arities)),
                       types=dict(zip(response.types, response.type_parents)), initial=[ground_fact(a) for a in response.init])
 
-    def _call(self, service, **request):
+    def _call(self, name, service, **request):
         try:
-            return deadline.call(service, self._answer_time(), **request)
+            with self.calls.timed(name):
+                return deadline.call(service, self._answer_time(), **request)
         except deadline.DeadlinePassed:
             raise ServerLost(f"the task planner did not answer within {self._answer_time():g} s (--timeout, and 2 s to answer)") from None
         except rospy.ServiceException as e:

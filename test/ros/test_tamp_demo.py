@@ -235,14 +235,14 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         rospy.init_node("test_tamp_demo")
         cls.motion = MotionServer()
 
-    def check_task_file(self, config_file, task_file):
+    def check_task_file(self, config_file, task_file, dirs=()):
         """Replays the task file (flextamp.replay, as play_task.py): continuity, step size,
         collisions (carried objects attached), and the objects' final places against the PDDL goal."""
-        config = read_config(config_file)
+        config = read_config(config_file, dirs)
         objects, segments = read_task(task_file)
         for k, s in enumerate(segments):
             self.assertGreaterEqual(len(s.rows), 2, f"segment {k}")
-        self.motion.open(config.kautham)
+        self.motion.open(config.kautham, config.dirs)
         previous = None
         for k, i, row in replay(self.motion, objects, segments, place_every=False):  # CheckCollision takes the row
             if previous is not None and i == 0:
@@ -275,10 +275,58 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.check_task_file(config, out)
             with open(os.path.join(tmp, "task.json")) as f:
                 report = json.load(f)
+            self.check_time_split(result.stdout, report)
             self.assertTrue(report["solved"])
             self.assertEqual((report["backtracks"], report["replans"], len(report["plans"])), (backtracks, replans, replans + 1))
             self.assertEqual([p["outcome"] for p in report["plans"]][-1], "solved")
             return result.stdout, report
+
+    def check_time_split(self, stdout, report):
+        """Issue 25, item 12: the summary splits the wall time into the motion server's services, IK,
+        the task planner, the client and the rest, which add up to it as printed; the report's times
+        are the same measurements."""
+        m = re.search(r"; wall ([\d.]+) s = motion server ([\d.]+) s \(([^)]*)\) \+ IK ([\d.]+) s \+ task planner ([\d.]+) s "
+                      r"\+ client ([\d.]+) s \+ the rest ([\d.]+) s; ", stdout)
+        self.assertIsNotNone(m, stdout)
+        wall, motion, services, ik, planner, client, rest = m.groups()
+        wall, motion, ik, planner, client, rest = map(float, (wall, motion, ik, planner, client, rest))
+        self.assertAlmostEqual(motion + ik + planner + client + rest, wall, delta=0.0025)  # five parts rounded to 1 ms
+        per_service = {name: float(v) for name, v in (item.rsplit(" ", 1) for item in services.split(", "))}
+        self.assertIn("PlanMotion", per_service)
+        self.assertAlmostEqual(sum(per_service.values()), motion, delta=0.0005 * len(per_service) + 1e-9)
+        self.assertGreater(planner, 0)
+        self.assertGreater(client, 0)
+        times = report["times"]
+        self.assertAlmostEqual(times["motion_server"]["PlanMotion"], per_service["PlanMotion"], delta=6e-4)
+        self.assertAlmostEqual(times["client"], client, delta=6e-4)
+        self.assertAlmostEqual(sum(times[k] for k in ("task_planning", "motion_planning", "ik", "other")), report["wall_time"], delta=0.01)
+        self.assertAlmostEqual(sum(times["motion_server"].values()) + times["ik"] + times["task_planning"] + times["client"] + times["rest"],
+                               report["wall_time"], delta=0.01)
+
+    def test_models_found_only_through_dir(self):
+        """Issue 25, item 5: --dir DIR, as kautham_console takes it. The problem and the PDDL files
+        stand alone in a folder; its models/ and controls/ only in the folder --dir names (relative:
+        the client makes it absolute for the server). The server loads the URDFs and control sets
+        from there and the client finds the configuration's control files there."""
+        kitchen = os.path.join(PKG, "demo/tiago_kitchen")
+        with tempfile.TemporaryDirectory() as tmp:
+            shutil.copytree(os.path.join(kitchen, "pddl"), os.path.join(tmp, "pddl"))
+            shutil.copy(os.path.join(kitchen, "tiago_kitchen_base.xml"), tmp)
+            config = os.path.join(tmp, "alone.xml")
+            with open(CONFIGS[0]) as f:
+                text = f.read().replace('<directory name=".."/>', "")
+            with open(config, "w") as f:
+                f.write(text)
+            out = os.path.join(tmp, "task.xml")
+            without = run_client(config, out)
+            self.assertEqual(without.returncode, 2, without.stdout + without.stderr)
+            self.assertRegex(without.stderr, r"<kautham> .*tiago_kitchen_base.xml: .*models/tiago.urdf")
+            relative = os.path.relpath(kitchen, tmp)
+            result = subprocess.run(CLIENT + [config, "--out", out, "--dir", relative], capture_output=True, text=True,
+                                    timeout=120, cwd=tmp)
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertEqual(read_config(config, [kitchen]).robots[0].control_file, os.path.join(kitchen, "controls/base.cntr"))
+            self.check_task_file(config, out, [kitchen])
 
     def published_copies(self, style):
         """Each copy plans the same steps with the same choices as its original, and its task file
