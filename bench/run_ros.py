@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """ROS benchmark: the motion server's service round trips next to the same work in-process, and
-each kitchen instance's wall time split into task planning, motion planning and the rest (ROS
-calls, IK, file writing), with the backtracks and replans it took. Starts its own master, ff_node and kautham_node on port 11511.
+each kitchen instance's wall time split as the client's summary splits it (the motion server's
+answers, IK, the task planner, the client's own work, the rest), with the backtracks and replans
+it took. Starts its own master, ff_node and kautham_node on port 11511.
 Prints the tables; with --markdown FILE replaces the ROS section there.
 
 usage: bench/run_ros.py [--calls N] [--markdown docs/benchmarks.md]
@@ -86,17 +87,17 @@ def main():
                  f"| p99 {1e3 * percentile(checks, 0.99):.3f} ms | {1e3 / rate:.4f} ms per check |",
                  f"| SetQuery + GetPath, arm query (20 runs, {rows} rows) | {1e3 * statistics.median(trips):.1f} ms "
                  f"| p90 {1e3 * percentile(trips, 0.9):.1f} ms | planning {1e3 * statistics.median(planning):.1f} ms (median) |"]
-        lines += ["", "| instance | steps | backtracks | replans | task planning s | motion planning s | ROS, IK and the rest s | wall s |",
-                  "| --- | --- | --- | --- | --- | --- | --- | --- |"]
+        lines += ["", "| instance | steps | backtracks | replans | motion server s | IK s | task planner s | client s | the rest s | wall s |",
+                  "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
         for config in sorted(glob.glob(str(ROOT / "demo/tiago_kitchen/configs/*.xml"))):
             out = subprocess.run([str(LIB / "tamp_client.py"), config, "--out", "/tmp/bench_task.xml"], env=env,
                                  capture_output=True, text=True)
-            m = re.search(r"summary: (\d+) steps.*task planning ([\d.]+) s, motion planning ([\d.]+) s, wall ([\d.]+) s "
-                          r"\(ROS and the rest ([\d.]+) s\); (\d+) backtracks, (\d+) replans", out.stdout)
+            m = re.search(r"summary: (\d+) steps.*; wall ([\d.]+) s = motion server ([\d.]+) s .*\+ IK ([\d.]+) s \+ task planner ([\d.]+) s "
+                          r"\+ client ([\d.]+) s \+ the rest ([\d.]+) s; (\d+) backtracks, (\d+) replans", out.stdout)
             if not m:
                 sys.exit(f"{config}: {out.stdout}{out.stderr}")
-            steps, task, motion, wall, rest, backtracks, replans = m.groups()
-            lines.append(f"| {os.path.basename(config)} | {steps} | {backtracks} | {replans} | {task} | {motion} | {rest} | {wall} |")
+            steps, wall, motion, ik, task, client, rest, backtracks, replans = m.groups()
+            lines.append(f"| {os.path.basename(config)} | {steps} | {backtracks} | {replans} | {motion} | {ik} | {task} | {client} | {rest} | {wall} |")
     finally:
         for p in reversed(procs):
             p.terminate()
