@@ -46,7 +46,7 @@ add_dependencies(kautham_node ${PROJECT_NAME}_generate_messages_cpp)
 install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scripts/play_task.py scripts/rviz_snapshot.py
-  scripts/bench_report.py scripts/tamp_bench.py
+  scripts/bench_report.py scripts/tamp_bench.py scripts/controls_of.py
   test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py test/ros/test_rviz.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/worker_env.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)  # the env-loader of launch/tamp_workers.launch, found as $(find flextamp)/scripts

@@ -581,24 +581,26 @@ double CollisionWorld::clearance(const std::vector<RobotState>& states, double c
   return distance;
 }
 
-std::vector<PlacedShape> CollisionWorld::placed_shapes() const {
+std::vector<PlacedShape> CollisionWorld::placed_shapes(Drawn drawn) const {
+  auto shapes_of = [drawn](const Link& link) {
+    if (drawn == Drawn::Visual) return link.visuals.empty() ? link.shapes : link.visuals;
+    std::vector<Shape> shapes = link.shapes;
+    if (!link.visuals.empty())
+      for (Shape& s : shapes) s.colour = link.visuals.front().colour;
+    return shapes;
+  };
   std::vector<PlacedShape> out;
   for (const Robot& r : robots_) {
     if (r.poses.empty()) continue;
-    for (size_t l = 0; l < r.model.links.size(); ++l) {
-      const Link& link = r.model.links[l];
-      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
-        out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
-    }
+    for (size_t l = 0; l < r.model.links.size(); ++l)
+      for (const Shape& shape : shapes_of(r.model.links[l])) out.push_back({shape, r.poses[l] * shape.origin, r.name, true, false});
   }
   for (size_t i = 0; i < obstacles_.size(); ++i) {
     const Obstacle& o = obstacles_[i];
     const Eigen::Isometry3d pose = obstacle_pose(static_cast<int>(i));
-    for (size_t l = 0; l < o.model.links.size(); ++l) {
-      const Link& link = o.model.links[l];
-      for (const Shape& shape : link.visuals.empty() ? link.shapes : link.visuals)
+    for (size_t l = 0; l < o.model.links.size(); ++l)
+      for (const Shape& shape : shapes_of(o.model.links[l]))
         out.push_back({shape, pose * o.link_frames[l] * shape.origin, o.name, false, o.carrier >= 0});
-    }
   }
   return out;
 }

@@ -165,9 +165,12 @@ class CollisionWorld {
   // (0 or less when some touch).
   double clearance(const std::vector<RobotState>& states, double cap) const;
   long checks_done() const { return checks_; }
-  // Visual geometry (collision geometry where a link has none) of the robots at the configuration
-  // set last, and of every obstacle, carried ones where their link holds them.
-  std::vector<PlacedShape> placed_shapes() const;
+  // The shapes of the robots at the configuration set last, and of every obstacle, carried ones
+  // where their link holds them. Visual: the visual geometry (collision geometry where a link has
+  // none). Collision: the collision geometry, in the colour of its link's first visual (a robot
+  // description's visual meshes can hold far more triangles than a picture shows).
+  enum class Drawn { Visual, Collision };
+  std::vector<PlacedShape> placed_shapes(Drawn drawn = Drawn::Visual) const;
 
  private:
   struct Part {

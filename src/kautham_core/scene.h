@@ -59,7 +59,7 @@ class Scene {
   std::vector<double> row(const std::vector<RobotState>& states) const { return rows_.row(states); }
   const std::vector<std::string>& row_names() const { return rows_.names(); }
   std::vector<RobotState> states_from_row(const std::vector<double>& row) const { return rows_.states(row); }
-  std::vector<PlacedShape> placed_shapes() const { return world_.placed_shapes(); }
+  std::vector<PlacedShape> placed_shapes(CollisionWorld::Drawn drawn = CollisionWorld::Drawn::Visual) const { return world_.placed_shapes(drawn); }
 
   // Changes.
   void set_controls(ControlSet controls) { parametrisation_.set_controls(std::move(controls)); }
