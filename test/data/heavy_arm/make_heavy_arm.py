@@ -136,7 +136,11 @@ def meshes(package):
         folder.mkdir(parents=True, exist_ok=True)
         for i in range(8):
             start, end = link_segment(i)
-            t = capsule(start, end, 0.065 if i < 4 else 0.055, around, rings)
+            radius = 0.04 if i < 4 else 0.035   # links two joints apart (2 and 4 at the elbow) stay clear
+            # Short of both joints (links two apart do not meet there); link 0 just above the table.
+            start, end = np.asarray(start, float), np.asarray(end, float)
+            trim = min(0.05, np.linalg.norm(end - start) / 3) * (end - start) / max(np.linalg.norm(end - start), 1e-12)
+            t = capsule((0, 0, radius + 0.005) if i == 0 else start + trim, end - trim, radius, around, rings)
             write_stl(folder / f"link{i}.stl", t)
             total += len(t) if kind == "visual" else 0
         hand = np.concatenate([capsule((0, -0.09, 0.03), (0, 0.09, 0.03), 0.03, around, rings),
