@@ -11,7 +11,7 @@ find_library(CONSOLE_BRIDGE_LIBRARY console_bridge REQUIRED)  # urdfdom reports 
 
 add_library(kautham_core STATIC
   xml_input.cpp pose.cpp problem.cpp robot_model.cpp controls.cpp geometry.cpp parametrisation.cpp row_codec.cpp
-  collision_world.cpp motion_bound.cpp scene.cpp motion_validator.cpp planner_registry.cpp planner.cpp ik.cpp grasp.cpp session.cpp task_file.cpp benchmark.cpp)
+  collision_world.cpp motion_bound.cpp scene.cpp motion_validator.cpp planner_registry.cpp planner.cpp ik.cpp grasp.cpp shapes.cpp session.cpp task_file.cpp benchmark.cpp)
 target_include_directories(kautham_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(kautham_core SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(kautham_core PUBLIC ${OMPL_LIBRARIES} fcl assimp::assimp ${urdfdom_LIBRARIES} tinyxml2::tinyxml2 Eigen3::Eigen Coin::Coin ${CONSOLE_BRIDGE_LIBRARY})

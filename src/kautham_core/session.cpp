@@ -362,6 +362,12 @@ double Session::gripper_gap(int r, int l, const std::string& obstacle_name, cons
   return kautham::gripper_gap(scene(), checked_robot, checked_link, checked_obstacle, link_poses(checked_robot, values));
 }
 
+ShapeSet Session::shapes(long long r, const std::string& name, const std::vector<double>& values) const {
+  if (r < 0) return obstacle_shapes(scene(), obstacle(name));
+  const int checked_robot = robot(r), checked_link = link(checked_robot, name);
+  return link_shapes(scene(), checked_robot, checked_link, link_poses(checked_robot, values));
+}
+
 int Session::ik_link(int r) const {
   const RobotModel& model = scene().robot(robot(r));
   const int named = model.link_index(scene().spec().robots[r].ik_link);

@@ -12,6 +12,7 @@
 #include "ik.h"
 #include "planner.h"
 #include "scene.h"
+#include "shapes.h"
 
 namespace kautham {
 
@@ -86,6 +87,9 @@ class Session {
   // How far the gripper of a link (it and the links below it) is from an obstacle's extent at a
   // configuration (grasp.h): what a client checks before it attaches the obstacle to the link.
   double gripper_gap(int robot, int link, const std::string& obstacle, const std::vector<double>& controls_or_row) const;
+  // The collision geometry of an obstacle (robot -1: `name` is the obstacle) or of a robot's link
+  // and the links below it at a configuration (shapes.h): what grasps and placements are made from.
+  ShapeSet shapes(long long robot, const std::string& name, const std::vector<double>& controls_or_row) const;
   // IK of a link (-1: the problem's IK link, see ik_link); the robots do not move.
   IKResult find_ik(int robot, int link, const Eigen::Isometry3d& target, const std::vector<double>& seed, double time_budget) const;
   // The link IK places when the caller names none: the problem's <InvKinematic> when it names a

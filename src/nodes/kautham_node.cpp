@@ -50,6 +50,7 @@
 #include "flextamp/GetLastError.h"
 #include "flextamp/GetLastPlanComputationTime.h"
 #include "flextamp/GetLinkPose.h"
+#include "flextamp/GetShapes.h"
 #include "flextamp/LeaseScene.h"
 #include "flextamp/GetObstaclesNames.h"
 #include "flextamp/GetPath.h"
@@ -127,14 +128,14 @@ Eigen::Isometry3d requested_pose(const std::vector<float>& values, const char* w
 // The services that change nothing a client has set up (served to anyone while another holds the scene).
 const std::set<std::string> kReadsOnly = {
     "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
-    "FindLinkIK", "GetLinkPose", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
+    "FindLinkIK", "GetLinkPose", "GetShapes", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
     "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene", "Checkpoint"};
 // The services that only read the session (const Session calls) and LeaseScene, which must not
 // interleave with a change (Access::Reads); those that read or change only the planner or the
 // solution (Access::Plans). Every other one changes the session (Access::Changes).
 const std::set<std::string> kSharesTheScene = {
     "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
-    "FindLinkIK", "GetLinkPose", "Connect", "GetObstaclesNames", "VisualizeScene", "LeaseScene"};
+    "FindLinkIK", "GetLinkPose", "GetShapes", "Connect", "GetObstaclesNames", "VisualizeScene", "LeaseScene"};
 const std::set<std::string> kUsesThePlanner = {"Solve", "GetPath", "PlanPath", "GetNumVertices", "GetNumEdges", "GetLastPlanComputationTime"};
 const size_t kCallersRemembered = 256;
 // Messages quote what callers send through kautham::excerpt: printable and at most this long
@@ -462,6 +463,31 @@ class KauthamNode {
       res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, link, config)));
       res.index = link;
       if (!req.obstacle.empty()) res.gap = session_.gripper_gap(robot, link, req.obstacle, config);
+      res.response = true;
+    });
+    serve<GetShapes>("GetShapes", [this](const GetShapes::Request& req, GetShapes::Response& res) {
+      static const char* kinds[] = {"box", "cylinder", "sphere", "mesh"};
+      static const char* types[] = {"fixed", "revolute", "prismatic"};
+      const kautham::ShapeSet set = session_.shapes(req.robot, req.name, doubles(req.config, "config"));
+      for (const kautham::FramedShape& f : set.shapes) {
+        res.links.push_back(f.link);
+        res.kinds.push_back(kinds[static_cast<int>(f.shape.kind)]);
+        res.sizes.insert(res.sizes.end(), f.shape.size.data(), f.shape.size.data() + 3);
+        const std::array<double, 7> pose = kautham::quaternion_of(f.pose);
+        res.poses.insert(res.poses.end(), pose.begin(), pose.end());
+        res.vertex_counts.push_back(f.mesh.vertices.size());
+        for (const fcl::Vector3d& v : f.mesh.vertices) res.vertices.insert(res.vertices.end(), {v.x(), v.y(), v.z()});
+        res.triangle_counts.push_back(f.mesh.triangles.size());
+        for (const fcl::Triangle& t : f.mesh.triangles)
+          res.triangles.insert(res.triangles.end(), {static_cast<uint32_t>(t[0]), static_cast<uint32_t>(t[1]), static_cast<uint32_t>(t[2])});
+      }
+      for (const kautham::FramedJoint& j : set.joints) {
+        res.joint_links.push_back(j.link);
+        res.joint_types.push_back(types[static_cast<int>(j.type)]);
+        res.joint_axes.insert(res.joint_axes.end(), {j.axis.x(), j.axis.y(), j.axis.z()});
+        res.joint_limits.insert(res.joint_limits.end(), {j.lower, j.upper});
+        res.joint_values.push_back(j.value);
+      }
       res.response = true;
     });
     serve<GetLastPlanComputationTime>("GetLastPlanComputationTime",
