@@ -58,6 +58,8 @@ class Action:
     grasp_transforms: List[Tuple[str, List[float]]] = field(default_factory=list)  # (name, x y z qx qy qz qw)
     pose_region: Optional[List[float]] = None      # world xmin xmax ymin ymax z qx qy qz qw (written ... z ax ay az angle)
     confs: List[List[float]] = field(default_factory=list)                          # Move: from, to
+    gripper: Optional[Tuple[float, float, float, List[float]]] = None   # <Gripper>: opening depth width, its frame in the link's (flextamp.grasps)
+    support: Optional[Dict[str, str]] = None       # <Support>: what a Place puts the object on (flextamp.placements)
     lines: Dict[str, int] = field(default_factory=dict)   # child tag -> the line of its first element
     open_roles: Tuple[str, ...] = ()   # roles left out or variables, as bound to a step (flextamp.binding)
 
@@ -181,6 +183,25 @@ def _pose_region(element, file, warnings):
     return values[:5] + _quaternion(element, file, values[5:9])
 
 
+def _gripper(element, file):
+    """<Gripper opening= depth= width=>x y z qx qy qz qw</Gripper>: sizes in metres above 0, the
+    grasp frame in the link's frame."""
+    sizes = []
+    for name in ("opening", "depth", "width"):
+        try:
+            value = float(element.get(name))
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError
+        except ValueError:
+            raise ConfigError(f"{file}:{element.sourceline}: <Gripper {name}=\"{excerpt(element.get(name))}\">: "
+                              "expected a length in metres above 0") from None
+        sizes.append(value)
+    pose = _numbers(element, file, 7)
+    if not any(pose[3:]):
+        raise ConfigError(f"{file}:{element.sourceline}: <Gripper>: the quaternion qx qy qz qw is zero")
+    return sizes[0], sizes[1], sizes[2], pose
+
+
 def _action(element, file, warnings) -> Action:
     a = Action(element.tag, {k: v.upper() for k, v in element.attrib.items()}, element.sourceline)
     move_slots = {}
@@ -207,6 +228,10 @@ def _action(element, file, warnings) -> Action:
             a.pose_region = _pose_region(child, file, warnings)
         elif tag == "Conf":
             a.confs.append(_numbers(child, file))
+        elif tag == "Gripper":
+            a.gripper = _gripper(child, file)
+        elif tag == "Support":
+            a.support = dict(child.attrib)
         elif tag in ("InitControls", "GoalControls"):
             move_slots[tag] = _numbers(child, file)
     if move_slots:

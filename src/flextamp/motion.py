@@ -14,6 +14,7 @@ import time
 import rospy
 
 from flextamp import deadline, srv
+from flextamp.geometry import from_response
 from flextamp.errors import Collision, MotionError, SceneLost, ServerBusy, ServerLost
 
 LEASE_REFUSAL = "scene lease: "   # how the node's LeaseScene refusals begin, after "SERVICE: "
@@ -36,7 +37,7 @@ SERVICES = {
 
 
 OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
-            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion}
+            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion, "GetShapes": srv.GetShapes}
 
 
 class MotionServer:
@@ -194,15 +195,28 @@ class MotionServer:
         r = self._call("GetLinkPose", robot=robot, link=str(link), config=controls, obstacle=obstacle)
         return list(r.pose), r.gap
 
+    def shapes(self, robot, name, controls=()):
+        """(geometry.Shape list, joints) of the obstacle `name` in its frame (robot -1), or of a
+        robot's link and the links below it in the link's frame at a configuration; each joint a
+        dict: link, type, axis, lower, upper, value. Raises MotionError without GetShapes."""
+        if not self.has("GetShapes"):
+            raise MotionError(f"the motion server has no {self._namespace}/GetShapes, which grasps and placements are computed from")
+        r = self._call("GetShapes", robot=robot, name=str(name), config=list(controls))
+        joints = [{"link": link, "type": kind, "axis": r.joint_axes[3 * k:3 * k + 3], "lower": r.joint_limits[2 * k],
+                   "upper": r.joint_limits[2 * k + 1], "value": r.joint_values[k]}
+                  for k, (link, kind) in enumerate(zip(r.joint_links, r.joint_types))]
+        return from_response(r), joints
+
     def attach(self, robot, link, name):
         self._call("AttachObstacle2RobotLink", robot=robot, link=link, obs=name)
 
     def detach(self, name):
         self._call("DetachObstacle", obsname=name)
 
-    def ik(self, robot, link, pose, seed):
-        """Controls placing the link at the world pose, collision-free; raises why not."""
+    def ik(self, robot, link, pose, seed, time_limit=0):
+        """Controls placing the link at the world pose, collision-free; raises why not. time_limit:
+        seconds (0: the server's ~ik_time; FindIK has none)."""
         if self.has("FindLinkIK"):
-            return list(self._call("FindLinkIK", pos=pose, robIndx=robot, link=str(link), conf=seed, time_limit=0).conf)
+            return list(self._call("FindLinkIK", pos=pose, robIndx=robot, link=str(link), conf=seed, time_limit=time_limit).conf)
         self._warn_once(f"the motion server has no {self._namespace}/FindLinkIK: FindIK places the link of its choice")
         return list(self._call("FindIK", pos=pose, robIndx=robot, armType=False, maintSameWrist=False, conf=seed).conf)

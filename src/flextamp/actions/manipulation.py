@@ -28,11 +28,12 @@ class Manipulation(ActionHandler):
         if self.action.region_controls is None:
             raise ConfigError(f"{self.where}: needs <Regioncontrols> (the robot's configuration at the region)")
 
-    def ik_candidates(self, link, targets) -> Iterable[Tuple[str, Optional[list], Optional[str]]]:
-        """(name, controls or None, why not) for each (name, world pose of the link) target."""
+    def ik_candidates(self, link, targets, time_limit=0) -> Iterable[Tuple[str, Optional[list], Optional[str]]]:
+        """(name, controls or None, why not) for each (name, world pose of the link) target; time_limit:
+        of each IK (0: the server's)."""
         for name, target in targets:
             try:
-                yield name, self.run.motion.ik(self.action.robot, link, target, self.action.region_controls), None
+                yield name, self.run.motion.ik(self.action.robot, link, target, self.action.region_controls, time_limit), None
             except MotionError as e:
                 yield name, None, f"IK found no solution ({e})"
 
@@ -85,6 +86,11 @@ class Manipulation(ActionHandler):
         second_kind = "Transit" if first_kind == "Transfer" else "Transfer"
         return [Segment(kind, rows, obj if kind == "Transfer" else None, robot, link)
                 for kind, rows in ((first_kind, rows_to), (second_kind, rows_back))], t1 + t2
+
+
+def base_xy(run, robot):
+    """Where the robot's base stands now (x y): what generated grasps and placements face."""
+    return run.motion.robot_pose(robot)[:2]
 
 
 def gripper_targets(object_pose, transforms):

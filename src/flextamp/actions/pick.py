@@ -5,13 +5,19 @@ pose ∘ Grasptransf, where the object pose is <Pose> (in the world frame, as th
 configurations write it) or, without one, where the object is. Each is refused unless it holds the
 object (its gripper at the object, and its link at object pose ∘ the grasp's transform where it has
 one); the transform the attachment keeps is the one measured at the grasp. An element standing for
-any object (object left out, or a variable) grasps by <Grasptransf> alone, where the object is.
+any object (object left out, or a variable) grasps by <Grasptransf>, or by grasps from geometry,
+where the object is. With neither <Graspconf> nor <Grasptransf>, the grasps are computed from the
+object's geometry for the gripper of <Link> (flextamp.grasps), best first.
 """
 import math
 
+import numpy as np
+
 from flextamp.actions import StepReport, register
-from flextamp.actions.manipulation import Held, Manipulation, gripper_targets
-from flextamp.errors import ConfigError, MotionError
+from flextamp.actions.manipulation import Held, Manipulation, base_xy, gripper_targets
+from flextamp.errors import ConfigError, MotionError, StepFailure
+from flextamp.geometry import matrix, obstacle_shapes, pose7
+from flextamp.grasps import candidates as grasp_candidates, gripper_from_element, gripper_from_robot, ranked
 from flextamp.poses import angle_between, compose, from_axis_angle_pose, inverse
 
 # A grasp configuration reaches the object when its link is within these of object pose ∘ the
@@ -22,9 +28,15 @@ ANGLE_TOLERANCE = 0.1       # rad
 # is within its extent (the box around its geometry) or at most this far from it. The demo's grasps
 # measure 0.4 to 1.7 cm (open fingers beside a can); the can beside, 16 cm.
 HOLD_TOLERANCE = 0.02       # m
+# Grasps computed from geometry: the best this many are tried, each IK given this long (s): a grasp
+# the arm cannot reach would otherwise cost the server's whole ~ik_time.
+MAX_GENERATED = 40
+GENERATED_IK_TIME = 0.5
 
 
 class Pick(Manipulation):
+    _gripper = None
+    _transforms = {}   # grasp name -> the link's pose in the object frame, of the grasps tried by transform
     @property
     def obj(self):
         """The Kautham obstacle picked."""
@@ -50,15 +62,39 @@ class Pick(Manipulation):
             raise ConfigError(f"{self.run.config.file}:{a.lines.get(given, a.lines.get('Graspcontrols'))}: <{given}> of {self.where}: "
                               "the element stands for any object, and this holds for one object where it stands: give "
                               "<Grasptransf> (the gripper pose in the object frame, applied where each object is) instead, "
-                              "or an element for the object")
-        if a.grasps or a.grasp_transforms:
-            return
-        if a.pose is not None:
-            raise ConfigError(f"{self.where}: <Pose> is the object's pose; add a <Grasptransf grasp=\"...\"> (the "
-                              "gripper pose in the object frame, x y z qx qy qz qw) or <Graspconf> configurations")
-        graspit = f" (the grasp planner GraspIt, <graspit name=\"{self.run.config.graspit}\">, is not supported)" \
-            if self.run.config.graspit else ""
-        raise ConfigError(f"{self.where}: needs <Graspconf> configurations, or <Grasptransf> transforms{graspit}")
+                              "leave the grasps to be computed from geometry, or give an element for the object")
+        if not (a.grasps or a.grasp_transforms):
+            self.gripper()   # grasps from geometry: a gripper the link can be read as, found before planning
+
+    def gripper(self):
+        """The gripper of <Link> (flextamp.grasps): its <Gripper>, else read from the robot's fingers
+        where the region configuration puts them."""
+        a = self.action
+        if self._gripper is None:
+            if a.gripper is not None:
+                opening, depth, width, frame = a.gripper
+                self._gripper = gripper_from_element(opening, depth, width, matrix(frame),
+                                                     f"{self.run.config.file}:{a.lines['Gripper']}: <Gripper>")
+            else:
+                try:
+                    shapes, joints = self.run.motion.shapes(a.robot, a.link, a.region_controls)
+                except MotionError as e:
+                    raise ConfigError(f"{self.where}: no <Graspconf> or <Grasptransf>, so its grasps are computed from the "
+                                      f"geometry of the object and of the gripper of <Link>{a.link}</Link>: {e}") from None
+                self._gripper = gripper_from_robot(shapes, joints, f"{self.where} <Link>{a.link}</Link>")
+        return self._gripper
+
+    def generated_transforms(self, object_pose):
+        """(name, the link's pose in the object frame) of the grasps computed from geometry, best first."""
+        shapes = obstacle_shapes(self.run, self.obj, f"{self.where} <Obj>")
+        gripper = self.gripper()
+        grasps = ranked(grasp_candidates(shapes, gripper), gripper, matrix(object_pose),
+                        np.vstack([s.hull_points() for s in shapes]), base_xy(self.run, self.action.robot))
+        if not grasps:
+            raise StepFailure(self.step.index, self.step.text, [("grasps", f"no grasp of '{self.obj}' fits the gripper "
+                                                                 f"({gripper.source}, opening {gripper.opening:.3f} m)")])
+        to_link = np.linalg.inv(gripper.frame)
+        return [(g.name, pose7(g.pose @ to_link)) for g in grasps[:MAX_GENERATED]]
 
     def object_pose(self):
         """World pose (x y z qx qy qz qw) of the object to grasp."""
@@ -74,7 +110,7 @@ class Pick(Manipulation):
         if measured is None:
             return None, None  # a server without GetLinkPose: not checked (warned once)
         link, gap = measured
-        transform = dict(a.grasp_transforms).get(name)
+        transform = self._transforms.get(name)
         if transform is not None:
             wanted = compose(object_pose, transform)
             off, turn = math.dist(link[:3], wanted[:3]), angle_between(link[3:], wanted[3:])
@@ -91,8 +127,15 @@ class Pick(Manipulation):
         measured at each grasp that holds the object."""
         a = self.action
         object_pose = self.object_pose()
-        tried = ((name, controls, None) for name, controls in a.grasps) if a.grasps \
-            else self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
+        if a.grasps:
+            tried = ((name, controls, None) for name, controls in a.grasps)
+        elif a.grasp_transforms:
+            self._transforms = dict(a.grasp_transforms)
+            tried = self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
+        else:
+            generated = self.generated_transforms(object_pose)
+            self._transforms = dict(generated)
+            tried = self.ik_candidates(a.link, gripper_targets(object_pose, generated), GENERATED_IK_TIME)
         for name, controls, why in tried:
             if controls is not None:
                 why, held_transforms[name] = self.grasp_problem(name, controls, object_pose)
@@ -101,11 +144,11 @@ class Pick(Manipulation):
     def choices(self):
         a, motion = self.action, self.run.motion
         measured = {}                            # grasp -> the link's pose in the object frame there
-        transforms = dict(a.grasp_transforms)   # the grasp's transform, when it has one and nothing was measured
         for name, t, states in self.feasible(self.candidates(measured), "grasp", "Transit", (self.obj, a.link),
                                              lambda: motion.attach(a.robot, a.link, self.obj),
                                              lambda: motion.detach(self.obj)):
-            self.run.holding[a.robot] = Held(self.obj, a.link, measured.get(name) or transforms.get(name), name)
+            # the grasp's transform, when it has one and nothing was measured
+            self.run.holding[a.robot] = Held(self.obj, a.link, measured.get(name) or self._transforms.get(name), name)
             yield StepReport(f"grasp '{name}'", t, states)
 
 

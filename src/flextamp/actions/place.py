@@ -3,13 +3,22 @@
 Placement candidates, in order: the given configurations (those made for the grasp in use when
 there are any); else inverse kinematics of placement pose ∘ the grasp's transform, the placement
 pose being <Pose>, else poses sampled in <Poseregion>, both in the world frame (as the published
-configurations write them).
+configurations write them), else stable poses on a support surface (<Support>, or the step's
+region's <Facts> box: flextamp.placements).
 """
+import numpy as np
+
 from flextamp.actions import StepReport, register
-from flextamp.actions.manipulation import Manipulation, gripper_targets
+from flextamp.actions.manipulation import Manipulation, base_xy, gripper_targets
+from flextamp.binding import role_order
 from flextamp.errors import ConfigError, StepFailure
+from flextamp.geometry import inside_polygon, matrix, obstacle_shapes, transform, world_pose
+from flextamp.placements import footprint, placements, resting_orientations, support_spec, top_face
+from flextamp.poses import from_axis_angle_pose
 
 POSE_REGION_SAMPLES = 20
+GENERATED_IK_TIME = 0.5   # s: of each IK of a placement on a support (many are tried)
+STANDS_ON = 0.02          # m: an obstacle whose lowest point is this near the support's face stands on it
 
 
 class Place(Manipulation):
@@ -17,7 +26,61 @@ class Place(Manipulation):
         super().validate()
         a = self.action
         if not (a.grasps or a.pose or a.pose_region):
-            raise ConfigError(f"{self.where}: needs <Graspconf> configurations, a <Pose> or a <Poseregion>")
+            support_spec(a, self.regions(), self.step_roles().get("region"), self.where)   # what it is put on, found before planning
+
+    def regions(self):
+        facts = self.run.config.facts
+        return facts.regions if facts else {}
+
+    def step_roles(self):
+        """Role -> the step's argument (robot, object, region)."""
+        parameters = self.run.domain.actions.get(self.action.kind, [])
+        return dict(zip(role_order(self.roles, parameters, self.where), self.step.arguments))
+
+    def argument(self, value):
+        """A <Support> attribute's value: a variable of the element's attributes is the step's argument there."""
+        if not value.startswith("?"):
+            return value.upper()
+        role = next((r for r, v in self.action.attributes.items() if v == value.upper()), None)
+        if role is None:
+            raise ConfigError(f"{self.where} <Support>: {value} is not one of the element's attributes' variables")
+        return self.step_roles()[role]
+
+    def support(self):
+        """(the surface, the box positions keep to or None, what stands on it: (x y, radius) each)."""
+        a, run = self.action, self.run
+        spec = support_spec(a, self.regions(), self.step_roles().get("region"), self.where)
+        where = f"{run.config.file}:{a.lines.get('Support', a.line)}: <Support> of {self.where}"
+        box = None
+        if "object" in spec:
+            name = self.argument(spec["object"])
+            state = next((o for o in run.config.objects if o.name.upper() == name), None)
+            bodies = [run.obstacle(state.kautham if state else name, where)]
+        elif "obstacle" in spec:
+            bodies = [run.obstacle(spec["obstacle"], where)]
+        else:
+            bodies = [n for n in run.motion.obstacle_names() if n not in {run.obstacle(o.kautham, where) for o in run.config.objects}]
+        if "region" in spec:
+            region = self.argument(spec["region"])
+            box = self.regions().get(region)
+            if box is None:
+                raise ConfigError(f"{where}: region {region} has no <Region> box in <Facts>")
+        faces = [top_face(obstacle_shapes(run, body, where), world_pose(run, body), body) for body in bodies]
+        # A region alone: the face under the centre of its box.
+        centre = [[(box[0] + box[1]) / 2, (box[2] + box[3]) / 2]] if box and len(bodies) > 1 else None
+        faces = [f for f in faces if f is not None and (centre is None or inside_polygon(f.polygon, centre)[0])]
+        if not faces:
+            raise StepFailure(self.step.index, self.step.text, [("support", f"{where}: no flat top face to put the object on")])
+        surface = max(faces, key=lambda f: f.z)
+        standing = []   # what already stands on the surface: the object is not put there
+        for name in run.motion.obstacle_names():
+            if name in bodies or name == run.holding[a.robot].obj:
+                continue
+            shapes, pose = obstacle_shapes(run, name, where), world_pose(run, name)
+            lowest = transform(pose, np.vstack([s.hull_points() for s in shapes]))[:, 2].min()
+            if abs(lowest - surface.z) < STANDS_ON:
+                standing.append(footprint(shapes, pose))
+        return surface, box, standing
 
     def poses(self):
         a = self.action
@@ -26,6 +89,19 @@ class Place(Manipulation):
         xmin, xmax, ymin, ymax, z = a.pose_region[:5]
         return [(f"sample {k + 1}", [self.run.random.uniform(xmin, xmax), self.run.random.uniform(ymin, ymax), z] + a.pose_region[5:])
                 for k in range(POSE_REGION_SAMPLES)]
+
+    def generated(self, held):
+        """Stable poses on the support, with the held grasp's IK, in the order they are tried."""
+        run = self.run
+        surface, box, standing = self.support()
+        shapes = obstacle_shapes(run, held.obj, self.where)
+        state = next((o for o in run.config.objects if run.obstacle(o.kautham, self.where) == held.obj), None)
+        upright = matrix(from_axis_angle_pose(state.pose))[:3, :3] if state else np.eye(3)
+        poses = placements(shapes, surface, resting_orientations(shapes, upright), base_xy(run, self.action.robot),
+                           matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box)
+        if not poses:
+            raise StepFailure(self.step.index, self.step.text, [("support", f"no room for '{held.obj}' on {surface.what}")])
+        return poses
 
     def candidates(self, held):
         a = self.action
@@ -36,12 +112,13 @@ class Place(Manipulation):
             return matching or [(n, g, None) for n, g in a.grasps]
         transforms = [(held.grasp, held.transform)] if held.transform else a.grasp_transforms
         if not transforms:
-            raise ConfigError(f"{self.where}: a placement by <Pose> or <Poseregion> needs the grasp transform: "
+            raise ConfigError(f"{self.where}: a placement by <Pose>, <Poseregion> or <Support> needs the grasp transform: "
                               "give <Grasptransf> in the Pick or the Place")
-        targets = [(f"{pose_name} with grasp {name}", target)
-                   for pose_name, pose in self.poses()
-                   for name, target in gripper_targets(pose, transforms)]
-        return self.ik_candidates(held.link, targets)
+        generated = not (a.pose or a.pose_region)
+        targets = ((f"{pose_name} with grasp {name}", target)
+                   for pose_name, pose in (self.generated(held) if generated else self.poses())
+                   for name, target in gripper_targets(pose, transforms))
+        return self.ik_candidates(held.link, targets, GENERATED_IK_TIME if generated else 0)
 
     def choices(self):
         a, motion = self.action, self.run.motion

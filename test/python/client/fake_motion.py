@@ -121,6 +121,6 @@ class FakeMotion:
         self.calls.append(("detach", name))
         del self.attached[name]
 
-    def ik(self, robot, link, pose, seed):
+    def ik(self, robot, link, pose, seed, time_limit=0):
         self.calls.append(("ik", link, tuple(round(v, 6) for v in pose)))
         return [0.5] * self.controls[self.current]
