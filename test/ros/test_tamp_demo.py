@@ -497,6 +497,14 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertEqual(ff.returncode, 0, ff.stdout + ff.stderr)
             self.assertIn("PLACE TIAGO GREENCAN COUNTERB", ff.stdout.upper())
 
+    def test_instance_9_grasps_and_placements_from_geometry(self):
+        """No grasp or placement written: the grasp computed from the can's geometry for the URDF's
+        gripper, the can put on counter B's top; the task file passes the re-check (and the can ends
+        standing on counter B)."""
+        out, _ = self.instance(9)
+        self.assertRegex(out, r"PICK TIAGO REDCAN COUNTERA: grasp 'cylinder (side|top) \d+'")
+        self.assertRegex(out, r"PLACE TIAGO REDCAN COUNTERB: placement 'on counterB \d+.* with grasp cylinder")
+
     # Geometric feedback: each instance and its variant with the objects shifted along the counters.
     def test_instance_5_redcan_blocked(self):
         out, report = self.instance(5, replans=1)

@@ -5,7 +5,9 @@ Grasp and placement configurations are computed once with the motion server's IK
 link (start `rosrun flextamp kautham_node` first), then stored in the files: instances 1-3 use
 them as given configurations; instance 4 gives only grasp transforms and a pose region (in the
 world frame, x y z and axis-angle, as the published configurations write it), and the client runs the IK;
-instance 8 does the same for both cans with one Pick, one Place and one Move, for any can.
+instance 8 does the same for both cans with one Pick, one Place and one Move, for any can;
+instance 9 is instance 4 with no grasp transform and no pose region: grasps from the can's and the
+gripper's geometry, placements on counter B's top.
 Instances 5-7 (and their variants, the objects shifted along the counters) need what the first
 symbolic plan does not know: each grasp or placement is computed with the obstacles that would
 be in its way moved off the counters, then the scene is set so that they are in the way.
@@ -178,6 +180,7 @@ def main():
         [pick_xml("REDCAN", "redcan", "COUNTERA", transforms=True), MOVE,
          place_xml("REDCAN", "redcan", "COUNTERB", pose_region=POSE_REGION_B)]))
     write_any_can_instance(out, objects)
+    write_geometry_instance(out, objects)
     for shift, suffix in ((0.0, ""), (-0.1, "b")):
         write_feedback_instances(motion, out, shift, suffix)
     print(f"written: {sorted(p.name for p in out.glob('*.xml'))}")
@@ -194,6 +197,18 @@ def write_any_can_instance(out, objects):
         "both_cans_from_scene.pddl", objects,
         [pick_xml("?can", None, "COUNTERA", transforms=True), MOVE,
          place_xml("?can", None, "COUNTERB", pose_region=POSE_REGION_B)], SCENE_FACTS))
+
+
+def write_geometry_instance(out, objects):
+    """Instance 9: instance 4 with nothing of the grasps or placements written (issue 21, items 1 and
+    2): the grasps are computed from the can's geometry for the gripper the URDF's finger joints
+    make, the placements on counter B's top within its <Facts> region."""
+    (out / "9_redcan_from_geometry.xml").write_text(config_xml(
+        "Instance 9: instance 4 with no grasp transform and no pose region: the Pick's grasps are computed from "
+        "the can's collision geometry for the gripper of link 14 (its finger joints in the URDF), the Place puts "
+        "the can on counter B's top, within the region's box of Facts.",
+        "redcan_a_to_b.pddl", objects,
+        [pick_xml("REDCAN", "redcan", "COUNTERA"), MOVE, place_xml("REDCAN", "redcan", "COUNTERB")], SCENE_FACTS))
 
 
 def arrange(motion, positions):
