@@ -289,7 +289,7 @@ def ranked(grasps: List[Grasp], gripper: Gripper, object_world, object_points, b
     kept = []
     for g in grasps:
         world = object_world @ g.pose
-        if gripper_corners(gripper, world)[:, 2].min() < lowest - MARGIN:
+        if gripper_corners(gripper, world)[:, 2].min() < lowest - TOUCH:   # it will be put down as low
             continue
         z = world[:3, 2]
         approach = heading @ z - 2 * max(0.0, z[2])

@@ -98,10 +98,12 @@ def _yaw(angle):
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
 
 
-def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None) -> List[tuple]:
+def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None, reach=None) -> List[tuple]:
     """(name, world pose x y z qx qy qz qw) of the object resting on the surface, in the order they
     are tried. held: the gripper's link in the object's frame (4x4) or None; others: (x y, radius)
-    of what already stands on the surface; box: xmin xmax ymin ymax the positions keep to. The
+    of what already stands on the surface; box: xmin xmax ymin ymax the positions keep to; reach:
+    how far from the base the arm held the object when it took it (positions at that distance
+    first; None: nearest the base first). The
     object's footprint keeps within the face; on a face too small for that (a block on a block of
     its size), its centre of volume does."""
     points, centre = np.vstack([s.hull_points() for s in shapes]), centre_of_volume(shapes)
@@ -113,7 +115,8 @@ def placements(shapes, surface: Surface, orientations, base_xy, held, others, rn
     drawn = lo + rng.random((DRAWS, 2)) * (hi - lo)
     drawn = drawn[inside_polygon(surface.polygon, drawn)]
     base = np.asarray(base_xy[:2])
-    drawn = drawn[np.argsort(np.linalg.norm(drawn - base, axis=1))]
+    distance = np.linalg.norm(drawn - base, axis=1)
+    drawn = drawn[np.argsort(distance if reach is None else np.abs(distance - reach))]
     within, over = [], []   # footprint within the face; only the centre of volume over it
     for k, rest in enumerate(orientations):   # the face it stood on everywhere first
         wrist = rest @ held[:3, 3] if held is not None else np.zeros(3)

@@ -17,6 +17,7 @@ class Held:
     link: int
     transform: Optional[list]    # the link's pose in the object frame: measured at the grasp, else its Grasptransf (or None)
     grasp: str                   # the grasp's name
+    reach: Optional[float] = None   # m from the robot's base to the object, horizontally, when it was grasped
 
 
 class Manipulation(ActionHandler):

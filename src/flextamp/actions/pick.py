@@ -37,6 +37,7 @@ GENERATED_IK_TIME = 0.5
 class Pick(Manipulation):
     _gripper = None
     _transforms = {}   # grasp name -> the link's pose in the object frame, of the grasps tried by transform
+    _object_xy = None  # where the object stood when its grasps were tried
     @property
     def obj(self):
         """The Kautham obstacle picked."""
@@ -127,6 +128,7 @@ class Pick(Manipulation):
         measured at each grasp that holds the object."""
         a = self.action
         object_pose = self.object_pose()
+        self._object_xy = object_pose[:2]
         if a.grasps:
             tried = ((name, controls, None) for name, controls in a.grasps)
         elif a.grasp_transforms:
@@ -148,7 +150,8 @@ class Pick(Manipulation):
                                              lambda: motion.attach(a.robot, a.link, self.obj),
                                              lambda: motion.detach(self.obj)):
             # the grasp's transform, when it has one and nothing was measured
-            self.run.holding[a.robot] = Held(self.obj, a.link, measured.get(name) or self._transforms.get(name), name)
+            reach = math.dist(base_xy(self.run, a.robot), self._object_xy)
+            self.run.holding[a.robot] = Held(self.obj, a.link, measured.get(name) or self._transforms.get(name), name, reach)
             yield StepReport(f"grasp '{name}'", t, states)
 
 

@@ -98,7 +98,7 @@ class Place(Manipulation):
         state = next((o for o in run.config.objects if run.obstacle(o.kautham, self.where) == held.obj), None)
         upright = matrix(from_axis_angle_pose(state.pose))[:3, :3] if state else np.eye(3)
         poses = placements(shapes, surface, resting_orientations(shapes, upright), base_xy(run, self.action.robot),
-                           matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box)
+                           matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box, held.reach)
         if not poses:
             raise StepFailure(self.step.index, self.step.text, [("support", f"no room for '{held.obj}' on {surface.what}")])
         return poses

@@ -141,7 +141,7 @@ def test_ranked_grasps_face_away_from_the_robot_and_never_reach_below_the_object
     assert best[:3, 2] @ [1, 0, 0] > 0.98                 # from the robot's side, toward +x
     assert [g.score for g in order] == sorted((g.score for g in order), reverse=True)
     assert not any("bottom" in g.name for g in order)     # under the can is the counter
-    assert all(grasps.gripper_corners(GRIPPER, can_world @ g.pose)[:, 2].min() >= 0.905 - grasps.MARGIN for g in order)
+    assert all(grasps.gripper_corners(GRIPPER, can_world @ g.pose)[:, 2].min() >= 0.905 - grasps.TOUCH for g in order)
 
 
 COUNTER = [Shape("box", np.array([0.6, 1.2, 0.9]), box_pose(z=0.45), "body")]
