@@ -129,10 +129,10 @@ class Pick(Manipulation):
         a = self.action
         object_pose = self.object_pose()
         self._object_xy = object_pose[:2]
+        self._transforms = dict(a.grasp_transforms)
         if a.grasps:
             tried = ((name, controls, None) for name, controls in a.grasps)
         elif a.grasp_transforms:
-            self._transforms = dict(a.grasp_transforms)
             tried = self.ik_candidates(a.link, gripper_targets(object_pose, a.grasp_transforms))
         else:
             generated = self.generated_transforms(object_pose)

@@ -121,6 +121,9 @@ class FakeMotion:
         self.calls.append(("detach", name))
         del self.attached[name]
 
+    def shapes(self, robot, name, controls=()):
+        raise MotionError("the motion server has no /kautham_node/GetShapes, which grasps and placements are computed from")
+
     def ik(self, robot, link, pose, seed, time_limit=0):
         self.calls.append(("ik", link, tuple(round(v, 6) for v in pose)))
         return [0.5] * self.controls[self.current]

@@ -129,9 +129,10 @@ def test_a_later_steps_bad_element_is_found_before_any_motion(tmp_path):
     assert not [c for c in motion.calls if c[0] == "path"]
 
 
-def test_pick_pose_without_transform_says_what_to_add(tmp_path):
+def test_pick_pose_without_transform_grasps_from_geometry_which_needs_get_shapes(tmp_path):
     config = write(tmp_path, pick(grasp="<Pose>0.8 0 0.9 0 0 1 0</Pose>"))
-    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*<Pose> is the object's pose; add a <Grasptransf"):
+    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*: no <Graspconf> or <Grasptransf>, so its grasps are computed from the "
+                                          r"geometry .*: the motion server has no /kautham_node/GetShapes"):
         runner(config, ["PICK TIAGO REDCAN COUNTERA"]).run()
 
 
