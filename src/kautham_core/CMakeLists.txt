@@ -18,7 +18,7 @@ target_link_libraries(kautham_core PUBLIC ${OMPL_LIBRARIES} fcl assimp::assimp $
 set_target_properties(kautham_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 if(CATKIN_ENABLE_TESTING)
-  catkin_add_gtest(kautham_core_tests test/test_problem_controls.cpp test/test_collision.cpp test/test_planning.cpp test/test_session.cpp test/test_task_file.cpp test/test_pose.cpp test/test_hostile_input.cpp test/test_fuzz_regressions.cpp test/test_real_material.cpp test/test_benchmark.cpp test/test_grasp.cpp)
+  catkin_add_gtest(kautham_core_tests test/test_problem_controls.cpp test/test_collision.cpp test/test_planning.cpp test/test_session.cpp test/test_task_file.cpp test/test_pose.cpp test/test_hostile_input.cpp test/test_fuzz_regressions.cpp test/test_real_material.cpp test/test_benchmark.cpp test/test_grasp.cpp test/test_shapes.cpp)
   target_compile_definitions(kautham_core_tests PRIVATE FLEXTAMP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" FLEXTAMP_PYTHON="${PYTHON_EXECUTABLE}")
   target_link_libraries(kautham_core_tests kautham_core gtest_main)
 endif()

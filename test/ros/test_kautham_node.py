@@ -21,6 +21,8 @@ PKG = rospkg.RosPack().get_path("flextamp")
 DEMO = os.path.join(PKG, "demo/tiago_kitchen")
 ARM = os.path.join(DEMO, "tiago_kitchen_arm_A.xml")
 BASE = os.path.join(DEMO, "tiago_kitchen_base.xml")
+# Mesh material: a mesh arm whose gripper is a palm and two fingers (COLLADA, STL), an Inventor can.
+REAL_ARM = os.path.join(PKG, "test/data/kautham/real/arm_grasp.xml")
 NS = "/kautham_node/"
 SERVICES = {
     "OpenProblem": srv.OpenProblem, "CloseProblem": srv.CloseProblem, "ProblemOpened": srv.ProblemOpened,
@@ -34,7 +36,7 @@ SERVICES = {
     "FindIK": srv.FindIK, "GetLastPlanComputationTime": srv.GetLastPlanComputationTime,
     "GetObstaclesNames": srv.GetObstaclesNames, "GetLastError": srv.GetLastError,
     "FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
-    "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion,
+    "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion, "GetShapes": srv.GetShapes,
 }
 # Another client, a node of its own: makes the calls given as (service, type name, request), prints
 # each answer's (response, message or GetLastError).
@@ -247,6 +249,68 @@ class KauthamNodeTest(unittest.TestCase):
         self.assertIn("has no link 'arm_tol_link' (its links, by index: 0 base_link, 1 ", wrong.message)
         self.assertIn("14 arm_tool_link", wrong.message)
         self.assert_fails(self.call["GetLinkPose"](robot=0, link="14", config=init, obstacle="bluecan").response, "bluecan")
+
+    def test_get_shapes_answers_the_geometry_of_an_obstacle_and_of_a_link_and_names_what_is_not_there(self):
+        # issue 21: what the client computes grasps and placements from. Each mesh's vertices and
+        # triangles follow the previous mesh's, its triangles counting from its own first vertex.
+        self.open(REAL_ARM)
+        can = self.call["GetShapes"](robot=-1, name="can", config=[])
+        self.assertTrue(can.response, can.message)
+        self.assertEqual((list(can.links), list(can.kinds), list(can.poses)), (["body"], ["mesh"], [0, 0, 0, 0, 0, 0, 1]))
+        [nv], [nt] = can.vertex_counts, can.triangle_counts
+        self.assertEqual((len(can.vertices), len(can.triangles)), (3 * nv, 3 * nt))
+        self.assertLess(max(can.triangles), nv)
+        z = can.vertices[2::3]
+        x = can.vertices[0::3]
+        # The fixture's can: 66 mm across, 122 mm high, its frame at the middle of its bottom.
+        self.assertAlmostEqual(min(z), 0, delta=1e-4)
+        self.assertAlmostEqual(max(z), 0.122, delta=1e-4)
+        self.assertAlmostEqual(max(x) - min(x), 0.066, delta=1e-4)
+        folded = [0.724137931, 0.375, 0.942307692, 0.634615385, 0.5, 0.5, 0.8]   # the query's Init
+        palm = self.call["GetShapes"](robot=0, name="gripper_palm", config=folded)
+        self.assertTrue(palm.response, palm.message)
+        self.assertEqual(list(palm.links), ["gripper_palm", "left_finger", "right_finger"])
+        meshes, v0, t0 = [], 0, 0
+        for nv, nt in zip(palm.vertex_counts, palm.triangle_counts):
+            vertices = [tuple(palm.vertices[3 * k:3 * k + 3]) for k in range(v0, v0 + nv)]
+            triangles = palm.triangles[3 * t0:3 * (t0 + nt)]
+            self.assertLess(max(triangles), nv)
+            meshes.append(sorted(tuple(vertices[i] for i in triangles[3 * k:3 * k + 3]) for k in range(nt)))
+            v0, t0 = v0 + nv, t0 + nt
+        self.assertEqual((3 * v0, 3 * t0), (len(palm.vertices), len(palm.triangles)))
+        self.assertEqual(meshes[1], meshes[2])   # both fingers are the one STL
+        self.assertNotEqual(meshes[0], meshes[1])
+        # The fingers 41 mm in front of the palm, each 10 mm + its joint's travel off its middle
+        # (config is float32: 0.8 to 6e-8).
+        q = 0.045 * folded[6]
+        self.assertEqual(list(palm.joint_links), ["left_finger", "right_finger"])
+        self.assertEqual(list(palm.joint_types), ["prismatic", "prismatic"])
+        self.assertEqual(list(palm.joint_limits), [0, 0.045, 0, 0.045])
+        for k, side in enumerate((1, -1)):
+            self.assertEqual([round(a, 9) for a in palm.joint_axes[3 * k:3 * k + 3]], [0, side, 0])
+            self.assertAlmostEqual(palm.joint_values[k], q, delta=1e-8)
+            for got, expected in zip(palm.poses[7 * (k + 1):7 * (k + 1) + 3], (0, side * (0.01 + q), 0.041)):
+                self.assertAlmostEqual(got, expected, delta=1e-8)
+        # The kitchen's red can is a cylinder; the TIAGo's tool link holds the gripper and its fingers.
+        self.open(ARM)
+        init, _ = self.query()
+        redcan = self.call["GetShapes"](robot=-1, name="redcan", config=[])
+        self.assertEqual((list(redcan.kinds), list(redcan.sizes), list(redcan.poses)),
+                         (["cylinder"], [0.03, 0.11, 0], [0, 0, 0.055, 0, 0, 0, 1]))
+        tool = self.call["GetShapes"](robot=0, name="arm_tool_link", config=init)
+        self.assertEqual(list(tool.joint_links), ["gripper_link", "gripper_right_finger_link", "gripper_left_finger_link"])
+        self.assertEqual(list(tool.joint_types), ["fixed", "prismatic", "prismatic"])
+        self.assertEqual((len(tool.kinds), set(tool.kinds), sum(tool.vertex_counts), len(tool.vertices)), (4, {"box"}, 0, 0))
+        # What is not there is refused by name, with what is.
+        wrong = self.call["GetShapes"](robot=-1, name="bluecan", config=[])
+        self.assertFalse(wrong.response)
+        self.assertEqual((list(wrong.kinds), list(wrong.joint_links)), ([], []))
+        self.assertIn("GetShapes: unknown obstacle 'bluecan' (known: counterA, counterB, redcan, greencan", wrong.message)
+        self.assertEqual(wrong.message, self.last_error())
+        wrong = self.call["GetShapes"](robot=0, name="gripper_thumb_link", config=init)
+        self.assertFalse(wrong.response)
+        self.assertIn("has no link 'gripper_thumb_link' (its links, by index: 0 base_link, ", wrong.message)
+        self.assert_fails(self.call["GetShapes"](robot=2, name="arm_tool_link", config=init).response, "no robot 2")
 
     def test_a_path_after_an_obstacle_moves_onto_it_is_planned_again(self):
         self.open(BASE)
