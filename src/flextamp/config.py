@@ -267,14 +267,53 @@ def schema_children(schema_doc):
     return {name: list(dict.fromkeys(children(e))) for e in schema_doc.iter(f"{RNG}element") for name in _element_names(e)}
 
 
-def _schema_error(path, schema, schema_doc):
+def schema_attributes(schema_doc, tag):
+    """(every attribute, the required ones) an element named `tag` takes, read from the schema;
+    required: not under an optional, a choice or a repetition."""
+    every, required = [], []
+    for e in schema_doc.iter(f"{RNG}element"):
+        if e.get("name") != tag:
+            continue
+        for a in e.iter(f"{RNG}attribute"):
+            every.append(a.get("name"))
+            ancestors = []
+            node = a.getparent()
+            while node is not e:
+                ancestors.append(etree.QName(node).localname)
+                node = node.getparent()
+            if not {"optional", "choice", "zeroOrMore", "oneOrMore"} & set(ancestors):
+                required.append(a.get("name"))
+    return list(dict.fromkeys(every)), list(dict.fromkeys(required))
+
+
+def _schema_error(path, doc, schema, schema_doc):
     """The first (most specific) error, with what was expected there."""
     errors = list(schema.error_log)
     err = errors[0]
     if err.type_name == "RELAXNG_ERR_TYPEVAL":  # the element comes in a later entry
         element = next((e.message.split()[1] for e in errors if e.type_name == "RELAXNG_ERR_CONTENTVALID"), "?")
         return ConfigError(f"{path}:{err.line}: <{element}>: {err.message} (expected an index: 0, 1, ...)")
-    parent = err.message.split()[1] if err.message.startswith("Element ") else None
+    words = err.message.split()
+    if err.message.endswith("failed to validate attributes"):   # libxml2 names neither the attribute nor what is missing
+        tag = words[1]
+        element = next((e for e in doc.iter(tag) if e.sourceline == err.line), None)
+        every, required = schema_attributes(schema_doc, tag)
+        missing = [a for a in required if element is None or element.get(a) is None]
+        given = ", ".join(element.attrib) if element is not None and element.attrib else "none"
+        what = f"missing attribute {', '.join(missing)}" if missing else f"its attributes ({given}) do not fit"
+        return ConfigError(f"{path}:{err.line}: <{tag}>: {what} (it takes {', '.join(every)}"
+                           f"{'; required: ' + ', '.join(required) if required else ''})")
+    if err.line == 0 and err.message.startswith("Extra element ") and err.message.endswith(" in interleave"):
+        tag = words[2]   # libxml2 gives no line: the repeated element's own
+        second = next((e for e in doc.iter(tag) if any(s.tag == tag for s in e.itersiblings(preceding=True))), None)
+        if second is not None:
+            return ConfigError(f"{path}:{second.sourceline}: a second <{tag}> in <{second.getparent().tag}>: it takes one")
+    if err.message.startswith("Invalid attribute ") and len(words) == 6:
+        every, _ = schema_attributes(schema_doc, words[5])
+        if every:
+            what = f"no attribute {words[2]}" if words[2] not in every else f"attribute {words[2]} does not go with the others given"
+            return ConfigError(f"{path}:{err.line}: <{words[5]}>: {what} (it takes {', '.join(every)})")
+    parent = words[1] if err.message.startswith("Element ") else None
     children = schema_children(schema_doc)
     allowed = (children.get(parent) or children.get("*")) if parent else None  # "*": an action element
     expected = f"expected in <{parent}>: {', '.join(allowed)}" if allowed else f"see {SCHEMA}"
@@ -349,7 +388,7 @@ def read_config(path: str) -> Config:
     schema_doc = etree.parse(SCHEMA)
     schema = etree.RelaxNG(schema_doc)
     if not schema.validate(doc):
-        raise _schema_error(path, schema, schema_doc)
+        raise _schema_error(path, doc, schema, schema_doc)
     root = doc.getroot()
     files = root.find("Problemfiles")
     base, found = _resolve_files(path, files)
