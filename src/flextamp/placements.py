@@ -134,15 +134,15 @@ def placements(shapes, surface: Surface, orientations, base_xy, held, others, rn
                 m = np.eye(4)
                 m[:3, :3] = rotation
                 m[:3, 3] = [xy[0], xy[1], surface.z - placed[:, 2].min() + GAP]
-                n = len(within if inside_polygon(surface.polygon, placed).all() else over) + 1
-                name = f"on {surface.what} {n}" + (f" face {k + 1}" if k else "") + (f" yaw {math.degrees(turn):+.0f}" if turn else "")
+                suffix = (f" face {k + 1}" if k else "") + (f" yaw {math.degrees(turn):+.0f}" if turn else "")
                 if inside_polygon(surface.polygon, placed).all():
-                    within.append((name, pose7(m)))
+                    within.append((suffix, pose7(m)))
                 elif inside_polygon(surface.polygon, (rotation @ centre)[None] + [xy[0], xy[1], 0])[0]:
-                    over.append((name, pose7(m)))
+                    over.append((suffix, pose7(m)))
     middle = surface.polygon.mean(axis=0)   # over a small face: centred first
     over.sort(key=lambda o: np.linalg.norm(np.array(o[1][:2]) - middle))
-    return within or over[:SAMPLES * len(YAWS)]
+    # Numbered in the order they are tried.
+    return [(f"on {surface.what} {n + 1}{suffix}", pose) for n, (suffix, pose) in enumerate(within or over[:SAMPLES * len(YAWS)])]
 
 
 def footprint(shapes, world):

@@ -8,6 +8,7 @@ status when a server dies mid-run.
 Imported by `tamp_client.py --actions test_tamp_demo.py`, this module registers Inspect."""
 import glob
 import json
+import math
 import os
 import re
 import resource
@@ -29,6 +30,7 @@ from flextamp.actions import ActionHandler, StepReport
 from flextamp.config import read_config
 from flextamp.errors import ConfigError
 from flextamp.motion import MotionServer
+from flextamp.poses import quaternion_from_axis_angle
 from flextamp.replay import replay
 from flextamp.taskfile import Segment, read_task
 
@@ -37,10 +39,13 @@ CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")
 PAPER_KIND = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/[1-4]_*.xml")))  # with published copies
 PUBLISHED = os.path.join(PKG, "test/data/published/demos/tamp_configs")
 INSPECT_CONFIG = os.path.join(PKG, "test/data/configs/inspect_redcan.xml")
+STACK_CONFIG = os.path.join(PKG, "test/data/configs/stack_cans.xml")
 CLIENT = [find_node("flextamp", "tamp_client.py")[0]]  # the first found: install space before the sources
 # Where the PDDL locations are in the kitchen: x, y ranges of the counter tops, and their height.
 REGIONS = {"COUNTERA": ((0.7, 1.3), (-0.6, 0.6)), "COUNTERB": ((-0.6, 0.6), (1.3, 1.9))}
 COUNTER_TOP = 0.9
+CAN_HEIGHT, CAN_RADIUS = 0.11, 0.03   # the kitchen's cans (models/can.urdf), their frame at the middle of the bottom
+RESTING = 0.003                       # m: the most a placed object may stand above what it rests on
 STEP = 0.02  # largest change of any value between consecutive configurations
 
 
@@ -235,9 +240,10 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         rospy.init_node("test_tamp_demo")
         cls.motion = MotionServer()
 
-    def check_task_file(self, config_file, task_file):
+    def check_task_file(self, config_file, task_file, stacked=None):
         """Replays the task file (flextamp.replay, as play_task.py): continuity, step size,
-        collisions (carried objects attached), and the objects' final places against the PDDL goal."""
+        collisions (carried objects attached), and the objects' final places against the PDDL goal;
+        stacked: object -> the can it ends resting on instead of the counter top."""
         config = read_config(config_file)
         objects, segments = read_task(task_file)
         for k, s in enumerate(segments):
@@ -261,7 +267,24 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             x, y, z = self.motion.object_pose(kautham)[:3]
             (x0, x1), (y0, y1) = REGIONS[place.upper()]
             self.assertTrue(x0 <= x <= x1 and y0 <= y <= y1, f"{obj} ends at ({x:.3f}, {y:.3f}), not on {place}")
-            self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
+            below = (stacked or {}).get(obj.upper())
+            if below is None:
+                self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
+                continue
+            self.assert_rests_on(kautham, kautham_names[below])
+
+    def assert_rests_on(self, kautham, below):
+        """The can `kautham` stands upright on the top of the can `below`: its bottom on that top
+        (touching it, not in it) and its axis through it."""
+        poses = {name: self.motion.object_pose(name) for name in (kautham, below)}
+        for name, pose in poses.items():
+            qx, qy, _, _ = quaternion_from_axis_angle(*pose[3:7])
+            self.assertLess(2 * (qx * qx + qy * qy), 1 - math.cos(math.radians(1)), f"{name} is not upright: {pose}")
+        (x, y, z), (bx, by, bz) = poses[kautham][:3], poses[below][:3]
+        gap = z - (bz + CAN_HEIGHT)
+        self.assertGreaterEqual(gap, -1e-6, f"{kautham} is {-gap * 1000:.2f} mm into {below}")
+        self.assertLessEqual(gap, RESTING, f"{kautham} is {gap * 1000:.2f} mm above {below}: not resting on it")
+        self.assertLess(math.hypot(x - bx, y - by), CAN_RADIUS, f"{kautham}'s axis is off {below}'s top")
 
     def instance(self, number, backtracks=0, replans=0, options=()):
         """Planned from the nodes as they are, its task file replayed; the counts of backtracks and
@@ -504,6 +527,19 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         out, _ = self.instance(9)
         self.assertRegex(out, r"PICK TIAGO REDCAN COUNTERA: grasp 'cylinder (side|top) \d+'")
         self.assertRegex(out, r"PLACE TIAGO REDCAN COUNTERB: placement 'on counterB \d+.* with grasp cylinder")
+
+    def test_stacking_one_can_on_the_other_where_the_run_placed_it(self):
+        """<Support object="REDCAN"/>: the green can is put on the red can's top where the red
+        can's own Place (sampled on counter B at run time) left it; the task file passes the
+        re-check, and the green can rests on the red one."""
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(STACK_CONFIG, out)
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertIn("task plan (7 steps, ", result.stdout)
+            self.assertRegex(result.stdout, r"\[3/7\] PLACE TIAGO REDCAN COUNTERB: placement 'on counterB \d+")
+            self.assertRegex(result.stdout, r"\[7/7\] PLACE TIAGO GREENCAN COUNTERB: placement 'on redcan \d+")
+            self.check_task_file(STACK_CONFIG, out, stacked={"GREENCAN": "REDCAN"})
 
     # Geometric feedback: each instance and its variant with the objects shifted along the counters.
     def test_instance_5_redcan_blocked(self):
