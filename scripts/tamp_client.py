@@ -4,7 +4,7 @@
 usage: rosrun flextamp tamp_client.py CONFIG.xml [--out TASKFILE.xml] [--seed N] [--actions MODULE]...
                                      [--motion /kautham_node] [--planner /ff_node] [--motion-planner NAME] [--no-feedback]
                                      [--max-steps N] [--max-replans N] [--time-budget S]
-                                     [--write-problem PATH]
+                                     [--write-problem PATH] [--initial-from-tf] [--tf-timeout S]
 
 A step that fails sends the search back to earlier steps' other choices, then the task planner is
 asked again with what failed (--no-feedback: stop at the first failing step, as in the paper).
@@ -25,7 +25,7 @@ import time
 import rosgraph
 import rospy
 
-from flextamp import actions, deadline
+from flextamp import actions, deadline, perception
 from flextamp.config import read_config
 from flextamp.errors import (BudgetSpent, ConfigError, MotionError, OutputError, SceneLost, ServerBusy, ServerLost,
                              StepFailure, TaskPlanningError)
@@ -62,6 +62,7 @@ def run(args):
     if not rosgraph.is_master_online():  # init_node would wait for it forever
         raise ServerLost(f"no ROS master at {rosgraph.get_master_uri()}")
     rospy.init_node("tamp_client", anonymous=True, disable_signals=True)  # our handlers end the run at once
+    perception.take_initial_poses(config, args.initial_from_tf, args.tf_timeout)  # before the servers: "at start"
     try:
         task_planner = TaskPlanner(args.planner, timeout=args.timeout)
         motion = MotionServer(args.motion, timeout=args.timeout)
@@ -145,6 +146,12 @@ def main():
     parser.add_argument("--out", help="task file (default: <config>_task.xml next to the configuration)")
     parser.add_argument("--write-problem", metavar="PATH",
                         help="write the PDDL problem merged with the initial facts <Facts> computes from the scene")
+    parser.add_argument("--initial-from-tf", action="store_true",
+                        help="every <Initial> object's pose from tf at start: its frame=\"..\", else a frame named after its "
+                             "kthname (else its name), in <Initial world_frame=\"..\"> (default world); without it, only "
+                             "objects given a frame and no pose")
+    parser.add_argument("--tf-timeout", type=float, default=5, metavar="S",
+                        help="seconds to wait for the objects' tf frames (default 5); a frame missing then is exit 2")
     parser.add_argument("--seed", type=int, default=0, help="seed of the pose-region sampling")
     parser.add_argument("--timeout", type=float, default=60,
                         help="seconds to wait for the servers, for each answer, and for a task plan (exit 4 past it)")
@@ -164,8 +171,9 @@ def main():
     args = parser.parse_args(rospy.myargv()[1:])
     deadline.raise_on_interrupts()
     args.out = args.out or os.path.splitext(args.config)[0] + "_task.xml"
-    if not args.timeout > 0:
-        parser.error("--timeout must be a number of seconds > 0")
+    for option, value in (("--timeout", args.timeout), ("--tf-timeout", args.tf_timeout)):
+        if not value > 0:
+            parser.error(f"{option} must be a number of seconds > 0")
     try:
         run(args)
     except deadline.Interrupted as e:

@@ -5,8 +5,10 @@ rviz entries, comments anywhere, a `directory` given the original client's way, 
 kthindex, <Obj> as a name or an index, Graspconf / Graspcontrols, two Conf / InitControls +
 GoalControls, and Poseregions longer than nine numbers.
 """
+import copy
 import math
 import os
+import re
 import stat
 from dataclasses import dataclass, field
 from typing import Dict, List, Optional, Tuple, Union
@@ -21,6 +23,7 @@ from flextamp.scene_facts import FactsRule, read_facts
 SCHEMA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "tamp_config.rng")
 PROBLEM_FILES = ("pddldomain", "pddlproblem", "kautham")
 FLOAT32_MAX = 3.4028234663852886e38
+WORLD_FRAME = "world"   # the frame kautham_node publishes the scene and the robots' base tf in (scene_publisher.cpp)
 # No DTD is loaded and no entity resolved, from files or the network: an entity naming
 # file:///etc/passwd would otherwise be quoted back in an error or sent to a server.
 PARSER = etree.XMLParser(resolve_entities=False, load_dtd=False, no_network=True)
@@ -28,10 +31,11 @@ PARSER = etree.XMLParser(resolve_entities=False, load_dtd=False, no_network=True
 
 @dataclass
 class ObjectState:
-    name: str            # PDDL name
-    kautham: str         # Kautham obstacle: its name, or its index in the problem (kthindex) as written
-    pose: List[float]    # x y z ax ay az angle
+    name: str                      # PDDL name
+    kautham: str                   # Kautham obstacle: its name, or its index in the problem (kthindex) as written
+    pose: Optional[List[float]]    # x y z ax ay az angle; None: from tf (frame) at start, flextamp.perception
     line: int
+    frame: Optional[str] = None    # the object's tf frame (frame="..."), as object-detection nodes publish it
 
 
 @dataclass
@@ -81,6 +85,7 @@ class Config:
     objects: List[ObjectState]
     robots: List[RobotState]
     actions: List[Action]
+    world_frame: str = WORLD_FRAME   # <Initial world_frame=".."> : the tf frame of the Kautham problem's world
     warnings: List[str] = field(default_factory=list)
     feedback: List[FeedbackRule] = field(default_factory=list)   # <Feedback>: failures -> facts
     facts: Optional[FactsRule] = None                             # <Facts>: initial facts from the scene
@@ -163,6 +168,38 @@ def _quaternion(element, file, axis_angle, what=None):
         raise ConfigError(f"{file}:{element.sourceline}: {what or '<' + element.tag + '>'}: {error}") from None
 
 
+def _frame(element, attribute, file):
+    """A tf frame id an attribute names (None when absent): tf2 refuses an empty id and one that
+    begins with '/', and an id with blanks is a typo, so these are refused here with the line."""
+    value = element.get(attribute)
+    if value is None:
+        return None
+    what = f'{file}:{element.sourceline}: <{element.tag}{_name_attribute(element)}> {attribute}="{excerpt(value)}"'
+    if not value or any(c.isspace() or not c.isprintable() for c in value):
+        raise ConfigError(f"{what}: expected a tf frame id (no blanks), such as redcan_detected")
+    if value.startswith("/"):
+        raise ConfigError(f"{what}: tf2 frame ids do not begin with '/': write {value.lstrip('/') or 'a name'}")
+    return value
+
+
+def _name_attribute(element):
+    return f' name="{element.get("name")}"' if element.get("name") is not None else ""
+
+
+def _object(e, file) -> ObjectState:
+    """An <Initial> object: its pose as written, or frame="..." alone (the pose from tf at start)."""
+    kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
+    frame = _frame(e, "frame", file)
+    if frame is not None and not (e.text or "").strip():
+        return ObjectState(e.get("name"), kautham, None, e.sourceline, frame)
+    if not (e.text or "").strip():
+        raise ConfigError(f'{file}:{e.sourceline}: <Object name="{e.get("name")}"> needs 7 numbers (x y z ax ay az angle), '
+                          'or frame="..." to take its pose from tf')
+    pose = _numbers(e, file, 7)
+    _quaternion(e, file, pose[3:], f'<Object name="{e.get("name")}">')
+    return ObjectState(e.get("name"), kautham, pose, e.sourceline, frame)
+
+
 def _pose(element, file):
     """A world pose written x y z ax ay az angle, as <Initial>'s objects (the published files copy
     them: `1 0 0 0` is no rotation), as x y z qx qy qz qw."""
@@ -242,9 +279,32 @@ def schema_children(schema_doc):
     return {name: list(dict.fromkeys(children(e))) for e in schema_doc.iter(f"{RNG}element") for name in _element_names(e)}
 
 
-def _schema_error(path, schema, schema_doc):
+def _part_errors(doc, schema_doc, errors):
+    """libxml2 reports what is wrong inside a child of an <interleave> (a mistyped attribute of an
+    <Object>) only as "Extra element States in interleave", at line 0: that child, validated alone
+    against its define, gives the error itself, with its line."""
+    while errors[0].type_name == "RELAXNG_ERR_INTEREXTRA":
+        name = re.match(r"Extra element (\S+) in interleave", errors[0].message)
+        element = doc.getroot().find(f".//{name.group(1)}") if name else None
+        define = next((d for d in schema_doc.iter(f"{RNG}define") if name and any(
+            e.get("name") == name.group(1) for e in d.iterfind(f"{RNG}element"))), None)
+        if element is None or define is None:
+            break
+        grammar = copy.deepcopy(schema_doc.getroot())
+        start = grammar.find(f"{RNG}start")
+        start.clear()
+        etree.SubElement(start, f"{RNG}ref", name=define.get("name"))
+        part = etree.RelaxNG(etree.ElementTree(grammar))
+        doc = etree.ElementTree(copy.deepcopy(element))   # copies keep their source lines
+        if part.validate(doc):
+            break
+        errors = list(part.error_log)
+    return errors
+
+
+def _schema_error(path, schema, schema_doc, doc):
     """The first (most specific) error, with what was expected there."""
-    errors = list(schema.error_log)
+    errors = _part_errors(doc, schema_doc, list(schema.error_log))
     err = errors[0]
     if err.type_name == "RELAXNG_ERR_TYPEVAL":  # the element comes in a later entry
         element = next((e.message.split()[1] for e in errors if e.type_name == "RELAXNG_ERR_CONTENTVALID"), "?")
@@ -324,7 +384,7 @@ def read_config(path: str) -> Config:
     schema_doc = etree.parse(SCHEMA)
     schema = etree.RelaxNG(schema_doc)
     if not schema.validate(doc):
-        raise _schema_error(path, schema, schema_doc)
+        raise _schema_error(path, schema, schema_doc, doc)
     root = doc.getroot()
     files = root.find("Problemfiles")
     base, found = _resolve_files(path, files)
@@ -333,15 +393,13 @@ def read_config(path: str) -> Config:
     initial = root.find("States/Initial")
     for e in elements(initial) if initial is not None else []:
         if e.tag == "Object":
-            kautham = e.get("kthname") or e.get("kthindex") or e.get("name")
-            pose = _numbers(e, path, 7)
-            _quaternion(e, path, pose[3:], f'<Object name="{e.get("name")}">')
-            objects.append(ObjectState(e.get("name"), kautham, pose, e.sourceline))
+            objects.append(_object(e, path))
         else:
             robots.append(RobotState(e.get("name"), control_file(base, e.get("controlfile")), _numbers(e, path), e.sourceline))
     actions = [_action(e, path, warnings) for e in elements(root.find("Actions"))]
     for a in actions:
         a.control_file = control_file(base, a.control_file)
+    world_frame = (_frame(initial, "world_frame", path) if initial is not None else None) or WORLD_FRAME
     return Config(path, found["pddldomain"], found["pddlproblem"], found["kautham"], base,
-                  graspit.get("name", "") if graspit is not None else "", objects, robots, actions, warnings,
-                  read_rules(root.find("Feedback"), path), read_facts(root.find("Facts"), path, _numbers))
+                  graspit.get("name", "") if graspit is not None else "", objects, robots, actions, world_frame,
+                  warnings, read_rules(root.find("Feedback"), path), read_facts(root.find("Facts"), path, _numbers))

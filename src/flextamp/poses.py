@@ -22,6 +22,18 @@ def quaternion_from_axis_angle(ax, ay, az, angle):
     return np.array([ax * s, ay * s, az * s, math.cos(angle / 2)])
 
 
+def axis_angle_from_quaternion(qx, qy, qz, qw):
+    """The axis-angle ax ay az angle (unit axis, angle in [0, pi]) of a quaternion x y z w, which
+    need not be of unit length (tf's are not quite): the inverse of quaternion_from_axis_angle.
+    No rotation is 0 0 1 0, as the demo's configurations write it."""
+    q = np.array([qx, qy, qz, qw], dtype=float)
+    q = q / np.linalg.norm(q) * (1.0 if qw >= 0 else -1.0)   # q and -q: the same rotation, the shorter way
+    s = float(np.linalg.norm(q[:3]))
+    if s < MIN_AXIS_LENGTH:
+        return [0.0, 0.0, 1.0, 0.0]
+    return list(q[:3] / s) + [2 * math.atan2(s, q[3])]
+
+
 def quaternion_multiply(a, b):
     ax, ay, az, aw = a
     bx, by, bz, bw = b

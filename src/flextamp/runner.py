@@ -137,6 +137,8 @@ class TampRunner:
         objects = []
         for o in c.objects:
             where = f"{c.file}:{o.line}: <Object name=\"{o.name}\">"
+            if o.pose is None:   # frame="..." alone: the caller takes it from tf first
+                raise ConfigError(f"{where}: frame=\"{o.frame}\": its pose comes from tf (flextamp.perception.take_initial_poses)")
             name = self.obstacle(o.kautham, where)
             try:
                 self.motion.set_object_pose(name, o.pose)
