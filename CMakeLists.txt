@@ -48,6 +48,7 @@ install(TARGETS kautham_console kautham_bench kautham_snapshot kautham_node RUNT
 catkin_install_python(PROGRAMS scripts/tamp_client.py scripts/render_task.py scripts/play_task.py scripts/rviz_snapshot.py
   scripts/bench_report.py scripts/tamp_bench.py
   test/ros/test_ff_node.py test/ros/test_kautham_node.py test/ros/test_tamp_demo.py test/ros/test_rviz.py
+  test/ros/test_initial_tf.py test/ros/publish_frames.py
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(PROGRAMS scripts/worker_env.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)  # the env-loader of launch/tamp_workers.launch, found as $(find flextamp)/scripts
 install(DIRECTORY demo launch rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -70,4 +71,5 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/kautham_node.test DEPENDENCIES kautham_node)
   add_rostest(test/tamp_demo.test DEPENDENCIES kautham_node ff_node)
   add_rostest(test/rviz.test DEPENDENCIES kautham_node)
+  add_rostest(test/initial_tf.test DEPENDENCIES kautham_node ff_node)
 endif()
