@@ -8,12 +8,15 @@ or not connected to the world are one error after the timeout."""
 import math
 import os
 import re
+import sys
 import tempfile
 import time
 import unittest
 
 import rospy
 import rostest
+
+sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # test_tamp_demo.py itself, not catkin's relay of it
 
 from flextamp.motion import MotionServer
 from flextamp.poses import angle_between, from_axis_angle_pose

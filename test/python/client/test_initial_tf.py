@@ -92,7 +92,7 @@ def test_frame_alone_and_frame_with_numbers_and_world_frame_are_read(tmp_path):
     (DETECTED, ' world_frame=" "', r'c.xml:6: <Initial> world_frame=" ": expected a tf frame id'),
     (">", "", r'c.xml:7: <Object name="REDCAN"> needs 7 numbers \(x y z ax ay az angle\), or frame="..." to take its pose from tf'),
     ('frame="redcan_detected">0.8 0 0.9', "", r"c.xml:7: <Object> needs 7 numbers, has 3"),
-    ('frames="redcan_detected">', "", r"c.xml:7: Invalid attribute frames for element Object"),
+    ('frames="redcan_detected">', "", r"c.xml:7: <Object>: no attribute frames \(it takes kthname, kthindex, frame\)"),
 ])
 def test_malformed_frames_are_refused_with_their_line(tmp_path, red, initial, message):
     with pytest.raises(ConfigError, match=message):
