@@ -85,7 +85,9 @@ class Grounder {
     ground_goal();
     add_new_candidates();
     drop_unfired_effects();
-    return assemble();
+    GroundTask g = assemble();
+    g.counter_value = counter_values();
+    return g;
   }
 
  private:
@@ -552,6 +554,36 @@ class Grounder {
   static std::string upper(std::string s) {
     for (char& ch : s) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     return s;
+  }
+
+  // Objects of static binary relations that order their objects in one line (see GroundTask).
+  std::vector<char> counter_values() const {
+    std::vector<char> value(task_.objects.size(), 0);
+    const int n = static_cast<int>(task_.objects.size());
+    for (int p = 0; p < static_cast<int>(task_.predicates.size()); ++p) {
+      if (fluent_[p] || task_.predicates[p].arg_types.size() != 2) continue;
+      std::vector<int> successor(n, -1), predecessor(n, -1);
+      int pairs = 0;
+      bool line = true;
+      for (const pddl::Atom& atom : task_.init) {
+        if (atom.predicate != p) continue;
+        const int a = atom.args[0], b = atom.args[1];
+        if (a == b || (successor[a] >= 0 && successor[a] != b) || (predecessor[b] >= 0 && predecessor[b] != a)) { line = false; break; }
+        pairs += successor[a] < 0;
+        successor[a] = b;
+        predecessor[b] = a;
+      }
+      if (!line || pairs < 2) continue;
+      // No cycle: from each first object (no predecessor) the walk covers every pair.
+      int covered = 0;
+      for (int first = 0; first < n; ++first)
+        if (predecessor[first] < 0 && successor[first] >= 0)
+          for (int o = first; successor[o] >= 0; o = successor[o]) ++covered;
+      if (covered != pairs) continue;
+      for (int o = 0; o < n; ++o)
+        if (successor[o] >= 0 || predecessor[o] >= 0) value[o] = 1;
+    }
+    return value;
   }
 
   GroundTask assemble() {

@@ -117,6 +117,11 @@ void HelpfulActionOrder::order(const std::vector<int>& goal, int previous_action
   // satellite just calibrated rather than turning one whose pointing is still needed: 34
   // evaluations a step on p28 otherwise), then the relaxed plan's first-layer actions, then the
   // other helpful ones, each group in action order (schema order, then bindings).
+  // Counter values are no shared objects: every action stepping a counter shares its current
+  // value with the one that stepped it there, so choosing items under a counter would always come
+  // before combining the items chosen, and hill-climbing would spend every choice while the relaxed
+  // plan, which sees neither the counter nor the consumption, turns to a product that cannot be
+  // made (issue 23). FF has no such preference.
   ++stamp_;
   for (int g : goal) needed_stamp_[g] = stamp_;
   for (int f : e.kept_preconditions) needed_stamp_[f] = stamp_;
@@ -138,7 +143,7 @@ void HelpfulActionOrder::order(const std::vector<int>& goal, int previous_action
     if (previous_action < 0) return false;
     const std::vector<int>& previous = task_.actions[previous_action].args;
     for (int o : task_.actions[a].args)
-      if (std::find(previous.begin(), previous.end(), o) != previous.end()) return true;
+      if (!task_.counter_value[o] && std::find(previous.begin(), previous.end(), o) != previous.end()) return true;
     return false;
   };
   struct Keyed { int goals_added; bool harmless, local, in_relaxed_plan; int action; };

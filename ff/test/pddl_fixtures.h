@@ -173,6 +173,23 @@ struct CraftTask {
   }
 };
 
+// Deterministic in its seed: the fixtures' random choices.
+struct FixtureRandom {
+  unsigned long long state;
+  explicit FixtureRandom(unsigned seed) : state(seed * 6364136223846793005ULL + 1442695040888963407ULL) {}
+  int next(int n) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<int>((state >> 33) % static_cast<unsigned long long>(n));
+  }
+  std::vector<int> sample(int from, int count, int n) {  // count distinct items of from..from+n-1
+    std::vector<int> pool(n);
+    for (int i = 0; i < n; ++i) pool[i] = from + i;
+    for (int i = 0; i < count; ++i) std::swap(pool[i], pool[i + next(n - i)]);
+    pool.resize(count);
+    return pool;
+  }
+};
+
 // 2 * choices raw items and 4 base items; `real` products each of choices - slack distinct raw
 // items and up to 3 base items, and `traps` products of trap_raw raw items one of which is needed
 // twice (unreachable, but relaxed as cheap), each made by combining its inputs pairwise in a random
@@ -183,20 +200,9 @@ inline CraftTask craft_task(int choices, int slack, int real, int traps, int tra
   t.raw = 2 * choices;
   t.base = 4;
   t.items = t.raw + t.base;
-  unsigned long long state = seed * 6364136223846793005ULL + 1442695040888963407ULL;
-  auto next = [&](int n) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<int>((state >> 33) % static_cast<unsigned long long>(n));
-  };
-  auto sample = [&](int from, int count, int n) {  // count distinct items of from..from+n-1
-    std::vector<int> pool(n);
-    for (int i = 0; i < n; ++i) pool[i] = from + i;
-    for (int i = 0; i < count; ++i) std::swap(pool[i], pool[i + next(n - i)]);
-    pool.resize(count);
-    return pool;
-  };
+  FixtureRandom random(seed);
   auto take = [&](std::vector<int>& inputs) {
-    const int i = next(static_cast<int>(inputs.size())), item = inputs[i];
+    const int i = random.next(static_cast<int>(inputs.size())), item = inputs[i];
     inputs.erase(inputs.begin() + i);
     return item;
   };
@@ -209,12 +215,12 @@ inline CraftTask craft_task(int choices, int slack, int real, int traps, int tra
     return inputs[0];
   };
   for (int i = 0; i < real; ++i) {
-    std::vector<int> inputs = sample(0, choices - slack, t.raw), extra = sample(t.raw, next(4), t.base);
+    std::vector<int> inputs = random.sample(0, choices - slack, t.raw), extra = random.sample(t.raw, random.next(4), t.base);
     inputs.insert(inputs.end(), extra.begin(), extra.end());
     t.products.push_back(make(inputs));
   }
   for (int i = 0; i < traps; ++i) {
-    std::vector<int> inputs = sample(0, trap_raw, t.raw);
+    std::vector<int> inputs = random.sample(0, trap_raw, t.raw);
     const int twice = inputs.back();
     inputs.pop_back();
     std::vector<int> left(inputs.begin(), inputs.begin() + inputs.size() / 2), right(inputs.begin() + inputs.size() / 2, inputs.end());
@@ -222,6 +228,62 @@ inline CraftTask craft_task(int choices, int slack, int real, int traps, int tra
     right.push_back(twice);
     t.recipes.push_back({make(left), make(right), t.items});
     t.products.push_back(t.items++);
+  }
+  return t;
+}
+
+// Issue 23, item 1: a workshop whose one real product joins a chain of `chain` base items with a
+// balanced tree of `real_raw` raw items (real_raw + slack choices), and whose `traps` products each
+// chain some of those raw items with a raw item needed twice. The chain is longer than the tree is
+// deep, so it sets the real product's layer in the relaxed planning graph; a trap starts at that
+// layer (listed after the real product, so the relaxed plan heads for the real one) and gets
+// shallower as its shared items are chosen. Combining the chain as hill-climbing goes keeps the
+// relaxed plan on the real product, and combining a chosen item into it takes it from the traps;
+// choosing every item first lets the relaxed plan turn to a trap, which takes the spare choices.
+inline CraftTask chained_craft_task(int real_raw, int chain, int traps, int slack, unsigned seed) {
+  CraftTask t;
+  t.choices = real_raw + slack;
+  t.raw = 2 * real_raw;
+  t.base = chain;
+  t.items = t.raw + t.base;
+  FixtureRandom random(seed);
+  auto combine = [&](int a, int b) {
+    t.recipes.push_back({a, b, t.items});
+    return t.items++;
+  };
+  auto in_chain = [&](const std::vector<int>& inputs) {
+    int made = inputs[0];
+    for (size_t i = 1; i < inputs.size(); ++i) made = combine(made, inputs[i]);
+    return made;
+  };
+  auto in_tree = [&](std::vector<int> inputs) {  // pairwise, level by level
+    while (inputs.size() > 1) {
+      std::vector<int> level;
+      for (size_t i = 0; i + 1 < inputs.size(); i += 2) level.push_back(combine(inputs[i], inputs[i + 1]));
+      if (inputs.size() % 2) level.push_back(inputs.back());
+      inputs = level;
+    }
+    return inputs[0];
+  };
+  const std::vector<int> real = random.sample(0, real_raw, t.raw);
+  const int chained = in_chain(random.sample(t.raw, chain, t.base));
+  t.products.push_back(combine(chained, in_tree(real)));
+  // The real product's layer: one past the chain's (chain - 1 combines) or the tree's (one choice,
+  // then ceil(log2 real_raw) combines), whichever is deeper. A trap of k shared items and its
+  // doubled one: one choice, k combines in the chain, one with the doubled item: k + 2 layers.
+  int tree_depth = 0;
+  while ((1 << tree_depth) < real_raw) ++tree_depth;
+  const int layer = std::max(chain - 1, 1 + tree_depth) + 1;
+  const int shared = std::max(1, std::min(real_raw, layer - 2));
+  for (int i = 0; i < traps; ++i) {
+    std::vector<int> others;
+    for (int x = 0; x < t.raw; ++x)
+      if (std::find(real.begin(), real.end(), x) == real.end()) others.push_back(x);
+    const int twice = others[random.next(static_cast<int>(others.size()))];
+    std::vector<int> inputs;
+    for (int k : random.sample(0, shared, real_raw)) inputs.push_back(real[k]);
+    inputs.push_back(twice);
+    t.products.push_back(combine(in_chain(inputs), twice));
   }
   return t;
 }

@@ -124,6 +124,21 @@ TEST_F(Command, LazyFallbackPlanIsAcceptedByFFValidate) {
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(plan);
 }
 
+// Issue 23, item 1: on a workshop task where choosing every item before combining them walked
+// into a dead end, hill-climbing reaches the goal without one; ff_validate accepts the plan file.
+TEST_F(Command, HillClimbingPlanOfAChainedWorkshopIsAcceptedByFFValidate) {
+  const std::string d = write("d.pddl", ff::test::kCraftDomain),
+                    p = write("p.pddl", ff::test::chained_craft_task(6, 6, 3, 1, 2).problem());
+  const std::string plan = (dir_ / "plan").string();
+  Outcome r = ff("-o " + d + " -f " + p + " --plan-file " + plan);
+  ASSERT_EQ(r.exit, 0) << r.err;
+  EXPECT_EQ(r.err.find("dead end"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find("states (EHC)"), std::string::npos) << r.out;
+  const std::string cmd = std::string("'") + FF_VALIDATE_COMMAND + "' " + d + " " + p + " " + plan + " >/dev/null 2>&1";
+  const int status = std::system(cmd.c_str());
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << slurp(plan);
+}
+
 // Issue 24, item 7: the plan file is never one of the inputs.
 TEST_F(Command, APlanFileThatIsAnInputIsRefusedAndTheInputLeftAlone) {
   const std::string d = write("d.pddl", ff::test::kBlocksDomain), p = write("p.pddl", ff::test::kSussman);

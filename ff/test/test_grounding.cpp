@@ -83,3 +83,22 @@ TEST(Grounding, ForallWhenEffectsStayConditional) {
   // only serving p2 there is relevant: it stays.
   EXPECT_EQ(std::count_if(g.actions.begin(), g.actions.end(), [](const GroundAction& a) { return a.name.rfind("GO", 0) == 0; }), 6);
 }
+
+TEST(Grounding, CounterValuesAreTheObjectsOfAStaticRelationInOneLine) {
+  // craft: (next l0 l1) (next l1 l2) orders the levels in one line; items are no counter values.
+  const test::CraftTask craft = test::craft_task(2, 0, 1, 0, 2, 1);
+  const pddl::Task lifted = pddl::parse(test::kCraftDomain, "d", craft.problem(), "p");
+  const GroundTask g = ground(lifted);
+  ASSERT_EQ(g.counter_value.size(), lifted.objects.size());
+  for (size_t o = 0; o < lifted.objects.size(); ++o)
+    EXPECT_EQ(g.counter_value[o], lifted.objects[o].name[0] == 'l') << lifted.objects[o].name;
+  // A relation with a fork (r2 leads to r1 and r3), a cycle, or a single pair orders nothing.
+  const std::string domain = R"((define (domain d) (:predicates (link ?a ?b) (ring ?a ?b) (pair ?a ?b) (at ?a))
+    (:action go :parameters (?a ?b) :precondition (and (at ?a) (link ?a ?b) (ring ?a ?b) (pair ?a ?b))
+      :effect (and (at ?b) (not (at ?a))))))";
+  const std::string problem = R"((define (problem p) (:domain d) (:objects r1 r2 r3 c1 c2 c3 p1 p2)
+    (:init (at r1) (link r1 r2) (link r2 r1) (link r2 r3) (ring c1 c2) (ring c2 c3) (ring c3 c1) (pair p1 p2))
+    (:goal (at r3))))";
+  const GroundTask none = ground_text(domain, problem);
+  EXPECT_EQ(std::count(none.counter_value.begin(), none.counter_value.end(), 1), 0);
+}

@@ -244,6 +244,32 @@ TEST(Planner, HillClimbingBacksOutOfDeadEndsOfChosenOnceItems) {
   EXPECT_GE(backed_up, 4);
 }
 
+TEST(Planner, HillClimbingDoesNotSpendACounterOnChoicesBeforeCombiningThem) {
+  // Issue 23, item 1: a real product whose depth a chain of base items sets, traps that share its
+  // raw items, one spare choice (test::chained_craft_task). Hill-climbing reaches the goal without
+  // walking into a dead end (no backing up), as FF's does: its plans are valid and optimal, by the
+  // independent search. When choosing under the counter went before combining (the counter's
+  // level counted as an object shared with the previous choice), 13 of these 24 tasks walked into
+  // a dead end.
+  struct Size { int real_raw, chain, traps; };
+  int tasks = 0;
+  for (const Size& size : {Size{4, 5, 2}, Size{5, 6, 2}, Size{6, 6, 3}})
+    for (unsigned seed = 1; seed <= 8; ++seed) {
+      const test::CraftTask task = test::chained_craft_task(size.real_raw, size.chain, size.traps, 1, seed);
+      const std::string name = std::to_string(size.real_raw) + "/" + std::to_string(seed);
+      PlanOptions o;
+      bool dead_end = false;
+      o.progress = [&](const std::string& line) { dead_end = dead_end || line.find("EHC: dead end at goal distance") == 0; };
+      const PlanResult r = plan_and_validate(test::kCraftDomain, task.problem(), o);
+      ASSERT_EQ(r.status, PlanStatus::Solved) << name << ": " << r.message;
+      EXPECT_EQ(r.search, "EHC") << name;
+      EXPECT_FALSE(dead_end) << name;
+      EXPECT_EQ(r.plan.size(), static_cast<size_t>(craft_optimal_length(task))) << name;
+      ++tasks;
+    }
+  EXPECT_EQ(tasks, 24);
+}
+
 TEST(Planner, LazyFallbackFinishesWhereHillClimbingGivesUpOnChosenOnceItems) {
   // Issue 23's shape, hill-climbing giving up (6 choices, one real product, 5 traps of 5 raw
   // items): `ehc-lazy` goes on from its states and finds an optimal plan within a bound of states.

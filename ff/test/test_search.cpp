@@ -83,6 +83,31 @@ TEST(Heuristic, HelpfulActionsHarmlessFirstThenSharingAnObjectWithThePreviousAct
   EXPECT_EQ(helpful(prepare_c1), (std::vector<std::string>{"PREPARE C1", "TURN C2 Y B", "TURN C1 X A"}));
 }
 
+TEST(Heuristic, HelpfulActionsShareNoCounterValueWithThePreviousAction) {
+  // Issue 23: r0 was just chosen, the level going from l2 to l1. Combining r0 with b0 shares r0
+  // with that choice and comes first; choosing r1 shares only the level l1, a counter value, so
+  // it is no continuation (else every choice would come before every combination).
+  const test::CraftTask craft{2, 2, 1, 5, {{2, 0, 3}, {3, 1, 4}}, {4}};  // m0 = b0 + r0, m1 = m0 + r1
+  Fixture f(test::kCraftDomain, craft.problem());
+  auto action = [&](const std::string& name) {
+    for (int a = 0; a < static_cast<int>(f.task.actions.size()); ++a)
+      if (f.name(a) == name) return a;
+    ADD_FAILURE() << name;
+    return 0;
+  };
+  const int chose_r0 = action("CHOOSE R0 L1 L2");
+  std::vector<Word> state(f.init.size());
+  apply_action(f.task.actions[chose_r0], f.init.data(), state.data(), static_cast<int>(state.size()));
+  RelaxedPlanHeuristic h(f.task);
+  HelpfulActionOrder order(f.task);
+  Evaluation e;
+  h.evaluate(state.data(), f.task.goal, {}, e);
+  order.order(f.task.goal, chose_r0, e);
+  std::vector<std::string> names;
+  for (int a : e.preferred) names.push_back(f.name(a));
+  EXPECT_EQ(names, (std::vector<std::string>{"COMBINE B0 R0 M0", "CHOOSE R1 L0 L1"}));
+}
+
 TEST(Heuristic, HelpfulActionsAreOnlyThoseAddingAFirstLayerSubgoal) {
   // From r2 both moves apply; only r2 -> r3 adds the goal.
   const std::string problem = "(define (problem p) (:domain corridor) (:objects r1 r2 r3 - room)"

@@ -33,6 +33,10 @@ struct GroundTask {
   std::vector<int> goal;            // facts
   enum class GoalStatus { Normal, TriviallyTrue, TriviallyFalse } goal_status = GoalStatus::Normal;
   int num_artificial = 0;           // goal actions (disjunctive goals); never printed in a plan
+  // Per object (index into the lifted task's objects): a value of a counter, i.e. of a static
+  // binary relation that orders its objects in one line (each has at most one successor and one
+  // predecessor, no cycle, at least two pairs): (next l0 l1), Freecell's (successor n1 n0).
+  std::vector<char> counter_value;
   std::vector<std::string> warnings;  // e.g. an excluded action that does not exist
 };
 
