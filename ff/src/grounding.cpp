@@ -574,12 +574,15 @@ class Grounder {
         predecessor[b] = a;
       }
       if (!line || pairs < 2) continue;
-      // No cycle: from each first object (no predecessor) the walk covers every pair.
-      int covered = 0;
+      // One line: the walk from its only first object (no predecessor) covers every pair, so there
+      // is no cycle and no second line (Rovers' (store_of s r) pairs stores with rovers).
+      int firsts = 0, covered = 0;
       for (int first = 0; first < n; ++first)
-        if (predecessor[first] < 0 && successor[first] >= 0)
+        if (predecessor[first] < 0 && successor[first] >= 0) {
+          ++firsts;
           for (int o = first; successor[o] >= 0; o = successor[o]) ++covered;
-      if (covered != pairs) continue;
+        }
+      if (firsts != 1 || covered != pairs) continue;
       for (int o = 0; o < n; ++o)
         if (successor[o] >= 0 || predecessor[o] >= 0) value[o] = 1;
     }

@@ -92,12 +92,14 @@ TEST(Grounding, CounterValuesAreTheObjectsOfAStaticRelationInOneLine) {
   ASSERT_EQ(g.counter_value.size(), lifted.objects.size());
   for (size_t o = 0; o < lifted.objects.size(); ++o)
     EXPECT_EQ(g.counter_value[o], lifted.objects[o].name[0] == 'l') << lifted.objects[o].name;
-  // A relation with a fork (r2 leads to r1 and r3), a cycle, or a single pair orders nothing.
-  const std::string domain = R"((define (domain d) (:predicates (link ?a ?b) (ring ?a ?b) (pair ?a ?b) (at ?a))
-    (:action go :parameters (?a ?b) :precondition (and (at ?a) (link ?a ?b) (ring ?a ?b) (pair ?a ?b))
+  // A relation with a fork (r2 leads to r1 and r3), a cycle, pairs that make two lines (as Rovers'
+  // stores and rovers), or a single pair orders nothing.
+  const std::string domain = R"((define (domain d) (:predicates (link ?a ?b) (ring ?a ?b) (owns ?a ?b) (pair ?a ?b) (at ?a))
+    (:action go :parameters (?a ?b) :precondition (and (at ?a) (link ?a ?b) (ring ?a ?b) (owns ?a ?b) (pair ?a ?b))
       :effect (and (at ?b) (not (at ?a))))))";
-  const std::string problem = R"((define (problem p) (:domain d) (:objects r1 r2 r3 c1 c2 c3 p1 p2)
-    (:init (at r1) (link r1 r2) (link r2 r1) (link r2 r3) (ring c1 c2) (ring c2 c3) (ring c3 c1) (pair p1 p2))
+  const std::string problem = R"((define (problem p) (:domain d) (:objects r1 r2 r3 c1 c2 c3 s1 s2 p1 p2)
+    (:init (at r1) (link r1 r2) (link r2 r1) (link r2 r3) (ring c1 c2) (ring c2 c3) (ring c3 c1)
+      (owns s1 r1) (owns s2 r2) (pair p1 p2))
     (:goal (at r3))))";
   const GroundTask none = ground_text(domain, problem);
   EXPECT_EQ(std::count(none.counter_value.begin(), none.counter_value.end(), 1), 0);
