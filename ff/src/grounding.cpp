@@ -560,16 +560,19 @@ class Grounder {
   std::vector<char> counter_values() const {
     std::vector<char> value(task_.objects.size(), 0);
     const int n = static_cast<int>(task_.objects.size());
-    std::vector<std::vector<const pddl::Atom*>> atoms_of(task_.predicates.size());  // static binary ones
+    // Atoms per static binary predicate, counted (not collected: an init of millions of atoms would
+    // hold as many pointers); a predicate with fewer than two is skipped without a scan.
+    std::vector<size_t> count(task_.predicates.size(), 0);
     for (const pddl::Atom& atom : task_.init)
-      if (!fluent_[atom.predicate] && atom.args.size() == 2) atoms_of[atom.predicate].push_back(&atom);
-    for (const std::vector<const pddl::Atom*>& atoms : atoms_of) {
-      if (atoms.size() < 2) continue;
+      if (!fluent_[atom.predicate] && atom.args.size() == 2) ++count[atom.predicate];
+    for (int p = 0; p < static_cast<int>(task_.predicates.size()); ++p) {
+      if (count[p] < 2) continue;
       std::vector<int> successor(n, -1), predecessor(n, -1);
       int pairs = 0;
       bool line = true;
-      for (const pddl::Atom* atom : atoms) {
-        const int a = atom->args[0], b = atom->args[1];
+      for (const pddl::Atom& atom : task_.init) {
+        if (atom.predicate != p) continue;
+        const int a = atom.args[0], b = atom.args[1];
         if (a == b || (successor[a] >= 0 && successor[a] != b) || (predecessor[b] >= 0 && predecessor[b] != a)) { line = false; break; }
         pairs += successor[a] < 0;
         successor[a] = b;
