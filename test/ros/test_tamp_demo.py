@@ -19,6 +19,8 @@ import tempfile
 import time
 import unittest
 
+from lxml import etree
+import numpy as np
 import rosnode
 import rospkg
 import rospy
@@ -29,8 +31,10 @@ from flextamp import actions
 from flextamp.actions import ActionHandler, StepReport
 from flextamp.config import read_config
 from flextamp.errors import ConfigError
+from flextamp.geometry import inside_polygon, matrix, pose7, transform
 from flextamp.motion import MotionServer
-from flextamp.poses import quaternion_from_axis_angle
+from flextamp.placements import footprint, top_face
+from flextamp.poses import axis_angle_from_quaternion, from_axis_angle_pose, quaternion_from_axis_angle
 from flextamp.replay import replay
 from flextamp.taskfile import Segment, read_task
 
@@ -47,6 +51,12 @@ COUNTER_TOP = 0.9
 CAN_HEIGHT, CAN_RADIUS = 0.11, 0.03   # the kitchen's cans (models/can.urdf), their frame at the middle of the bottom
 RESTING = 0.003                       # m: the most a placed object may stand above what it rests on
 STEP = 0.02  # largest change of any value between consecutive configurations
+# The objects moved at random (issue 21): each seed moves every object by up to SHIFT along x and y
+# and turns it about z, on the counter under it and within its <Facts> box, CLEARANCE from whatever
+# else stands there. SHIFT is twice the 4 cm that broke the joint-space grasps, within what the arm
+# reaches from the fixed base configuration of the region (the base is not chosen for the object).
+SHIFT_SEEDS = (1, 2, 3)
+SHIFT, CLEARANCE, DRAWS = 0.08, 0.02, 200
 
 
 def run_client(config, out, *options, file_size_limit=None):
@@ -285,6 +295,71 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         self.assertGreaterEqual(gap, -1e-6, f"{kautham} is {-gap * 1000:.2f} mm into {below}")
         self.assertLessEqual(gap, RESTING, f"{kautham} is {gap * 1000:.2f} mm above {below}: not resting on it")
         self.assertLess(math.hypot(x - bx, y - by), CAN_RADIUS, f"{kautham}'s axis is off {below}'s top")
+
+    def shifted(self, config_file, seed, folder):
+        """A copy in folder of the configuration, every <Initial> object moved by a seeded random
+        offset and turn (SHIFT, CLEARANCE): (its path, object -> the new pose as written). The
+        counter is the highest top face (the scene's collision geometry) under the object, the box its
+        <Facts> region holding the object, what stands there every obstacle whose bottom is on the
+        face, at its new pose once moved."""
+        config = read_config(config_file)
+        self.motion.open(config.kautham, config.dirs)
+        rng = np.random.default_rng(seed)
+        names = self.motion.obstacle_names()
+        shapes = {n: self.motion.shapes(-1, n)[0] for n in names}
+        world = {n: matrix(from_axis_angle_pose(self.motion.object_pose(n))) for n in names}
+        moved = {o.kautham: o for o in config.objects}
+        world.update({o.kautham: matrix(from_axis_angle_pose(o.pose)) for o in config.objects})
+        points = {n: np.vstack([s.hull_points() for s in shapes[n]]) for n in names}
+        faces = [f for f in (top_face(shapes[n], world[n], n) for n in names if n not in moved) if f is not None]
+        written = {}
+        for o in config.objects:
+            x, y = o.pose[:2]
+            face = max((f for f in faces if inside_polygon(f.polygon, [[x, y]])[0]), key=lambda f: f.z)
+            box = next(b for b in config.facts.regions.values() if b[0] <= x <= b[1] and b[2] <= y <= b[3])
+            standing = [footprint(shapes[n], world[n]) for n in names if n != o.kautham and n != face.what
+                        and abs(transform(world[n], points[n])[:, 2].min() - face.z) < CLEARANCE]
+            for _ in range(DRAWS):
+                dx, dy = rng.uniform(-SHIFT, SHIFT, 2)
+                turn = np.eye(4)
+                turn[:3, :3] = matrix([0, 0, 0, *quaternion_from_axis_angle(0, 0, 1, rng.uniform(-math.pi, math.pi))])[:3, :3]
+                m = turn @ world[o.kautham]
+                m[:3, 3] = world[o.kautham][:3, 3] + [dx, dy, 0]
+                placed = transform(m, points[o.kautham])
+                centre, radius = footprint(shapes[o.kautham], m)
+                if (inside_polygon(face.polygon, placed[:, :2]).all()
+                        and (placed[:, 0].min() >= box[0] and placed[:, 0].max() <= box[1]
+                             and placed[:, 1].min() >= box[2] and placed[:, 1].max() <= box[3])
+                        and all(np.linalg.norm(centre - c) >= radius + r + CLEARANCE for c, r in standing)):
+                    break
+            else:
+                self.fail(f"seed {seed}: no room for {o.name} within {SHIFT} m of {o.pose[:2]} on {face.what}")
+            world[o.kautham] = m
+            pose = pose7(m)
+            written[o.name] = pose[:3] + axis_angle_from_quaternion(*pose[3:])
+        doc = etree.parse(config_file)
+        for e in doc.getroot().iterfind("States/Initial/Object"):
+            e.text = " ".join(f"{v:.6f}" for v in written[e.get("name")])
+        doc.getroot().find("Problemfiles/directory").set("name", config.directory)   # the copy is elsewhere
+        copy = os.path.join(folder, f"seed{seed}_{os.path.basename(config_file)}")
+        doc.write(copy, xml_declaration=True, encoding="utf-8")
+        return copy, written
+
+    def shifted_runs(self, config_file, stacked=None):
+        """Issue 21: the configuration planned and its task file re-checked with the objects moved,
+        for each seed; the task file starts from the moved poses."""
+        with tempfile.TemporaryDirectory() as tmp:
+            for seed in SHIFT_SEEDS:
+                copy, written = self.shifted(config_file, seed, tmp)
+                out = os.path.join(tmp, f"task{seed}.xml")
+                result = run_client(copy, out)
+                self.assertEqual(result.returncode, 0, f"seed {seed}, objects at {written}:\n{result.stdout}{result.stderr}")
+                objects, _ = read_task(out)
+                config = read_config(copy)
+                for o, (name, pose) in zip(config.objects, objects):
+                    self.assertEqual(name, o.kautham)
+                    np.testing.assert_allclose(pose[:3], written[o.name][:3], atol=1e-5)
+                self.check_task_file(copy, out, stacked=stacked)
 
     def instance(self, number, backtracks=0, replans=0, options=()):
         """Planned from the nodes as they are, its task file replayed; the counts of backtracks and
@@ -588,6 +663,14 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
             self.assertRegex(result.stdout, r"\[3/7\] PLACE TIAGO REDCAN COUNTERB: placement 'on counterB \d+")
             self.assertRegex(result.stdout, r"\[7/7\] PLACE TIAGO GREENCAN COUNTERB: placement 'on redcan \d+")
             self.check_task_file(STACK_CONFIG, out, stacked={"GREENCAN": "REDCAN"})
+
+    def test_instance_9_with_the_can_moved_at_random(self):
+        """Issue 21: the red and green cans moved at random on counter A (three seeds): the grasps
+        computed from the can where it now stands, the task file re-checked."""
+        self.shifted_runs(next(c for c in CONFIGS if os.path.basename(c).startswith("9_")))
+
+    def test_stacking_with_the_cans_moved_at_random(self):
+        self.shifted_runs(STACK_CONFIG, stacked={"GREENCAN": "REDCAN"})
 
     # Geometric feedback: each instance and its variant with the objects shifted along the counters.
     def test_instance_5_redcan_blocked(self):
