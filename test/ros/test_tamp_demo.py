@@ -268,6 +268,8 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
                                      f"segment {k} configurations {i - 1} and {i} are too far apart")
             collision = self.motion.collision(row)
             self.assertIsNone(collision, f"segment {k} ({segments[k].kind}) configuration {i}: {collision}")
+            if segments[k].kind == "Transfer" and i == 0:
+                self.assert_held(segments[k], row)
             previous = row
         with open(config.problem) as f:
             goal = f.read().split(":goal")[1]
@@ -282,6 +284,21 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
                 self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
                 continue
             self.assert_rests_on(kautham, kautham_names[below])
+
+    def assert_held(self, segment, row):
+        """The object a Transfer carries is between the gripper's fingers where it takes it: the
+        point halfway between the fingers (the links of the prismatic joints below the segment's
+        link) is within the object's extent, its collision geometry's box in its own frame."""
+        shapes, joints = self.motion.shapes(segment.robot, segment.link, row)
+        fingers = {j["link"] for j in joints if j["type"] == "prismatic"}
+        link = matrix(self.motion.link_pose(segment.robot, segment.link, row))   # x y z qx qy qz qw
+        middle = np.mean([transform(link, s.pose[:3, 3]) for s in shapes if s.link in fingers], axis=0)
+        obj = matrix(from_axis_angle_pose(self.motion.object_pose(segment.obj)))
+        local = transform(np.linalg.inv(obj), middle)
+        extent = np.vstack([s.hull_points() for s in self.motion.shapes(-1, segment.obj)[0]])
+        self.assertTrue(np.all(local >= extent.min(axis=0)) and np.all(local <= extent.max(axis=0)),
+                        f"the gripper takes {segment.obj} with its fingers' middle at {np.round(local, 3)} in the object's frame, "
+                        f"outside its extent {np.round(extent.min(axis=0), 3)} .. {np.round(extent.max(axis=0), 3)}")
 
     def assert_rests_on(self, kautham, below):
         """The can `kautham` stands upright on the top of the can `below`: its bottom on that top
