@@ -605,7 +605,8 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
     def test_the_demo_script_uses_the_running_master_and_leaves_its_nodes_alone(self):
         """Issue 25, item 14: demo.sh started a master of its own at a fixed port, whatever ROS_MASTER_URI said."""
         tmp = self.folder()
-        result = subprocess.run(["bash", os.path.join(PKG, "scripts", "demo.sh")], capture_output=True, text=True, timeout=600,
+        demo_sh = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts", "demo.sh")  # a source checkout's: not installed
+        result = subprocess.run(["bash", demo_sh], capture_output=True, text=True, timeout=600,
                                 env=dict(os.environ, ROS_HOME=tmp))
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         self.assertIn(f"=== using the ROS master at {os.environ['ROS_MASTER_URI']}", result.stdout)
