@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <optional>
 
 #include "error.h"
 #include "geometry.h"
@@ -27,6 +28,19 @@ std::vector<Eigen::Vector3d> hull_points(const Shape& s) {
 
 }  // namespace
 
+std::optional<Eigen::Vector3d> fingers_middle(const RobotModel& model, int link, const std::vector<Eigen::Isometry3d>& link_poses) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  int fingers = 0, points = 0;
+  for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
+    if (model.links[l].type != JointType::Prismatic || !model.is_descendant(l, link)) continue;
+    ++fingers;
+    for (const Shape& s : model.links[l].shapes) sum += (link_poses[l] * s.origin).translation(), ++points;
+    if (model.links[l].shapes.empty()) sum += link_poses[l].translation(), ++points;
+  }
+  if (fingers < 2) return std::nullopt;
+  return sum / points;
+}
+
 Eigen::AlignedBox3d obstacle_extent(const Scene& scene, int obstacle) {
   const std::string& name = scene.obstacle_name(obstacle);
   const Eigen::Isometry3d to_obstacle = scene.obstacle_pose(obstacle).inverse();
@@ -42,6 +56,8 @@ double gripper_gap(const Scene& scene, int robot, int link, int obstacle, const 
   const Eigen::AlignedBox3d extent = obstacle_extent(scene, obstacle);
   const Eigen::Isometry3d object = scene.obstacle_pose(obstacle);
   const Eigen::Isometry3d to_object = object.inverse();
+  const RobotModel& model = scene.robot(robot);
+  if (const std::optional<Eigen::Vector3d> middle = fingers_middle(model, link, link_poses)) return extent.exteriorDistance(to_object * *middle);
   double gap = extent.exteriorDistance(to_object * link_poses[link].translation());
   Shape box;
   box.size = extent.sizes();
@@ -49,7 +65,6 @@ double gripper_gap(const Scene& scene, int robot, int link, int obstacle, const 
   extent_object.setTransform(object * Eigen::Translation3d(extent.center()));
   extent_object.computeAABB();
   GeometryCache meshes;
-  const RobotModel& model = scene.robot(robot);
   for (int l = 0; l < static_cast<int>(model.links.size()) && gap > 0; ++l) {
     if (!model.is_descendant(l, link)) continue;  // the link itself included
     for (const Shape& s : model.links[l].shapes) {

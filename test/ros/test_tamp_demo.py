@@ -174,8 +174,8 @@ class ClientErrorTests:
     def test_the_cans_swapped_the_grasps_hold_nothing(self):
         """Issue 25, item 1: the given grasps are at the other can, which used to jump into the hand."""
         swapped = lambda t: t.replace("0.8 -0.05 0.905", "X").replace("0.75 -0.3 0.905", "0.8 -0.05 0.905").replace("X", "0.75 -0.3 0.905")
-        self.bad(swapped, r"lateral: does not hold the object: the gripper \(link 14 and the links below it\) is 0.1\d\d m from the "
-                          r"object 'redcan' \(its extent; at most 0.02 m to hold it\)", status=1)
+        self.bad(swapped, r"lateral: does not hold the object: the gripper \(link 14 and the links below it\) is [\d.]+ m from the "
+                          r"object 'redcan' \(its extent; at most 0.01 m to hold it\)", status=1)
 
     def test_an_object_where_the_problem_does_not_put_it_is_named(self):
         """Issue 25, item 3: the red can on counter B, the problem keeping it on counter A."""
@@ -605,7 +605,12 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
     def test_the_demo_script_uses_the_running_master_and_leaves_its_nodes_alone(self):
         """Issue 25, item 14: demo.sh started a master of its own at a fixed port, whatever ROS_MASTER_URI said."""
         tmp = self.folder()
-        demo_sh = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..", "scripts", "demo.sh")  # a source checkout's: not installed
+        # demo.sh is a source checkout's (not installed): next to this file when it runs from the
+        # checkout (make test), or the package's when the package resolves to the checkout.
+        here = os.path.join(os.path.dirname(os.path.realpath(__file__)), "..", "..")
+        demo_sh = next((os.path.join(d, "scripts", "demo.sh") for d in (here, PKG) if os.path.isfile(os.path.join(d, "scripts", "demo.sh"))), None)
+        if demo_sh is None:
+            self.skipTest("no source checkout's scripts/demo.sh beside this test or the package (run from a checkout: make test)")
         result = subprocess.run(["bash", demo_sh], capture_output=True, text=True, timeout=600,
                                 env=dict(os.environ, ROS_HOME=tmp))
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)

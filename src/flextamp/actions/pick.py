@@ -24,10 +24,11 @@ from flextamp.poses import angle_between, compose, from_axis_angle_pose, inverse
 # grasp's transform, where it has one.
 POSITION_TOLERANCE = 0.02   # m
 ANGLE_TOLERANCE = 0.1       # rad
-# Every grasp (given, or found by IK) holds the object: its gripper, the link and the links below it,
-# is within its extent (the box around its geometry) or at most this far from it. The demo's grasps
-# measure 0.4 to 1.7 cm (open fingers beside a can); the can beside, 16 cm.
-HOLD_TOLERANCE = 0.02       # m
+# Every grasp (given, or found by IK) holds the object: the point between the gripper's fingers (the
+# core's gripper gap: fingers_middle in src/kautham_core/grasp.h) is within its extent (the box around
+# its geometry) or at most this far from it. The demo's grasps measure 0 (inside); fingers beside a
+# can, one touching it, 5 cm; the other can, 16 cm.
+HOLD_TOLERANCE = 0.01       # m
 # Grasps computed from geometry: the best this many are tried, each IK given this long (s): a grasp
 # the arm cannot reach would otherwise cost the server's whole ~ik_time.
 MAX_GENERATED = 40

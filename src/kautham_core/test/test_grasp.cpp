@@ -47,6 +47,26 @@ TEST(Grasp, TheGripperAroundTheCanHoldsItAndNotTheOtherCan) {
   EXPECT_NEAR(session.gripper_gap(0, kToolLink, "greencan", kLateral), held, 1e-9);
 }
 
+TEST(Grasp, FingersBesideTheCanDoNotHoldIt) {
+  Session session;
+  open_kitchen(session);
+  const RobotModel& tiago = session.scene().robot(0);
+  std::vector<Eigen::Isometry3d> poses;
+  for (int l = 0; l < static_cast<int>(tiago.links.size()); ++l) poses.push_back(session.link_pose(0, l, kLateral));
+  const Eigen::Vector3d middle = *fingers_middle(tiago, kToolLink, poses);
+  EXPECT_EQ(session.gripper_gap(0, kToolLink, "redcan", kLateral), 0) << "the can between the fingers";
+  // The can moved along the line between the fingers until its side is 5 mm past the left one: the
+  // gripper is beside it, within 2 cm of its box, and does not hold it.
+  const int finger = tiago.link_index("gripper_left_finger_link");
+  const Eigen::Vector3d left = (poses[finger] * tiago.links[finger].shapes.at(0).origin).translation();
+  Eigen::Vector3d across = left - middle;
+  across.z() = 0;
+  const double radius = 0.03;
+  const Eigen::Vector3d centre = middle + across.normalized() * (across.norm() + 0.005 + radius);
+  session.set_obstacle_pose("redcan", at(centre.x(), centre.y(), 0.905));
+  EXPECT_GT(session.gripper_gap(0, kToolLink, "redcan", kLateral), across.norm()) << "fingers' middle outside the can";
+}
+
 TEST(Grasp, ANamedObstacleOrLinkThatIsNotThereIsRefused) {
   Session session;
   open_kitchen(session);

@@ -191,7 +191,7 @@ def test_a_grasp_configuration_whose_gripper_is_off_the_object_is_refused_with_t
     motion.link_at[(0.3, 0.4)] = [1.16, 0.0, 0.9, 0, 0, 0, 1]
     motion.gap_at[(0.3, 0.4)] = 0.331
     with pytest.raises(StepFailure, match=r"lateral: does not hold the object: the gripper \(link 15 and the links below it\) "
-                                          r"is 0.331 m from the object 'redcan' \(its extent; at most 0.02 m to hold it\)"):
+                                          r"is 0.331 m from the object 'redcan' \(its extent; at most 0.01 m to hold it\)"):
         runner(write(tmp_path, pick()), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert not [c for c in motion.calls if c[0] == "attach"]
 
