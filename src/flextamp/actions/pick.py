@@ -27,7 +27,7 @@ ANGLE_TOLERANCE = 0.1       # rad
 # Every grasp (given, or found by IK) holds the object: the point between the gripper's fingers (the
 # core's gripper gap: fingers_middle in src/kautham_core/grasp.h) is within its extent (the box around
 # its geometry) or at most this far from it. The demo's grasps measure 0 (inside); fingers beside a
-# can, one touching it, 5 cm; the other can, 16 cm.
+# can, one touching it, 5 cm; the other can, 22 cm.
 HOLD_TOLERANCE = 0.01       # m
 # Grasps computed from geometry: the best this many are tried, each IK given this long (s): a grasp
 # the arm cannot reach would otherwise cost the server's whole ~ik_time.

@@ -39,7 +39,7 @@ TEST(Grasp, TheGripperAroundTheCanHoldsItAndNotTheOtherCan) {
   open_kitchen(session);
   const double held = session.gripper_gap(0, kToolLink, "redcan", kLateral);
   EXPECT_LE(held, 0.02) << held;
-  EXPECT_GT(session.gripper_gap(0, kToolLink, "greencan", kLateral), 0.1);  // 0.165 m
+  EXPECT_GT(session.gripper_gap(0, kToolLink, "greencan", kLateral), 0.1);  // 0.223 m
   // Issue 25: the cans swapped, the same grasp is at the green can, far from the red one it picks.
   session.set_obstacle_pose("redcan", at(0.75, -0.3, 0.905));
   session.set_obstacle_pose("greencan", at(0.8, -0.05, 0.905));
