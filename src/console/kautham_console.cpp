@@ -1,20 +1,29 @@
 // kautham_console: opens a Kautham problem, solves its query, prints figures and writes the path;
 // or, with -b, runs a Kautham benchmark file (several planners on one problem, OMPL's Benchmark)
-// and writes OMPL's benchmark logs.
+// and writes OMPL's benchmark logs; or, with --controls-of, prints the controls of joint values
+// (controls_of.h), and with --list-dofs the robots' DOFs.
 //   kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...
 //   kautham_console -b BENCH.xml [--seed N] [--dir DIR]...
-// Exit status: 0 path found (every log written), 1 no path (in time, or the query is invalid),
-// 2 problem or benchmark error, 64 usage.
+//   kautham_console PROBLEM.xml [CONTROLS.cntr] --controls-of NAME=VALUE... [--base X Y YAW [--robot N]] [--dir DIR]...
+//   kautham_console PROBLEM.xml --list-dofs [--dir DIR]...
+// Exit status: 0 path found (every log written; the controls give every value asked), 1 no path
+// (in time, or the query is invalid; the controls cannot give a value asked: each difference is
+// printed, and the nearest controls), 2 problem, benchmark or argument error, 64 usage.
 // _Max Planning Time (or --time) covers the whole run: loading is taken from the planner's share.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "benchmark.h"
+#include "controls_of.h"
 #include "error.h"
 #include "session.h"
 #include "task_file.h"
@@ -24,7 +33,44 @@ namespace {
 void usage(FILE* out) {
   std::fprintf(out, "usage: kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...\n"
                     "       kautham_console -b BENCH.xml [--seed N] [--dir DIR]...\n"
-                    "exit status: 0 path found (benchmark logs written), 1 no path, 2 problem or benchmark error, 64 usage error\n");
+                    "       kautham_console PROBLEM.xml [CONTROLS.cntr] --controls-of NAME=VALUE... [--base X Y YAW [--robot N]] [--dir DIR]...\n"
+                    "       kautham_console PROBLEM.xml --list-dofs [--dir DIR]...\n"
+                    "--controls-of: the controls of CONTROLS (default: the problem's) that put the URDF joints NAME (ROBOT/NAME\n"
+                    "  where several robots have it) at VALUE (radians, metres) and robot N's root at x y, yawed, at its Home's\n"
+                    "  height; every joint a control moves but mimic followers must be given. Prints them on one line (their\n"
+                    "  names on stderr). --list-dofs: each robot's DOFs, link indices, joints and limits.\n"
+                    "exit status: 0 path found (benchmark logs written; the controls give every value asked), 1 no path (the\n"
+                    "controls cannot give a value asked: each difference is said), 2 problem, benchmark or argument error, 64 usage error\n");
+}
+
+// --controls-of and --list-dofs: the core's controls_of.h with the session's parametrisation.
+int controls_of(kautham::Session& session, const std::string& controls_file, bool list,
+                const std::vector<std::pair<std::string, double>>& joints, const std::optional<kautham::BasePose>& base) {
+  kautham::Parametrisation dofs = session.scene().parametrisation();
+  if (list) {
+    for (const std::string& line : kautham::dof_listing(dofs, session.scene().spec())) std::printf("%s\n", line.c_str());
+    return 0;
+  }
+  if (!controls_file.empty()) {
+    std::error_code error;  // a name as given from here, else searched as the problem's files are
+    dofs.set_controls(session.robot_controls_file(std::filesystem::is_regular_file(controls_file, error)
+                                                      ? std::filesystem::absolute(controls_file).lexically_normal().string()
+                                                      : controls_file));
+    for (const std::string& warning : dofs.mimic_conflicts(dofs.controls())) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
+  }
+  const kautham::ControlsOf answer = kautham::controls_of(dofs, joints, base);
+  std::string names, values;
+  for (int c = 0; c < dofs.num_controls(); ++c) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.6g", answer.controls[c]);
+    names += " " + dofs.controls().names()[c];
+    values += (c ? " " : "") + std::string(value);
+  }
+  const std::string file = dofs.controls().file().empty() ? std::string("the default controls") : dofs.controls().file();
+  std::fprintf(stderr, "controls of %s:%s\n", file.c_str(), names.c_str());
+  std::printf("%s\n", values.c_str());
+  for (const std::string& d : answer.differences) std::fprintf(stderr, "kautham_console: %s\n", d.c_str());
+  return answer.differences.empty() ? 0 : 1;
 }
 
 // The path is written over none of the files the problem was read from.
@@ -42,8 +88,12 @@ void refuse_an_input(const std::string& out, const kautham::ProblemSpec& spec) {
 
 int main(int argc, char** argv) {
   const auto started = std::chrono::steady_clock::now();
-  std::string problem, planner, out, benchmark;
+  std::string problem, planner, out, benchmark, controls_file;
   std::vector<std::string> dirs;
+  bool controls_mode = false, list_dofs = false;
+  std::vector<std::pair<std::string, double>> joints;
+  std::optional<kautham::BasePose> base;
+  int base_robot = 0;
   double time = 0;
   long seed = -1;
   for (int i = 1; i < argc; ++i) {
@@ -52,18 +102,44 @@ int main(int argc, char** argv) {
       if (i + 1 >= argc) { std::fprintf(stderr, "kautham_console: %s needs a value\n", arg.c_str()); std::exit(64); }
       return argv[++i];
     };
+    auto number = [&](const std::string& text) {  // the whole text, or an argument error
+      char* end = nullptr;
+      const double v = std::strtod(text.c_str(), &end);
+      if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+        std::fprintf(stderr, "kautham_console: %s: '%s' is not a number\n", arg.c_str(), text.c_str());
+        std::exit(2);
+      }
+      return v;
+    };
     if (arg == "--planner") planner = value();
     else if (arg == "--time") time = std::atof(value().c_str());
     else if (arg == "--seed") seed = std::atol(value().c_str());
     else if (arg == "--out") out = value();
     else if (arg == "--dir") dirs.push_back(value());
     else if (arg == "-b") benchmark = value();
+    else if (arg == "--list-dofs") list_dofs = true;
+    else if (arg == "--controls-of") {
+      controls_mode = true;
+      for (; i + 1 < argc && argv[i + 1][0] != '-' && std::strchr(argv[i + 1], '='); ++i) {  // NAME=VALUE...
+        const std::string pair = argv[i + 1];
+        joints.emplace_back(pair.substr(0, pair.find('=')), number(pair.substr(pair.find('=') + 1)));
+      }
+    } else if (arg == "--base") {
+      const double x = number(value()), y = number(value()), yaw = number(value());
+      base = kautham::BasePose{x, y, yaw, 0};
+    } else if (arg == "--robot") base_robot = static_cast<int>(number(value()));
     else if (arg == "-h" || arg == "--help") { usage(stdout); return 0; }
     else if (!arg.empty() && arg[0] == '-') { std::fprintf(stderr, "kautham_console: unknown option '%s'\n", arg.c_str()); usage(stderr); return 64; }
     else if (problem.empty()) problem = arg;
+    else if (controls_file.empty()) controls_file = arg;
     else { usage(stderr); return 64; }
   }
-  if (problem.empty() == benchmark.empty()) { usage(stderr); return 64; }
+  if (problem.empty() == benchmark.empty() || (controls_mode && list_dofs) ||
+      (!controls_mode && (!controls_file.empty() || base || base_robot)) || (list_dofs && !controls_file.empty())) {
+    usage(stderr);
+    return 64;
+  }
+  if (base) base->robot = base_robot;
   try {
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
     if (!benchmark.empty()) {
@@ -80,6 +156,10 @@ int main(int argc, char** argv) {
     }
     kautham::Session session;
     session.open(problem, dirs);
+    if (controls_mode || list_dofs) {
+      for (const std::string& warning : session.take_warnings()) std::fprintf(stderr, "kautham_console: warning: %s\n", warning.c_str());
+      return controls_of(session, controls_file, list_dofs, joints, base);
+    }
     if (!out.empty()) refuse_an_input(out, session.scene().spec());
     if (!planner.empty()) session.set_planner(planner);
     if (time > 0) session.set_parameter("_Max Planning Time", std::to_string(time));

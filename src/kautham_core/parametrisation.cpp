@@ -17,7 +17,7 @@ void Parametrisation::add_robot(const std::string& name, const Eigen::Isometry3d
   for (const char* base : {"X", "Y", "Z", "X1", "X2", "X3"}) parameter_names_.push_back(name + "/" + base);
   for (size_t l = 1; l < model.links.size(); ++l) {
     parameter_names_.push_back(name + "/" + model.links[l].name);
-    r.joints.push_back({model.links[l].type, model.links[l].lower, model.links[l].upper, model.links[l].mimic});
+    r.joints.push_back({model.links[l].type, model.links[l].lower, model.links[l].upper, model.links[l].mimic, model.links[l].joint});
   }
   robots_.push_back(std::move(r));
 }

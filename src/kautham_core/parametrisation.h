@@ -26,6 +26,7 @@ struct RobotDofs {
     JointType type = JointType::Fixed;
     double lower = 0, upper = 0;
     Mimic mimic;  // a follower's own DOF parameter is not used: it moves with its leader
+    std::string name;  // the URDF joint's
   };
   std::string name;
   Eigen::Isometry3d home = Eigen::Isometry3d::Identity();
