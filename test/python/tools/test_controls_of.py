@@ -1,9 +1,8 @@
-"""scripts/controls_of.py (issue 25, item 15): joint angles to a control file's controls, checked
-against the motion core: the joint values of a row the core planned (the demo's golden task) go
+"""scripts/controls_of.py (issue 25, item 15), a wrapper of `kautham_console --controls-of`: joint
+angles to a control file's controls, checked against the motion core's planning: the joint values of a row the core planned (the demo's golden task) go
 through the script, and the core, started at the controls it prints (kautham_console's query
 Init), places the robot at those same joint values; likewise a base pose. And what cannot be
 given exactly, or is not given, is said."""
-import os
 import re
 import subprocess
 import sys
@@ -21,9 +20,8 @@ ARM_JOINTS = ["torso_lift"] + [f"arm_{i}" for i in range(1, 8)] + ["gripper_righ
 
 
 def controls_of(*args):
-    env = {**os.environ, "PYTHONPATH": f"{ROOT / 'src'}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
     return subprocess.run([sys.executable, str(ROOT / "scripts/controls_of.py"), *map(str, args)], capture_output=True, text=True,
-                          timeout=60, env=env)
+                          timeout=60)
 
 
 def first_row_from(problem, controls, tmp_path):
