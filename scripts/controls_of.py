@@ -4,7 +4,7 @@ whose core computes them (src/kautham_core/controls_of.h); --list is its --list-
 
 usage: rosrun flextamp controls_of.py PROBLEM.xml [CONTROLS.cntr] --joints NAME=VALUE... [--base X Y YAW [--robot N]] [--dir DIR]...
        rosrun flextamp controls_of.py PROBLEM.xml --list [--dir DIR]...
-Exit status: kautham_console's: 0 the controls give every value asked, 1 they cannot (each difference is said), 2 a file or argument error."""
+Exit status: kautham_console's: 0 the controls give every value asked, 1 they cannot (each difference is said), 2 a file or argument error, 64 a usage error."""
 import os
 import sys
 

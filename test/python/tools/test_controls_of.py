@@ -85,3 +85,20 @@ def test_what_the_controls_cannot_give_is_said():
     assert unknown.returncode == 2 and "no moving joint 'elbow' (the robots' moving joints: torso_lift_joint, " in unknown.stderr
     base = controls_of(KITCHEN / "tiago_kitchen_base.xml")
     assert base.returncode == 2 and "its controls move the base of tiago: give --base X Y YAW" in base.stderr
+
+
+def test_a_mimic_follower_moves_with_its_leader(tmp_path):
+    """The heavy arm's second finger mimics the first (docs/own_robot.md): it needs no value, and
+    one that contradicts its leader is said."""
+    made = subprocess.run([sys.executable, ROOT / "test/data/heavy_arm/make_heavy_arm.py", tmp_path], capture_output=True, text=True, timeout=120)
+    assert made.returncode == 0, made.stderr
+    problem = tmp_path / "heavy_arm_blocks.xml"
+    listed = controls_of(problem, "--list")
+    assert listed.returncode == 0 and "heavy_arm/rightfinger  link 10  finger_joint2  [0, 0.04]  mimics finger_joint1" in listed.stdout
+    arm = [f"joint{i}={v}" for i, v in enumerate([0, -0.785, 0, -2.356, 0, 1.571, 0.785], 1)]
+    leader_only = controls_of(problem, "--joints", *arm, "finger_joint1=0.035")
+    assert leader_only.returncode == 0, leader_only.stderr
+    assert leader_only.stdout.split()[-1] == "0.875", "the gripper control opens the first finger to 0.035 of 0.04"
+    apart = controls_of(problem, "--joints", *arm, "finger_joint1=0.035", "finger_joint2=0.02")
+    assert apart.returncode == 1 and apart.stdout == leader_only.stdout
+    assert "finger_joint2: asked 0.02, the controls give 0.035 (it mimics finger_joint1)" in apart.stderr, apart.stderr
