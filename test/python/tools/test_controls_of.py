@@ -1,9 +1,8 @@
-"""scripts/controls_of.py (issue 25, item 15): joint angles to a control file's controls, checked
-against the motion core: the joint values of a row the core planned (the demo's golden task) go
+"""scripts/controls_of.py (issue 25, item 15), a wrapper of `kautham_console --controls-of`: joint
+angles to a control file's controls, checked against the motion core's planning: the joint values of a row the core planned (the demo's golden task) go
 through the script, and the core, started at the controls it prints (kautham_console's query
 Init), places the robot at those same joint values; likewise a base pose. And what cannot be
 given exactly, or is not given, is said."""
-import os
 import re
 import subprocess
 import sys
@@ -21,9 +20,8 @@ ARM_JOINTS = ["torso_lift"] + [f"arm_{i}" for i in range(1, 8)] + ["gripper_righ
 
 
 def controls_of(*args):
-    env = {**os.environ, "PYTHONPATH": f"{ROOT / 'src'}{os.pathsep}{os.environ.get('PYTHONPATH', '')}"}
     return subprocess.run([sys.executable, str(ROOT / "scripts/controls_of.py"), *map(str, args)], capture_output=True, text=True,
-                          timeout=60, env=env)
+                          timeout=60)
 
 
 def first_row_from(problem, controls, tmp_path):
@@ -87,3 +85,20 @@ def test_what_the_controls_cannot_give_is_said():
     assert unknown.returncode == 2 and "no moving joint 'elbow' (the robots' moving joints: torso_lift_joint, " in unknown.stderr
     base = controls_of(KITCHEN / "tiago_kitchen_base.xml")
     assert base.returncode == 2 and "its controls move the base of tiago: give --base X Y YAW" in base.stderr
+
+
+def test_a_mimic_follower_moves_with_its_leader(tmp_path):
+    """The heavy arm's second finger mimics the first (docs/own_robot.md): it needs no value, and
+    one that contradicts its leader is said."""
+    made = subprocess.run([sys.executable, ROOT / "test/data/heavy_arm/make_heavy_arm.py", tmp_path], capture_output=True, text=True, timeout=120)
+    assert made.returncode == 0, made.stderr
+    problem = tmp_path / "heavy_arm_blocks.xml"
+    listed = controls_of(problem, "--list")
+    assert listed.returncode == 0 and "heavy_arm/rightfinger  link 10  finger_joint2  [0, 0.04]  mimics finger_joint1" in listed.stdout
+    arm = [f"joint{i}={v}" for i, v in enumerate([0, -0.785, 0, -2.356, 0, 1.571, 0.785], 1)]
+    leader_only = controls_of(problem, "--joints", *arm, "finger_joint1=0.035")
+    assert leader_only.returncode == 0, leader_only.stderr
+    assert leader_only.stdout.split()[-1] == "0.875", "the gripper control opens the first finger to 0.035 of 0.04"
+    apart = controls_of(problem, "--joints", *arm, "finger_joint1=0.035", "finger_joint2=0.02")
+    assert apart.returncode == 1 and apart.stdout == leader_only.stdout
+    assert "finger_joint2: asked 0.02, the controls give 0.035 (it mimics finger_joint1)" in apart.stderr, apart.stderr
