@@ -21,7 +21,7 @@ sys.path.insert(0, os.path.dirname(os.path.realpath(__file__)))  # test_tamp_dem
 from flextamp.motion import MotionServer
 from flextamp.poses import angle_between, from_axis_angle_pose
 from flextamp.taskfile import read_task
-from test_tamp_demo import CONFIGS, PKG, TampDemoTest, run_client
+from test_tamp_demo import CONFIGS, PKG, TaskFileChecks, run_client
 
 # As test/initial_tf.test publishes them: x y z qx qy qz qw in world.
 DETECTED = {"redcan": [0.45, 1.75, 0.905, 0, 0, 0.3420201433, 0.9396926208], "greencan": [0.78, -0.32, 0.905, 0, 0, 0, 1]}
@@ -43,8 +43,7 @@ def detected_redcan(text):
     return text.replace('<Object name="REDCAN" kthname="redcan">', '<Object name="REDCAN" kthname="redcan" frame="redcan_detected">')
 
 
-class InitialFromTfTest(unittest.TestCase):
-    check_task_file = TampDemoTest.check_task_file   # the replay every planned task file passes
+class InitialFromTfTest(TaskFileChecks, unittest.TestCase):
 
     @classmethod
     def setUpClass(cls):

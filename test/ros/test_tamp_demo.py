@@ -244,11 +244,8 @@ class ClientErrorTests:
         self.bad(lambda t: t.replace('"pddl/domain.pddl"', f'"{broken}"'), r"malformed_domain.pddl:\d+:\d+: ", planned=False)
 
 
-class TampDemoTest(ClientErrorTests, unittest.TestCase):
-    @classmethod
-    def setUpClass(cls):
-        rospy.init_node("test_tamp_demo")
-        cls.motion = MotionServer()
+class TaskFileChecks:
+    """The replay every planned task file passes, for test classes with a MotionServer as self.motion."""
 
     def check_task_file(self, config_file, task_file, dirs=(), stacked=None):
         """Replays the task file (flextamp.replay, as play_task.py): continuity, step size,
@@ -312,6 +309,13 @@ class TampDemoTest(ClientErrorTests, unittest.TestCase):
         self.assertGreaterEqual(gap, -1e-6, f"{kautham} is {-gap * 1000:.2f} mm into {below}")
         self.assertLessEqual(gap, RESTING, f"{kautham} is {gap * 1000:.2f} mm above {below}: not resting on it")
         self.assertLess(math.hypot(x - bx, y - by), CAN_RADIUS, f"{kautham}'s axis is off {below}'s top")
+
+
+class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_tamp_demo")
+        cls.motion = MotionServer()
 
     def shifted(self, config_file, seed, folder):
         """A copy in folder of the configuration, every <Initial> object moved by a seeded random
