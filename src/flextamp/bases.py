@@ -8,16 +8,23 @@ is kept when the robot standing there is free and the arm reaches at least one o
 first, and are cached per (robot, region) for the run, so that Pick, Place and Move of one region
 stand at the same poses.
 
-This module decides nothing about how a base pose becomes controls: `controls_for` (the caller's)
-turns (x, y, yaw) into the control file and configuration to check, from the core's
-parametrisation (kautham_console --controls-of ... --base X Y YAW).
+A base pose becomes controls by the core's parametrisation, not here: base_controls asks
+kautham_console --controls-of --base X Y YAW for the base file's controls (a Move's <Conf>), and
+with_base writes a copy of an arm control file with those values in its <Offset> (a Pick's or
+Place's <Cont>). reach_check takes the caller's controls_for(base) -> (control file, arm
+configuration) built from them. Not yet used by the client (Pick, Place and Move still need their
+<Regioncontrols> and <Conf>).
 """
 import math
+import os
+import subprocess
 from typing import Callable, Dict, List, Optional, Sequence, Tuple
 
 import numpy as np
+from lxml import etree
 
-from flextamp.errors import MotionError
+from flextamp.errors import ConfigError, MotionError
+from flextamp.taskfile import write_whole
 
 Base = Tuple[float, float, float]   # world x, y and yaw (rad) of the robot's root
 
@@ -128,3 +135,56 @@ class BaseCache:
         if key not in self._poses:
             self._poses[key] = list(sample())
         return self._poses[key]
+
+
+def base_controls(console, problem, base_file, base: Base, dirs=(), robot=0) -> List[float]:
+    """The controls of the base's control file (a Move's <Cont>, base.cntr) putting the robot's root
+    at the base pose: the core's (kautham_console PROBLEM CONTROLS --controls-of --base X Y YAW)."""
+    args = [console, problem, base_file, "--controls-of", "--base", *(f"{v:.6f}" for v in base), "--robot", str(robot)]
+    for d in dirs:
+        args += ["--dir", d]
+    run = subprocess.run(args, capture_output=True, text=True, timeout=60)
+    if run.returncode != 0:
+        raise ConfigError(f"{base_file}: no controls put the base at ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): "
+                          + (run.stderr.strip().splitlines() or [f"kautham_console exit {run.returncode}"])[-1])
+    return [float(v) for v in run.stdout.split()]
+
+
+def _base_dofs(base_file):
+    """The DOF each control of the base's control file moves: one DOF, coefficient 1 and no offset,
+    so that the control's value is the DOF's value in another file's <Offset>."""
+    root = etree.parse(base_file).getroot()
+    offset = {d.get("name") for d in root.iterfind("Offset/DOF")}
+    dofs = []
+    for control in root.iterfind("Control"):
+        moved = control.findall("DOF")
+        if len(moved) != 1 or float(moved[0].get("value")) != 1 or moved[0].get("name") in offset:
+            raise ConfigError(f"{base_file}:{control.sourceline}: <Control name=\"{control.get('name')}\">: a base pose is "
+                              "written into an arm control file's <Offset> from base controls that each move one DOF "
+                              "with value 1, not in the base file's <Offset>")
+        dofs.append(moved[0].get("name"))
+    return dofs
+
+
+def with_base(control_file, base_file, values, folder) -> str:
+    """A copy of control_file (a Pick's or Place's <Cont>) in `folder` whose <Offset> has the base's
+    DOFs at the base controls `values` (base_controls of base_file), written whole; the user's
+    file is never written. Its path: folder/<name>_<x>_<y>_<yaw>.cntr, one per base pose."""
+    dofs = _base_dofs(base_file)
+    if len(dofs) != len(values):
+        raise ConfigError(f"{base_file}: {len(dofs)} controls, {len(values)} values given")
+    tree = etree.parse(control_file)
+    offset = tree.getroot().find("Offset")
+    if offset is None:
+        offset = etree.Element("Offset")
+        tree.getroot().insert(0, offset)
+    given = {d.get("name"): d for d in offset.iterfind("DOF")}
+    for name, value in zip(dofs, values):
+        dof = given.get(name)
+        if dof is None:
+            dof = etree.SubElement(offset, "DOF", name=name)
+        dof.set("value", f"{value:.6f}")
+    stem = os.path.splitext(os.path.basename(control_file))[0]
+    path = os.path.join(folder, f"{stem}_" + "_".join(f"{v:.6f}" for v in values) + ".cntr")
+    write_whole(path, etree.tostring(tree, xml_declaration=True, encoding="UTF-8"), "the control file")
+    return path

@@ -2,12 +2,15 @@
 reaches a target from 0.45 to 0.75 m of the base when the base faces it, and whose robot collides
 with a wall at y > 1.2."""
 import math
+from pathlib import Path
 
 import pytest
+from lxml import etree
+from roslib.packages import find_node
 
 from fake_motion import FakeMotion
 from flextamp import bases
-from flextamp.errors import Collision, MotionError
+from flextamp.errors import Collision, ConfigError, MotionError
 
 # A TIAGo-like arm at its initial configuration, seen by GetLinkPose: the root, the shoulder 0.15 m
 # ahead at 0.8 m high, then upper arm, forearm and wrist (0.32, 0.32, 0.16 m: 0.8 m of chain).
@@ -118,3 +121,47 @@ def test_cache_samples_a_region_once():
     assert cache.poses(0, "counterB", sample([(2.0, 0.0, 0.0)])) == []   # none reach: not sampled again
     assert cache.poses(1, "counterA", sample([(3.0, 0.0, 0.0)])) == [(3.0, 0.0, 0.0)]   # per robot
     assert len(sampled) == 3
+
+
+# The base pose into control files, by the core (kautham_console --controls-of --base), on the
+# kitchen demo: its arm file for counter A has the base at (0.25, 0, yaw 0) in its <Offset>.
+KITCHEN = Path(__file__).resolve().parents[3] / "demo/tiago_kitchen"
+PROBLEM, BASE_FILE, ARM_FILE = KITCHEN / "tiago_kitchen_base.xml", KITCHEN / "controls/base.cntr", KITCHEN / "controls/arm_counterA.cntr"
+
+
+def console():
+    return find_node("flextamp", "kautham_console")[0]
+
+
+def offsets(path):
+    return {d.get("name"): float(d.get("value")) for d in etree.parse(str(path)).getroot().iterfind("Offset/DOF")}
+
+
+def test_the_demo_arm_file_rewritten_from_the_core(tmp_path):
+    before = ARM_FILE.read_bytes()
+    values = bases.base_controls(console(), PROBLEM, BASE_FILE, (0.25, 0.0, 0.0))
+    copy = bases.with_base(str(ARM_FILE), str(BASE_FILE), values, str(tmp_path))
+    assert offsets(copy) == pytest.approx(offsets(ARM_FILE), abs=1e-6)   # the demo's own base pose
+    moved = bases.with_base(str(ARM_FILE), str(BASE_FILE), bases.base_controls(console(), PROBLEM, BASE_FILE, (1.0, 0.5, math.pi / 2)),
+                            str(tmp_path))
+    got = offsets(moved)
+    assert (got["tiago/X"], got["tiago/Y"], got["tiago/X3"]) == pytest.approx((0.666667, 0.583333, 0.25), abs=1e-6)
+    assert {k: v for k, v in got.items() if k not in ("tiago/X", "tiago/Y", "tiago/X3")} == \
+        {k: v for k, v in offsets(ARM_FILE).items() if k not in ("tiago/X", "tiago/Y", "tiago/X3")}
+    # the controls below the offset as they were, the user's file untouched
+    strip = lambda p: [etree.tostring(c) for c in etree.parse(str(p)).getroot().iterfind("Control")]
+    assert strip(moved) == strip(ARM_FILE) and ARM_FILE.read_bytes() == before
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted({Path(copy).name, Path(moved).name})   # no temporary left
+
+
+def test_a_base_out_of_reach_is_refused_by_the_core():
+    with pytest.raises(ConfigError, match=r"base.cntr: no controls put the base at \(100.000, 0.000, yaw 0.00\): .*outside what its Limits"):
+        bases.base_controls(console(), PROBLEM, BASE_FILE, (100.0, 0.0, 0.0))
+
+
+def test_a_base_control_of_two_dofs_is_refused(tmp_path):
+    coupled = tmp_path / "coupled.cntr"
+    coupled.write_text(BASE_FILE.read_text().replace('<DOF name="tiago/Y" value="1"/>',
+                                                     '<DOF name="tiago/Y" value="1"/>\n    <DOF name="tiago/X3" value="0.5"/>'))
+    with pytest.raises(ConfigError, match=r"coupled.cntr:\d+: <Control name=\"Y\">: a base pose is written"):
+        bases.with_base(str(ARM_FILE), str(coupled), [0.5, 0.5, 0.0], str(tmp_path))
