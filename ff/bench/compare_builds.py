@@ -12,7 +12,6 @@ usage: compare_builds.py --baseline PATH --ff PATH [--limit SECONDS] [--domains 
                          [--tsv OUT.tsv] [--markdown OUT.md] [--title TEXT]
 """
 import argparse
-import csv
 import os
 import sys
 from pathlib import Path
@@ -22,7 +21,7 @@ sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "bench"))
 from compare_fallbacks import instances, solved  # noqa: E402
 from docs_section import replace_section  # noqa: E402
-from run_suite import default_binary, run_one  # noqa: E402
+from run_suite import default_binary, run_one, write_tsv  # noqa: E402
 
 BUILDS = ("baseline", "build")
 
@@ -81,15 +80,8 @@ def main():
             f"{b} {pair[b]['status']} {pair[b]['search']} {pair[b]['seconds']} s {pair[b]['evaluated']} states"
             for b in BUILDS), flush=True)
     text = report(pairs, args.limit, args.title, load_start, os.getloadavg()[0])
-    Path(args.tsv).parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(args.tsv).with_suffix(".tmp")
-    fields = ["domain", "instance", "build", "status", "seconds", "plan_length", "valid", "search", "evaluated",
-              "rss_mb"]
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, args.tsv)
+    write_tsv(args.tsv, ["domain", "instance", "build", "status", "seconds", "plan_length", "valid", "search", "evaluated",
+              "rss_mb"], rows)
     print("\n" + text)
     if args.markdown:
         replace_section(args.markdown, "ff-builds", text)

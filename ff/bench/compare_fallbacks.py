@@ -12,7 +12,6 @@ usage: compare_fallbacks.py [--searches ehc,ehc-lazy] [--limit SECONDS] [--insta
                             [--domains a,b] [--tsv OUT.tsv] [--markdown OUT.md]
 """
 import argparse
-import csv
 import os
 import statistics
 import sys
@@ -22,7 +21,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "bench"))
 from docs_section import replace_section  # noqa: E402
-from run_suite import default_binary, run_one  # noqa: E402
+from run_suite import default_binary, run_one, write_tsv  # noqa: E402
 
 
 def instances(suite, domains, only):
@@ -99,15 +98,8 @@ def main():
             rows.append(r)
             print(f"{domain}/{instance} -s {s}: {r['status']} {r['seconds']} s length {r['plan_length']}", flush=True)
     text = report(rows, searches, args.limit, load_start, os.getloadavg()[0])
-    Path(args.tsv).parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(args.tsv).with_suffix(".tmp")
-    fields = ["domain", "instance", "search_name", "status", "seconds", "plan_length", "valid", "search", "evaluated",
-              "rss_mb"]
-    with open(tmp, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(tmp, args.tsv)
+    write_tsv(args.tsv, ["domain", "instance", "search_name", "status", "seconds", "plan_length", "valid", "search", "evaluated",
+              "rss_mb"], rows)
     print("\n" + text)
     if args.markdown:
         replace_section(args.markdown, "ff-fallbacks", text)

@@ -178,14 +178,20 @@ def main():
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(work, jobs))
 
-    Path(args.tsv).parent.mkdir(parents=True, exist_ok=True)
-    fields = ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb",
-              "ehc_gave_up"]
-    with open(args.tsv, "w", newline="") as f:
+    write_tsv(args.tsv, ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb",
+                         "ehc_gave_up"], rows)
+    return report(rows, ref, args.markdown)
+
+
+def write_tsv(path, fields, rows):
+    """The rows' fields as a tab-separated table at path, written whole (a temporary file, then renamed)."""
+    Path(path).parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(path).with_suffix(".tmp")
+    with open(tmp, "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields, delimiter="\t", extrasaction="ignore")
         w.writeheader()
         w.writerows(rows)
-    return report(rows, ref, args.markdown)
+    os.replace(tmp, path)
 
 
 def report(rows, ref, markdown):
