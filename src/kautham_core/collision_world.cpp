@@ -142,7 +142,11 @@ Advance pair_fraction(const fcl::CollisionObjectd& a, const fcl::CollisionObject
   if (in_contact && static_cast<const PlacedObject&>(a).box_gap(static_cast<const PlacedObject&>(b)) < kContactBand * contact) return exact_step();
   const double d = distance_on_motion(a, b, within * closing, contact, key, progress);
   if (d >= within * closing) return {within, true};
-  if (!in_contact) return {d >= contact ? d / closing : distance_within(a, b, contact, 0, kContactSlack) < contact ? -1 : contact / closing, true};
+  if (!in_contact) {
+    if (d >= contact) return {d / closing, true};
+    const bool too_near = distance_within(a, b, contact, 0, kContactSlack) < contact;  // the bound was loose, or they are that near
+    return {too_near ? -1 : contact / closing, true};
+  }
   if (d >= contact) return {d / closing, true};
   return exact_step();
 }
