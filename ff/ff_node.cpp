@@ -207,6 +207,7 @@ class FFNode {
       for (int o : atom.args) text += " " + task.objects[o].name;
       res.init.push_back(text + ")");
     }
+    for (const ff::pddl::Object& o : task.objects) res.objects.push_back(o.name);
   }
 
   ros::ServiceServer plan_service_, plan_pddl_service_, describe_service_;

@@ -1,24 +1,22 @@
 """Base poses for a region (issue 21, item 3): where the robot's base may stand to pick an object or
-to place in a region, when the configuration gives no <Regioncontrols> (Pick/Place) or <Conf> (Move).
+to place it in a region, when the configuration gives no <Conf> for the Move that takes it there.
 
-Candidates stand on rings around the targets (the object's position for Pick, points of the region's
-<Facts> box for Place), at distances from the arm's reach, each yawed to face its target. A candidate
-is kept when the robot standing there is free and the arm reaches at least one of the target poses
-(the generated grasps, the sampled placements) by IK; the kept ones come nearest to the current base
-first, and are cached per (robot, region) for the run, so that Pick, Place and Move of one region
-stand at the same poses.
+Candidates stand on rings around the targets (the object's position for a Pick, points of the
+region's <Facts> box or the support for a Place), at distances from the arm's reach, each yawed to
+face its target, nearest to the current base first. A candidate is kept when the robot standing
+there is free and the arm reaches at least one of the target poses there (the best grasps, the
+placements, as they are ranked for that base) by IK. The kept ones are cached per robot, region and
+object for the run, and found lazily: the Move takes the first; the search, coming back, the next.
 
-A base pose becomes controls by the core's parametrisation, not here: base_controls asks
-kautham_console --controls-of --base X Y YAW for the base file's controls (a Move's <Conf>), and
-with_base writes a copy of an arm control file with those values in its <Offset> (a Pick's or
-Place's <Cont>). reach_check takes the caller's controls_for(base) -> (control file, arm
-configuration) built from them. Not yet used by the client (Pick, Place and Move still need their
-<Regioncontrols> and <Conf>).
+A base pose becomes controls by the core's parametrisation (the ControlsOf service), not here:
+base_controls for the base file (a Move's <Cont>), and at_base for a Pick's or Place's <Cont>: a
+copy of that arm control file with the base's values in its <Offset>, written whole in the run's
+folder (the user's file is never written). A Pick or Place without <Regioncontrols> stands where
+the robot is (at_base with no base): the Move before chose it.
 """
 import math
 import os
-import subprocess
-from typing import Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Callable, Dict, Iterator, List, Optional, Sequence, Tuple
 
 import numpy as np
 from lxml import etree
@@ -27,6 +25,7 @@ from flextamp.errors import ConfigError, MotionError
 from flextamp.taskfile import write_whole
 
 Base = Tuple[float, float, float]   # world x, y and yaw (rad) of the robot's root
+BASE_DOFS = {"X", "Y", "Z", "X1", "X2", "X3"}
 
 # The band of base-to-target distances, as fractions of the arm's length beyond its shoulder: nearer
 # than the inner one the arm folds into the base, beyond the outer one it reaches only stretched out
@@ -53,6 +52,19 @@ def reach_band(link_positions: Sequence[Sequence[float]]) -> Tuple[float, float]
     return shoulder + INNER_FRACTION * length, shoulder + OUTER_FRACTION * length
 
 
+def arm_band(motion, robot, arm_file, link) -> Tuple[float, float]:
+    """reach_band of the arm that an arm control file moves: the robot's root, then the links its
+    controls move up to `link` (index order: parents first), then the link, where they are now."""
+    root = etree.parse(arm_file).getroot()
+    names = {d.get("name", "").split("/", 1)[-1] for d in root.iterfind("Control/DOF")} - BASE_DOFS
+    moved = {motion.link_index(robot, name, []) for name in names}
+    chain = sorted(i for i in moved if i is not None and i < link) + [link]
+    try:
+        return reach_band([motion.robot_pose(robot)[:3]] + [motion.link_pose(robot, i, [])[:3] for i in chain])
+    except ValueError as e:
+        raise ConfigError(f"{arm_file}: the arm its controls move, up to link {link}: {e}") from None
+
+
 def ring(target_xy, band, rings=RINGS, per_ring=PER_RING) -> List[Base]:
     """Candidates around a target: `rings` radii across the band, `per_ring` angles on each, each
     yawed to face the target."""
@@ -69,10 +81,9 @@ def ring(target_xy, band, rings=RINGS, per_ring=PER_RING) -> List[Base]:
 
 
 def box_targets(box, steps=BOX_STEPS) -> List[Tuple[float, float]]:
-    """Points of a region's <Facts> box (xmin ymin zmin xmax ymax zmax, or xmin ymin xmax ymax):
-    a steps x steps grid over it, ends included."""
-    lo, hi = (box[:2], box[3:5]) if len(box) == 6 else (box[:2], box[2:4])
-    xs, ys = np.linspace(lo[0], hi[0], steps), np.linspace(lo[1], hi[1], steps)
+    """Points of a region's box (xmin xmax ymin ymax, as <Facts> and <Poseregion> write it): a
+    steps x steps grid over it, ends included."""
+    xs, ys = np.linspace(box[0], box[1], steps), np.linspace(box[2], box[3], steps)
     return [(float(x), float(y)) for x in xs for y in ys]
 
 
@@ -86,68 +97,98 @@ def candidates(targets_xy, band, current_xy) -> List[Base]:
     return sorted(pool, key=lambda c: math.dist(c[:2], current_xy[:2]))
 
 
-def kept(pool: Sequence[Base], check: Callable[[Base], Optional[str]], keep=KEEP) -> Tuple[List[Base], List[str]]:
-    """(the first `keep` candidates check passes, in the pool's order; why each refused one was);
-    check answers None for a kept base, else why not."""
-    good, why = [], []
-    for base in pool:
-        problem = check(base)
-        if problem is None:
-            good.append(base)
-            if len(good) == keep:
-                break
-        else:
-            why.append(f"({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): {problem}")
-    return good, why
-
-
-def reach_check(motion, robot, link, controls_for, targets, ik_time) -> Callable[[Base], Optional[str]]:
-    """The check of a base for `kept`: the robot there (controls_for(base) -> (control file,
-    configuration of the arm at that base)) collision-free, and IK of `link` reaching at least one
-    of the target poses (x y z qx qy qz qw), each given ik_time seconds."""
+def reach_check(motion, robot, link, at_base, targets, ik_time) -> Callable[[Base], Optional[str]]:
+    """The check of a candidate base for BaseCache.poses: the robot there (at_base(base) -> (control file, controls),
+    the robot put there) collision-free, and IK of `link` reaching at least one of the target poses
+    targets(base) (x y z qx qy qz qw each), each given ik_time seconds."""
     def check(base):
-        control_file, arm = controls_for(base)
+        control_file, arm = at_base(base)
         motion.use_controls(control_file)
         hit = motion.collision(arm)
         if hit is not None:
             return f"the robot collides there ({hit})"
+        poses = targets(base)
         last = "no target poses"
-        for pose in targets:
+        for pose in poses:
             try:
                 motion.ik(robot, link, pose, arm, ik_time)
                 return None
             except MotionError as e:
                 last = str(e)
-        return f"the arm reaches none of the {len(targets)} target poses (last: {last})"
+        return f"the arm reaches none of the {len(poses)} target poses (last: {last})"
     return check
 
 
 class BaseCache:
-    """The kept base poses per (robot, region), for the run."""
+    """The kept base poses per key ((robot, region, what for)), for the run, found lazily: a Move
+    takes the first, and asks for the next only when the search comes back to it."""
 
     def __init__(self):
-        self._poses: Dict[tuple, List[Base]] = {}
+        self._found: Dict[tuple, List[Base]] = {}
+        self._rest: Dict[tuple, Iterator[Base]] = {}
+        self.refused: Dict[tuple, List[str]] = {}   # why each candidate checked and not kept was
 
-    def poses(self, robot, region, sample: Callable[[], List[Base]]) -> List[Base]:
-        """The region's cached poses, sampled (sample()) the first time; a region none reach is
-        cached too (empty): sampling it again finds the same."""
-        key = (robot, region)
-        if key not in self._poses:
-            self._poses[key] = list(sample())
-        return self._poses[key]
+    def poses(self, key, pool: Callable[[], Sequence[Base]], check: Callable[[Base], Optional[str]], keep=KEEP) -> Iterator[Base]:
+        """The key's kept poses, in order: those found before, then the next candidates of pool()
+        (asked the first time) that check passes, until `keep` are kept; a key none pass stays
+        empty (checking it again finds the same)."""
+        found = self._found.setdefault(key, [])
+        if key not in self._rest:
+            self._rest[key] = iter(pool())
+            self.refused[key] = []
+        k = 0
+        while True:
+            if k < len(found):
+                yield found[k]
+                k += 1
+                continue
+            if len(found) >= keep:
+                return
+            base = next(self._rest[key], None)
+            if base is None:
+                return
+            problem = check(base)
+            if problem is None:
+                found.append(base)
+            else:
+                self.refused[key].append(f"({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): {problem}")
 
 
-def base_controls(console, problem, base_file, base: Base, dirs=(), robot=0) -> List[float]:
+def base_controls(motion, base_file, base: Base, robot=0) -> List[float]:
     """The controls of the base's control file (a Move's <Cont>, base.cntr) putting the robot's root
-    at the base pose: the core's (kautham_console PROBLEM CONTROLS --controls-of --base X Y YAW)."""
-    args = [console, problem, base_file, "--controls-of", "--base", *(f"{v:.6f}" for v in base), "--robot", str(robot)]
-    for d in dirs:
-        args += ["--dir", d]
-    run = subprocess.run(args, capture_output=True, text=True, timeout=60)
-    if run.returncode != 0:
-        raise ConfigError(f"{base_file}: no controls put the base at ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): "
-                          + (run.stderr.strip().splitlines() or [f"kautham_console exit {run.returncode}"])[-1])
-    return [float(v) for v in run.stdout.split()]
+    at the base pose, the core's (the ControlsOf service); base_file is left in use."""
+    motion.use_controls(base_file)
+    controls, differences = motion.controls_of(robot, base=base)
+    if differences:
+        raise MotionError(f"{base_file}: no controls put the base at ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): {differences[-1]}")
+    return controls
+
+
+def moves_base(control_file) -> bool:
+    """Whether a control file's controls move a robot's base (its DOFs X Y Z X1 X2 X3)."""
+    root = etree.parse(control_file).getroot()
+    return any(d.get("name", "").rsplit("/", 1)[-1] in BASE_DOFS for d in root.iterfind("Control/DOF"))
+
+
+def at_base(motion, robot, base_file, control_file, folder, base: Optional[Base] = None) -> Tuple[str, List[float]]:
+    """(control file, controls) of the robot standing at `base` (None: where it stands now), its arm
+    as the base file's <Offset> holds it while the base moves, under control_file: when the base file
+    moves the base and control_file does not, a copy of it with the base there in its <Offset>
+    (with_base, in `folder`). The robot is left there, that control file in use."""
+    if base_file and base_file != control_file and moves_base(base_file) and not moves_base(control_file):
+        if base is None:
+            motion.use_controls(base_file)
+            values, _ = motion.controls_of(robot)
+        else:
+            values = base_controls(motion, base_file, base, robot)
+        motion.place_robots(values)
+        control_file = with_base(control_file, base_file, values, folder)
+    elif base is not None:
+        raise ConfigError(f"{control_file}: a base pose is sampled for the robot, but its base file {base_file or '(none)'} "
+                          "moves no base, or the control file moves the base itself")
+    motion.use_controls(control_file)
+    controls, _ = motion.controls_of(robot)
+    return control_file, controls
 
 
 def _base_dofs(base_file):

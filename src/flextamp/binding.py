@@ -141,10 +141,10 @@ def _shown(pattern: Pattern) -> str:
 
 def _variants(config, handler, action, parameters):
     """handler.variants of the element, its pattern read by its roles; errors at its line. A role
-    whose data the element holds for one value (handler.fixed_roles) must name that value."""
+    whose data the element holds for one value (handler.fixed_for) must name that value."""
     try:
         if set(action.attributes) <= set(handler.roles):
-            for role, why in handler.fixed_roles.items():
+            for role, why in handler.fixed_for(action).items():
                 if not fixed(action.attributes.get(role)):
                     raise ConfigError(f"<{action.tag}> leaves {role} open, and {why}: give {role}=\"...\"")
         return handler.variants(action, element_arguments(action, handler.roles, parameters))

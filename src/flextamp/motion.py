@@ -37,7 +37,8 @@ SERVICES = {
 
 
 OPTIONAL = {"FindLinkIK": srv.FindLinkIK, "GetLinkPose": srv.GetLinkPose, "LeaseScene": srv.LeaseScene,
-            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion, "GetShapes": srv.GetShapes}
+            "Checkpoint": srv.Checkpoint, "Rollback": srv.Rollback, "PlanMotion": srv.PlanMotion, "GetShapes": srv.GetShapes,
+            "ControlsOf": srv.ControlsOf}
 
 
 class MotionServer:
@@ -202,6 +203,19 @@ class MotionServer:
                    "upper": r.joint_limits[2 * k + 1], "value": r.joint_values[k]}
                   for k, (link, kind) in enumerate(zip(r.joint_links, r.joint_types))]
         return from_response(r), joints
+
+    def controls_of(self, robot=0, joints=None, base=None):
+        """(controls of the active control set for the robots' current configuration with the
+        joints (name -> radians or metres) and the robot's base (x, y, yaw) changed, when given;
+        what those controls do not give as asked, one line each). Raises MotionError without ControlsOf."""
+        if not self.has("ControlsOf"):
+            raise MotionError(f"the motion server has no {self._namespace}/ControlsOf, which a configuration left out "
+                              "(<Regioncontrols>, a Move's <Conf>) is computed by")
+        joints = dict(joints or {})
+        x, y, yaw = base if base is not None else (0.0, 0.0, 0.0)
+        r = self._call("ControlsOf", robot=robot, joints=list(joints), values=list(joints.values()), move_base=base is not None,
+                       x=x, y=y, yaw=yaw)
+        return list(r.controls), list(r.differences)
 
     def attach(self, robot, link, name):
         self._call("AttachObstacle2RobotLink", robot=robot, link=link, obs=name)

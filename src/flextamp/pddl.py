@@ -26,3 +26,4 @@ class Domain:
     predicates: Dict[str, int]                              # predicate -> number of arguments
     types: Dict[str, str] = field(default_factory=dict)     # type -> its parent ("" for object)
     initial: List[List[str]] = field(default_factory=list)  # with a problem: its initial atoms, ["in", "redcan", "countera"]
+    objects: List[str] = field(default_factory=list)        # with a problem: its objects and the domain's constants

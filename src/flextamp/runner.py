@@ -18,12 +18,14 @@ every step is tried, not only after a failure.
 """
 import functools
 import random
+import tempfile
 import time
 from dataclasses import dataclass, field
 from typing import Callable, List, Optional
 
 from flextamp import actions
 from flextamp.actions import Step, StepReport
+from flextamp.bases import BaseCache
 from flextamp.binding import bind, bound_steps, role_order, unbound_tags
 from flextamp.config import Config
 from flextamp.errors import BudgetSpent, ConfigError, MotionError, StepFailure, TaskPlanningError
@@ -108,6 +110,21 @@ class TampRunner:
         self._obstacles = None
         self.scene_facts = None          # scene_facts.Merged of <Facts>, once computed
         self._validated = {}             # (handler type, action element) -> the element validated in this run
+        self.steps = []                  # the handlers of the plan being planned, one per step
+        self.bases = BaseCache()         # base poses sampled for a Move without <Conf>
+        self._scratch = None
+
+    @property
+    def scratch(self) -> str:
+        """A folder of this run's own files (control files with a sampled base), removed at exit."""
+        if self._scratch is None:
+            self._scratch = tempfile.TemporaryDirectory(prefix="flextamp-run-")
+        return self._scratch.name
+
+    def base_file(self, robot) -> str:
+        """The control file that moves the robot's base: its <Robot controlfile> of <Initial> ("" without one)."""
+        robots = self.config.robots
+        return robots[robot].control_file if robot < len(robots) else ""
 
     def obstacle(self, ref, where):
         """The Kautham obstacle a configuration names: by name, else by index in the problem's order."""
@@ -182,7 +199,7 @@ class TampRunner:
     @functools.cached_property
     def bound_steps(self) -> List[str]:
         """The ground actions the configuration binds: the only ones the task planner may use."""
-        names = [w for atom in self.domain.initial for w in atom[1:]] + [o.name for o in self.config.objects] \
+        names = self.domain.objects + [w for atom in self.domain.initial for w in atom[1:]] + [o.name for o in self.config.objects] \
             + [r.name for r in self.config.robots]
         return bound_steps(self.config, self.handlers, self.domain.actions, names)
 
@@ -262,6 +279,7 @@ class TampRunner:
         self.deadline = time.monotonic() + self.budget.seconds
         facts, excluded, kept = [], [], 0     # facts: (prefix length, atom text)
         while True:
+            self.steps = steps
             failure = self._search(steps, kept)
             if failure is None:
                 self.plans[-1].outcome = "solved"

@@ -45,7 +45,8 @@ class TaskPlanner:
             raise ConfigError(f"{response.message} (the PDDL {'domain or problem' if problem else 'domain'} named by the configuration)")
         return Domain(actions={a.name: list(zip(a.parameters, a.parameter_types)) for a in response.actions},
                       predicates=dict(zip(response.predicates, response.predicate_arities)),
-                      types=dict(zip(response.types, response.type_parents)), initial=[ground_fact(a) for a in response.init])
+                      types=dict(zip(response.types, response.type_parents)), initial=[ground_fact(a) for a in response.init],
+                      objects=list(response.objects))
 
     def _call(self, name, service, **request):
         try:

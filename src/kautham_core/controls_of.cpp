@@ -21,7 +21,8 @@ struct JointRef {
 
 }  // namespace
 
-ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<std::string, double>>& joints, const std::optional<BasePose>& base) {
+ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<std::string, double>>& joints, const std::optional<BasePose>& base,
+                       const std::vector<RobotState>* around) {
   const ControlSet& set = dofs.controls();
   const std::string file = set.file().empty() ? std::string("the default controls") : set.file();
   auto parameter = [&](int r, int j) { return dofs.robot(r).first_parameter + Parametrisation::kBaseParameters + j; };
@@ -47,9 +48,11 @@ ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<
     return by_name[name].size() == 1 ? name : dofs.robot(r).name + "/" + name;
   };
 
-  // Where the controls' offsets put every robot; the joints and base asked for are set on that.
+  // Where the robots are around, else where the controls' offsets put them; the joints and base
+  // asked for are set on that.
   std::vector<RobotState> wanted;
-  dofs.states_from_parameters(set.offsets(), wanted);
+  if (around) wanted = *around;
+  else dofs.states_from_parameters(set.offsets(), wanted);
   struct Asked {
     JointRef at;
     std::string name;
@@ -79,14 +82,14 @@ ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<
       if (joint.type != JointType::Fixed && joint.mimic.leader < 0 && joint_moved(r, j) && !asked.count(parameter(r, j)))
         missing += (missing.empty() ? "" : ", ") + plain_name(r, j);
     }
-  if (!missing.empty()) throw Error(file + ": its controls move joints not given: " + missing + " (give each NAME=VALUE)");
+  if (!missing.empty() && !around) throw Error(file + ": its controls move joints not given: " + missing + " (give each NAME=VALUE)");
   if (base && (base->robot < 0 || base->robot >= dofs.num_robots()))
     throw Error("--robot " + std::to_string(base->robot) + ": the problem has " + std::to_string(dofs.num_robots()) + " robots");
   for (int r = 0; r < dofs.num_robots(); ++r) {
     const int first = dofs.robot(r).first_parameter;
     bool base_moved = false;
     for (int k = 0; k < Parametrisation::kBaseParameters; ++k) base_moved = base_moved || moved(first + k);
-    if (base_moved && !(base && base->robot == r))
+    if (base_moved && !around && !(base && base->robot == r))
       throw Error(file + ": its controls move the base of " + dofs.robot(r).name + ": give --base X Y YAW" + (r ? " --robot " + std::to_string(r) : ""));
   }
   if (base) {

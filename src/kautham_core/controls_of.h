@@ -27,11 +27,13 @@ struct ControlsOf {
 };
 
 // The controls of dofs' control set for the joints (URDF joint names, ROBOT/JOINT where several
-// robots have one; radians, metres) and the base. Every joint a control moves must be given but
-// mimic followers (they move with their leader: one given is checked). Throws kautham::Error for
-// a joint unknown or that no control moves, a moved joint not given, a moved base not given.
+// robots have one; radians, metres) and the base. Without `around`, every joint a control moves
+// must be given but mimic followers (they move with their leader: one given is checked), and a
+// moved base too; with it (the robots' current configuration, say), what is not given is taken
+// from it. Throws kautham::Error for a joint unknown or that no control moves, a moved joint or
+// base not given.
 ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<std::string, double>>& joints,
-                       const std::optional<BasePose>& base);
+                       const std::optional<BasePose>& base, const std::vector<RobotState>* around = nullptr);
 
 // Each robot's DOFs as a control file names them, with the link index (a configuration's
 // <Link>), the joint and its limits (or "fixed"; a mimic follower's leader), one line each.

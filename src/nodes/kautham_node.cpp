@@ -28,6 +28,7 @@
 #include "flextamp/AddRobot.h"
 #include "flextamp/ClearSampleSet.h"
 #include "flextamp/Connect.h"
+#include "flextamp/ControlsOf.h"
 #include "flextamp/GetNumEdges.h"
 #include "flextamp/GetNumVertices.h"
 #include "flextamp/LoadObstacles.h"
@@ -73,6 +74,7 @@
 #include "flextamp/SetRobControlsNoQuery.h"
 #include "flextamp/SetRobotsConfig.h"
 #include "flextamp/Solve.h"
+#include "controls_of.h"
 #include "pose.h"
 #include "scene_lease.h"
 #include "scene_publisher.h"
@@ -127,14 +129,14 @@ Eigen::Isometry3d requested_pose(const std::vector<float>& values, const char* w
 // The services after which the scene markers, joint states and base tf are published again.
 // The services that change nothing a client has set up (served to anyone while another holds the scene).
 const std::set<std::string> kReadsOnly = {
-    "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
+    "ProblemOpened", "PathDofNames", "ControlsOf", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
     "FindLinkIK", "GetLinkPose", "GetShapes", "GetLastPlanComputationTime", "Connect", "GetNumVertices", "GetNumEdges",
     "GetObstaclesNames", "GetLastError", "LeaseScene", "VisualizeScene", "Checkpoint"};
 // The services that only read the session (const Session calls) and LeaseScene, which must not
 // interleave with a change (Access::Reads); those that read or change only the planner or the
 // solution (Access::Plans). Every other one changes the session (Access::Changes).
 const std::set<std::string> kSharesTheScene = {
-    "ProblemOpened", "PathDofNames", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
+    "ProblemOpened", "PathDofNames", "ControlsOf", "CheckCollision", "GetObstaclePos", "GetRobotPos", "GetRobotHomePos", "FindIK",
     "FindLinkIK", "GetLinkPose", "GetShapes", "Connect", "GetObstaclesNames", "VisualizeScene", "LeaseScene"};
 const std::set<std::string> kUsesThePlanner = {"Solve", "GetPath", "PlanPath", "GetNumVertices", "GetNumEdges", "GetLastPlanComputationTime"};
 const size_t kCallersRemembered = 256;
@@ -463,6 +465,19 @@ class KauthamNode {
       res.pose = floats(kautham::quaternion_of(session_.link_pose(robot, link, config)));
       res.index = link;
       if (!req.obstacle.empty()) res.gap = session_.gripper_gap(robot, link, req.obstacle, config);
+      res.response = true;
+    });
+    serve<ControlsOf>("ControlsOf", [this](const ControlsOf::Request& req, ControlsOf::Response& res) {
+      if (req.joints.size() != req.values.size())
+        throw kautham::Error("joints and values: " + std::to_string(req.joints.size()) + " names, " + std::to_string(req.values.size()) +
+                             " values; one value per joint expected");
+      std::vector<std::pair<std::string, double>> joints;
+      for (size_t k = 0; k < req.joints.size(); ++k) joints.emplace_back(req.joints[k], req.values[k]);
+      std::optional<kautham::BasePose> base;
+      if (req.move_base) base = kautham::BasePose{req.x, req.y, req.yaw, session_.robot(req.robot)};
+      const kautham::ControlsOf answer = kautham::controls_of(session_.scene().parametrisation(), joints, base, &session_.robot_states());
+      res.controls = answer.controls;
+      res.differences = answer.differences;
       res.response = true;
     });
     serve<GetShapes>("GetShapes", [this](const GetShapes::Request& req, GetShapes::Response& res) {

@@ -7,7 +7,8 @@ them as given configurations; instance 4 gives only grasp transforms and a pose 
 world frame, x y z and axis-angle, as the published configurations write it), and the client runs the IK;
 instance 8 does the same for both cans with one Pick, one Place and one Move, for any can;
 instance 9 is instance 4 with no grasp transform and no pose region: grasps from the can's and the
-gripper's geometry, placements on counter B's top.
+gripper's geometry, placements on counter B's top; instance 10 writes no configuration at all: one
+element per action type, the bases sampled where the arm reaches.
 Instances 5-7 (and their variants, the objects shifted along the counters) need what the first
 symbolic plan does not know: each grasp or placement is computed with the obstacles that would
 be in its way moved off the counters, then the scene is set so that they are in the way.
@@ -181,6 +182,7 @@ def main():
          place_xml("REDCAN", "redcan", "COUNTERB", pose_region=POSE_REGION_B)]))
     write_any_can_instance(out, objects)
     write_geometry_instance(out, objects)
+    write_sampled_bases_instance(out, objects)
     for shift, suffix in ((0.0, ""), (-0.1, "b")):
         write_feedback_instances(motion, out, shift, suffix)
     print(f"written: {sorted(p.name for p in out.glob('*.xml'))}")
@@ -209,6 +211,24 @@ def write_geometry_instance(out, objects):
         "the can on counter B's top, within the region's box of Facts.",
         "redcan_a_to_b.pddl", objects,
         [pick_xml("REDCAN", "redcan", "COUNTERA"), MOVE, place_xml("REDCAN", "redcan", "COUNTERB")], SCENE_FACTS))
+
+
+def write_sampled_bases_instance(out, objects):
+    """Instance 10: both cans to counter B with nothing but the problem files, the initial poses and
+    one element per action type (issue 21): no <Regioncontrols> (the Pick and the Place stand where
+    the robot is, under the arm's control file wherever the base stands), no <Conf> (each Move's goal
+    is a base pose sampled for the Pick or Place after it), grasps and placements from geometry, the
+    facts from the scene."""
+    general = [
+        '    <Pick robot="TIAGO">\n      <Rob>0</Rob> <Link>14</Link> <Cont>controls/arm.cntr</Cont>\n    </Pick>',
+        '    <Move robot="TIAGO">\n      <Rob>0</Rob> <Cont>controls/base.cntr</Cont>\n    </Move>',
+        '    <Place robot="TIAGO">\n      <Rob>0</Rob> <Cont>controls/arm.cntr</Cont>\n    </Place>']
+    (out / "10_both_cans_nothing_written.xml").write_text(config_xml(
+        "Instance 10: both cans to counter B, with one element per action type and no configuration written: "
+        "the Pick and the Place stand where the robot is, each Move's goal is a base pose sampled for the step "
+        "after it (the arm reaching the grasps or placements from there), grasps and placements from geometry, "
+        "the facts from the scene.",
+        "both_cans_from_scene.pddl", objects, general, SCENE_FACTS))
 
 
 def arrange(motion, positions):

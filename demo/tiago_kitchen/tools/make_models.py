@@ -235,6 +235,9 @@ def write_controls(folder):
     head = {link: v for link, v in folded.items() if link.startswith("head")}
     for region, pose in REGIONS.items():
         (folder / f"arm_counter{region}.cntr").write_text(controls_xml({**base_parameters(*pose), **head}, arm))
+    # The arm wherever the base stands: a configuration without <Regioncontrols> writes the base's
+    # pose into a copy of it (flextamp.bases).
+    (folder / "arm.cntr").write_text(controls_xml(head, arm))
 
 
 def obstacle_xml(urdf, name, x, y, z, th=0.0):

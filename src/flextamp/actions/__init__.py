@@ -1,7 +1,8 @@
 """Action types: a registry from action tag (the PDDL action's name) to the handler that plans it.
 
 A handler is one class: `roles` (the attribute names bound by name to the PDDL parameters; empty:
-the attributes in document order), `fixed_roles` (those an element may not leave open, and why),
+the attributes in document order), `fixed_roles` (those an element may not leave open, and why;
+`fixed_for(element)` when that depends on what the element gives),
 `validate()` (run for every step of the plan before any motion
 is planned; raise ConfigError with `self.where`) and `plan()` (append the step's paths to
 `self.run.segments`, return a StepReport; raise StepFailure with what was tried), or instead
@@ -76,10 +77,21 @@ class ActionHandler:
         self.where = action.where(run.config.file)
 
     @classmethod
+    def fixed_for(cls, action: Action) -> Dict[str, str]:
+        """The roles this element may not leave open, and why: by default fixed_roles."""
+        return cls.fixed_roles
+
+    @classmethod
     def variants(cls, action: Action, arguments: List[str]) -> List[Tuple[List[str], Action]]:
         """(plan-step arguments, element) for each step the element stands for, given its own
         arguments: by default only that step, as written."""
         return [(arguments, action)]
+
+    def step_roles(self) -> Dict[str, str]:
+        """Role -> the step's argument (robot, object, region, ...)."""
+        from flextamp.binding import role_order   # binding reads the handlers: imported when bound
+        parameters = self.run.domain.actions.get(self.action.kind, [])
+        return dict(zip(role_order(self.roles, parameters, self.where), self.step.arguments))
 
     def validate(self):
         """What the motion server can check before planning: the control file, the robot, and

@@ -1,15 +1,25 @@
 """Move: switch to the move's control file and plan between its two configurations; a Move
-defined only the other way round serves reversed."""
+defined only the other way round serves reversed. Without <Conf>, the Move starts where the robot
+stands and ends at a base pose sampled for the Pick or Place right after it (flextamp.bases): each
+kept base pose is a choice the search may come back to, and the regions may be left open."""
 import dataclasses
 
+from flextamp import bases
 from flextamp.actions import ActionHandler, StepReport, register
-from flextamp.errors import ConfigError, MotionError, StepFailure
+from flextamp.actions.manipulation import Manipulation
+from flextamp.errors import Attempt, ConfigError, MotionError, StepFailure
 from flextamp.taskfile import Segment
+
+REFUSALS_SHOWN = 3   # candidate bases named, with why, when none is kept
 
 
 class Move(ActionHandler):
     roles = ("robot", "region_from", "region_to")
     fixed_roles = {r: "its two configurations are the robot's at two regions" for r in ("region_from", "region_to")}
+
+    @classmethod
+    def fixed_for(cls, action):
+        return cls.fixed_roles if action.confs else {}
 
     @classmethod
     def variants(cls, action, arguments):
@@ -21,9 +31,19 @@ class Move(ActionHandler):
         return forth + [([robot, back, there], dataclasses.replace(action, confs=action.confs[::-1]))]
 
     def validate(self):
-        if len(self.action.confs) != 2:
-            raise ConfigError(f"{self.where}: needs two configurations (two <Conf>, or <InitControls> and <GoalControls>)")
+        a = self.action
+        if len(a.confs) not in (0, 2):
+            raise ConfigError(f"{self.where}: needs two configurations (two <Conf>, or <InitControls> and <GoalControls>), "
+                              "or none: the goal sampled for the Pick or Place after it")
         super().validate()
+        if not a.confs and not bases.moves_base(a.control_file):
+            raise ConfigError(f"{self.where} <Cont>: {a.control_file} moves no base, and a Move without <Conf> samples "
+                              "the base's goal: give the robot's base control file")
+
+    def _segment(self, rows):
+        held = self.run.holding.get(self.action.robot)
+        self.run.segments.append(Segment("Transfer", rows, held.obj, self.action.robot, held.link) if held else Segment("Transit", rows))
+        return f"carrying {held.obj}" if held else "empty-handed"
 
     def plan(self):
         a, motion = self.action, self.run.motion
@@ -31,9 +51,53 @@ class Move(ActionHandler):
             rows, t = motion.path(a.confs[0], a.confs[1], a.control_file)
         except MotionError as e:
             raise StepFailure(self.step.index, self.step.text, [("path", str(e))])
-        held = self.run.holding.get(a.robot)
-        self.run.segments.append(Segment("Transfer", rows, held.obj, a.robot, held.link) if held else Segment("Transit", rows))
-        return StepReport(f"carrying {held.obj}" if held else "empty-handed", t, len(rows))
+        return StepReport(self._segment(rows), t, len(rows))
+
+    def next_manipulation(self) -> Manipulation:
+        """The Pick or Place of this robot right after this step, at the region it moves to."""
+        region = self.step_roles().get("region_to")
+        after = next((s for s in self.run.steps[self.step.index + 1:] if s.action.robot == self.action.robot), None)
+        if isinstance(after, Manipulation) and after.step_roles().get("region") == region:
+            return after
+        raise StepFailure(self.step.index, self.step.text, [("base", (
+            f"{self.where} has no <Conf>, so its goal is sampled for the Pick or Place at {region} right after it, and the "
+            f"step after it is {after.step.text if after else 'none'}: give the Move two <Conf>"))])
+
+    def choices(self):
+        if self.action.confs:
+            yield self.plan()
+            return
+        a, run, motion = self.action, self.run, self.run.motion
+        target = self.next_manipulation()
+        motion.use_controls(a.control_file)
+        start, _ = motion.controls_of(a.robot)
+        here = motion.robot_pose(a.robot)[:2]
+        xy, link, targets = target.base_targets()
+        arm_file = target.action.control_file
+
+        def pool():
+            band = bases.arm_band(motion, a.robot, arm_file, link)
+            return bases.candidates(xy, band, here)
+
+        at_base = lambda base: bases.at_base(motion, a.robot, a.control_file, arm_file, run.scratch, base)  # noqa: E731
+        key = target.sample_key()
+        check = bases.reach_check(motion, a.robot, link, at_base, targets, Manipulation.BASE_IK_TIME)
+        tried = []
+        for base in run.bases.poses(key, pool, check):
+            name = f"base ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f})"
+            try:
+                goal = bases.base_controls(motion, a.control_file, base, a.robot)
+                rows, t = motion.path(start, goal, a.control_file)
+            except MotionError as e:
+                tried.append(Attempt(name, str(e)))
+                continue
+            yield StepReport(f"{name}, {self._segment(rows)}", t, len(rows))
+            tried.append(Attempt(name, "feasible, but the steps after it failed"))
+        refused = run.bases.refused.get(key, [])
+        if not tried:
+            tried = [Attempt("bases", f"no base pose for {target.step.text} among {len(refused)} candidates: "
+                             + "; ".join(refused[:REFUSALS_SHOWN]) + ("; ..." if len(refused) > REFUSALS_SHOWN else ""))]
+        raise StepFailure(self.step.index, self.step.text, tried)
 
 
 register("move", Move)

@@ -51,7 +51,7 @@ class Pick(Manipulation):
             raise ConfigError(f"{self.where}: needs <Obj> (the object) and <Link> (the link it attaches to)")
         _ = self.obj  # an unknown obstacle is a configuration error, found before planning
         try:
-            index = self.run.motion.link_index(a.robot, a.link, a.region_controls)
+            index = self.run.motion.link_index(a.robot, a.link, a.region_controls or [])
         except MotionError as e:
             raise ConfigError(f"{self.where} <Link>{a.link}</Link>: {e}")
         if index is None and isinstance(a.link, str):
@@ -79,19 +79,20 @@ class Pick(Manipulation):
                                                      f"{self.run.config.file}:{a.lines['Gripper']}: <Gripper>")
             else:
                 try:
-                    shapes, joints = self.run.motion.shapes(a.robot, a.link, a.region_controls)
+                    shapes, joints = self.run.motion.shapes(a.robot, a.link, a.region_controls or [])
                 except MotionError as e:
                     raise ConfigError(f"{self.where}: no <Graspconf> or <Grasptransf>, so its grasps are computed from the "
                                       f"geometry of the object and of the gripper of <Link>{a.link}</Link>: {e}") from None
                 self._gripper = gripper_from_robot(shapes, joints, f"{self.where} <Link>{a.link}</Link>")
         return self._gripper
 
-    def generated_transforms(self, object_pose):
-        """(name, the link's pose in the object frame) of the grasps computed from geometry, best first."""
+    def generated_transforms(self, object_pose, base=None):
+        """(name, the link's pose in the object frame) of the grasps computed from geometry, best
+        first for the robot's base at `base` (x y; None: where it stands)."""
         shapes = obstacle_shapes(self.run, self.obj, f"{self.where} <Obj>")
         gripper = self.gripper()
         grasps = ranked(grasp_candidates(shapes, gripper), gripper, matrix(object_pose),
-                        np.vstack([s.hull_points() for s in shapes]), base_xy(self.run, self.action.robot))
+                        np.vstack([s.hull_points() for s in shapes]), base_xy(self.run, self.action.robot) if base is None else base)
         if not grasps:
             raise StepFailure(self.step.index, self.step.text, [("grasps", f"no grasp of '{self.obj}' fits the gripper "
                                                                  f"({gripper.source}, opening {gripper.opening:.3f} m)")])
@@ -144,8 +145,18 @@ class Pick(Manipulation):
                 why, held_transforms[name] = self.grasp_problem(name, controls, object_pose)
             yield (name, None, f"does not hold the object: {why}") if why else (name, controls, None)
 
+    def base_targets(self):
+        object_pose = self.object_pose()
+        given = self.action.grasp_transforms
+        return [object_pose[:2]], self.action.link, lambda base: [t for _, t in gripper_targets(
+            object_pose, (given or self.generated_transforms(object_pose, base[:2]))[:self.BASE_TARGETS])]
+
+    def sample_key(self):
+        return self.action.robot, self.step_roles().get("region"), self.obj
+
     def choices(self):
         a, motion = self.action, self.run.motion
+        self._region = None   # where the robot stands now: the search may have moved it
         measured = {}                            # grasp -> the link's pose in the object frame there
         for name, t, states in self.feasible(self.candidates(measured), "grasp", "Transit", (self.obj, a.link),
                                              lambda: motion.attach(a.robot, a.link, self.obj),

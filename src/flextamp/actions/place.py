@@ -8,9 +8,9 @@ region's <Facts> box: flextamp.placements).
 """
 import numpy as np
 
+from flextamp import bases
 from flextamp.actions import StepReport, register
 from flextamp.actions.manipulation import Manipulation, base_xy, gripper_targets
-from flextamp.binding import role_order
 from flextamp.errors import ConfigError, StepFailure
 from flextamp.geometry import inside_polygon, matrix, obstacle_shapes, transform, world_pose
 from flextamp.placements import footprint, placements, resting_orientations, support_spec, top_face
@@ -31,11 +31,6 @@ class Place(Manipulation):
     def regions(self):
         facts = self.run.config.facts
         return facts.regions if facts else {}
-
-    def step_roles(self):
-        """Role -> the step's argument (robot, object, region)."""
-        parameters = self.run.domain.actions.get(self.action.kind, [])
-        return dict(zip(role_order(self.roles, parameters, self.where), self.step.arguments))
 
     def argument(self, value):
         """A <Support> attribute's value: a variable of the element's attributes is the step's argument there."""
@@ -90,14 +85,15 @@ class Place(Manipulation):
         return [(f"sample {k + 1}", [self.run.random.uniform(xmin, xmax), self.run.random.uniform(ymin, ymax), z] + a.pose_region[5:])
                 for k in range(POSE_REGION_SAMPLES)]
 
-    def generated(self, held):
-        """Stable poses on the support, with the held grasp's IK, in the order they are tried."""
+    def generated(self, held, base=None, support=None):
+        """Stable poses on the support, in the order they are tried for the robot's base at `base`
+        (x y; None: where it stands); support: self.support(), when known."""
         run = self.run
-        surface, box, standing = self.support()
+        surface, box, standing = support or self.support()
         shapes = obstacle_shapes(run, held.obj, self.where)
         state = next((o for o in run.config.objects if run.obstacle(o.kautham, self.where) == held.obj), None)
         upright = matrix(from_axis_angle_pose(state.pose))[:3, :3] if state else np.eye(3)
-        poses = placements(shapes, surface, resting_orientations(shapes, upright), base_xy(run, self.action.robot),
+        poses = placements(shapes, surface, resting_orientations(shapes, upright), base_xy(run, self.action.robot) if base is None else base,
                            matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box, held.reach)
         if not poses:
             raise StepFailure(self.step.index, self.step.text, [("support", f"no room for '{held.obj}' on {surface.what}")])
@@ -120,11 +116,33 @@ class Place(Manipulation):
                    for name, target in gripper_targets(pose, transforms))
         return self.ik_candidates(held.link, targets, GENERATED_IK_TIME if generated else 0)
 
+    def held(self):
+        held = self.run.holding.get(self.action.robot)
+        if held is None:
+            raise StepFailure(self.step.index, self.step.text, [("precondition", f"robot {self.action.robot} holds nothing")])
+        return held
+
+    def base_targets(self):
+        held, a = self.held(), self.action
+        transforms = [(held.grasp, held.transform)] if held.transform else a.grasp_transforms
+        if a.pose or a.pose_region:
+            given = [p for _, p in self.poses()]
+            xy = [a.pose[:2]] if a.pose else bases.box_targets(a.pose_region[:4])
+            poses = lambda base: given   # noqa: E731 - the same wherever the base stands
+        else:
+            support = self.support()
+            surface, box, _ = support
+            xy = bases.box_targets(box) if box is not None else [tuple(surface.polygon.mean(axis=0))]
+            poses = lambda base: [p for _, p in self.generated(held, base[:2], support)]   # noqa: E731
+        return xy, held.link, lambda base: [t for p in poses(base)[:self.BASE_TARGETS] for _, t in gripper_targets(p, transforms)]
+
+    def sample_key(self):
+        return self.action.robot, self.step_roles().get("region"), self.held().obj
+
     def choices(self):
         a, motion = self.action, self.run.motion
-        held = self.run.holding.get(a.robot)
-        if held is None:
-            raise StepFailure(self.step.index, self.step.text, [("precondition", f"robot {a.robot} holds nothing")])
+        self._region = None   # where the robot stands now: the search may have moved it
+        held = self.held()
         for name, t, states in self.feasible(self.candidates(held), "placement", "Transfer", (held.obj, held.link),
                                              lambda: motion.detach(held.obj),
                                              lambda: motion.attach(a.robot, held.link, held.obj)):

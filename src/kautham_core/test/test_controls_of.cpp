@@ -136,3 +136,28 @@ TEST(ControlsOf, UnknownUnmovedAndMissingJointsAndAMovedBaseAreRefused) {
   EXPECT_NE(error_of([&] { controls_of(base, {}, std::nullopt); }).find("its controls move the base of hand: give --base X Y YAW"),
             std::string::npos);
 }
+
+// Around a configuration (the robots' current one, as the ControlsOf service asks): what is not
+// given is kept, so nothing given answers the configuration's own controls.
+TEST(ControlsOf, AroundAConfigurationWhatIsNotGivenIsKept) {
+  Hand hand;
+  const Parametrisation& dofs = hand.scene->parametrisation();
+  const std::vector<RobotState> around = hand.scene->states_at({0.8, 0.3});
+  const ControlsOf same = controls_of(dofs, {}, std::nullopt, &around);
+  EXPECT_NEAR(same.controls[0], 0.8, 1e-12);
+  EXPECT_NEAR(same.controls[1], 0.3, 1e-12);
+  const ControlsOf wrist = controls_of(dofs, {{"wrist_joint", 0}}, std::nullopt, &around);
+  EXPECT_NEAR(wrist.controls[0], 0.5, 1e-12);
+  EXPECT_NEAR(wrist.controls[1], 0.3, 1e-12) << "the fingers as they were";
+
+  // The TIAGo's base moved by its base controls, the arm where the configuration has it.
+  const Scene kitchen(read_problem(demo_file("tiago_kitchen_base.xml")));
+  const std::vector<RobotState> standing = kitchen.states_at({0.4, 0.6, 0.1});
+  const ControlsOf moved = controls_of(kitchen.parametrisation(), {}, BasePose{0.9, -0.2, 1.0, 0}, &standing);
+  EXPECT_EQ(moved.differences, std::vector<std::string>{}) << lines(moved.differences);
+  const RobotState there = kitchen.states_at(moved.controls)[0];
+  EXPECT_NEAR(there.root.translation().x(), 0.9, 1e-9);
+  EXPECT_NEAR(there.root.translation().y(), -0.2, 1e-9);
+  EXPECT_NEAR(Eigen::AngleAxisd(there.root.linear()).angle(), 1.0, 1e-9);
+  EXPECT_EQ(there.joints, standing[0].joints);
+}

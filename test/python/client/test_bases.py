@@ -2,6 +2,7 @@
 reaches a target from 0.45 to 0.75 m of the base when the base faces it, and whose robot collides
 with a wall at y > 1.2."""
 import math
+import subprocess
 from pathlib import Path
 
 import pytest
@@ -72,16 +73,22 @@ def test_candidates_nearest_to_the_current_base_first():
 
 
 def test_box_targets_cover_the_region():
-    points = bases.box_targets([1.8, 0.2, 0.85, 2.2, 0.8, 1.2])
+    points = bases.box_targets([1.8, 2.2, 0.2, 0.8])
     assert len(points) == 9 and (2.0, 0.5) in points
     assert min(points) == (1.8, 0.2) and max(points) == (2.2, 0.8)
+
+
+def kept(pool, check, key="counterA"):
+    """(the poses the cache keeps, why the others checked were refused)."""
+    cache = bases.BaseCache()
+    good = list(cache.poses(key, lambda: pool, check))
+    return good, cache.refused[key]
 
 
 def test_kept_bases_reach_and_are_free():
     motion = ReachingMotion()
     pool = bases.candidates([CAN[:2]], bases.reach_band(LINKS), (1.0, 0.0))
-    check = bases.reach_check(motion, 0, 15, controls_for, [CAN], 0.5)
-    good, why = bases.kept(pool, check)
+    good, why = kept(pool, bases.reach_check(motion, 0, 15, controls_for, lambda base: [CAN], 0.5))
     # the first KEEP of the pool (nearest to the current base first) within the arm's band and free
     fit = [c for c in pool if 0.45 <= math.dist(c[:2], CAN[:2]) <= 0.75 and c[1] <= 1.2]
     assert len(fit) > bases.KEEP and good == fit[:bases.KEEP]
@@ -93,7 +100,7 @@ def test_none_kept_when_nothing_reaches():
     motion = ReachingMotion()
     far = (5.0, 5.0, 0.9, 0, 0, 0, 1)   # a target far from every candidate
     pool = bases.candidates([CAN[:2]], bases.reach_band(LINKS), (1.0, 0.0))
-    good, why = bases.kept(pool, bases.reach_check(motion, 0, 15, controls_for, [far], 0.5))
+    good, why = kept(pool, bases.reach_check(motion, 0, 15, controls_for, lambda base: [far], 0.5))
     assert good == [] and len(why) == len(pool)
     assert "the arm reaches none of the 1 target poses (last: FindLinkIK: no configuration" in why[0]
 
@@ -101,30 +108,46 @@ def test_none_kept_when_nothing_reaches():
 def test_wall_candidates_refused_for_collision():
     motion = ReachingMotion()
     wall_side = [(2.0, 1.1, -math.pi / 2), (2.0, 1.3, -math.pi / 2)]
-    good, why = bases.kept(wall_side, bases.reach_check(motion, 0, 15, controls_for, [(2.0, 0.5, 0.9, 0, 0, 0, 1)], 0.5))
+    good, why = kept(wall_side, bases.reach_check(motion, 0, 15, controls_for, lambda base: [(2.0, 0.5, 0.9, 0, 0, 0, 1)], 0.5))
     assert good == [(2.0, 1.1, -math.pi / 2)]
     assert why == ["(2.000, 1.300, yaw -1.57): the robot collides there (tiago collides with wall)"]
 
 
-def test_cache_samples_a_region_once():
-    cache, sampled = bases.BaseCache(), []
+def test_targets_are_asked_for_each_base():
+    motion, asked = ReachingMotion(), []
 
-    def sample(result):
-        def run():
-            sampled.append(result)
-            return result
-        return run
-
-    a = cache.poses(0, "counterA", sample([(1.0, 0.0, 0.0)]))
-    assert cache.poses(0, "counterA", sample([(9.0, 9.0, 0.0)])) == a == [(1.0, 0.0, 0.0)]
-    assert cache.poses(0, "counterB", sample([])) == []
-    assert cache.poses(0, "counterB", sample([(2.0, 0.0, 0.0)])) == []   # none reach: not sampled again
-    assert cache.poses(1, "counterA", sample([(3.0, 0.0, 0.0)])) == [(3.0, 0.0, 0.0)]   # per robot
-    assert len(sampled) == 3
+    def targets(base):
+        asked.append(base)
+        return [CAN]
+    wall_side = [(2.0, 1.3, -math.pi / 2), (2.0, 1.1, -math.pi / 2)]
+    kept(wall_side, bases.reach_check(motion, 0, 15, controls_for, targets, 0.5))
+    assert asked == [(2.0, 1.1, -math.pi / 2)]   # not for a base that collides
 
 
-# The base pose into control files, by the core (kautham_console --controls-of --base), on the
-# kitchen demo: its arm file for counter A has the base at (0.25, 0, yaw 0) in its <Offset>.
+def test_cache_finds_lazily_and_once():
+    motion = ReachingMotion()
+    cache, pools = bases.BaseCache(), []
+    pool = bases.candidates([CAN[:2]], bases.reach_band(LINKS), (1.0, 0.0))
+
+    def sample():
+        pools.append(1)
+        return pool
+    check = bases.reach_check(motion, 0, 15, controls_for, lambda base: [CAN], 0.5)
+    first = next(cache.poses((0, "COUNTERA", "redcan"), sample, check))
+    iks = motion.iks
+    assert iks == len(cache.refused[(0, "COUNTERA", "redcan")]) + 1   # only up to the first kept
+    again = list(cache.poses((0, "COUNTERA", "redcan"), sample, check))
+    assert again[0] == first and len(again) == bases.KEEP and pools == [1]
+    assert list(cache.poses((0, "COUNTERA", "redcan"), sample, check)) == again and motion.iks > iks
+    iks = motion.iks
+    list(cache.poses((0, "COUNTERA", "redcan"), sample, check))
+    assert motion.iks == iks   # all found: nothing checked again
+    assert list(cache.poses((0, "COUNTERB", "redcan"), lambda: [], check)) == []
+    assert list(cache.poses((1, "COUNTERA", "redcan"), lambda: [(3.0, 0.0, 0.0)], lambda b: None)) == [(3.0, 0.0, 0.0)]   # per robot
+
+
+# The base pose into control files, by the core (kautham_console --controls-of --base, as the
+# ControlsOf service computes them), on the kitchen demo: its arm file for counter A has the base at (0.25, 0, yaw 0) in its <Offset>.
 KITCHEN = Path(__file__).resolve().parents[3] / "demo/tiago_kitchen"
 PROBLEM, BASE_FILE, ARM_FILE = KITCHEN / "tiago_kitchen_base.xml", KITCHEN / "controls/base.cntr", KITCHEN / "controls/arm_counterA.cntr"
 
@@ -133,16 +156,22 @@ def console():
     return find_node("flextamp", "kautham_console")[0]
 
 
+def console_controls(base):
+    run = subprocess.run([console(), str(PROBLEM), str(BASE_FILE), "--controls-of", "--base", *map(str, base)],
+                         capture_output=True, text=True, timeout=60, check=True)
+    return [float(v) for v in run.stdout.split()]
+
+
 def offsets(path):
     return {d.get("name"): float(d.get("value")) for d in etree.parse(str(path)).getroot().iterfind("Offset/DOF")}
 
 
 def test_the_demo_arm_file_rewritten_from_the_core(tmp_path):
     before = ARM_FILE.read_bytes()
-    values = bases.base_controls(console(), PROBLEM, BASE_FILE, (0.25, 0.0, 0.0))
+    values = console_controls((0.25, 0.0, 0.0))
     copy = bases.with_base(str(ARM_FILE), str(BASE_FILE), values, str(tmp_path))
     assert offsets(copy) == pytest.approx(offsets(ARM_FILE), abs=1e-6)   # the demo's own base pose
-    moved = bases.with_base(str(ARM_FILE), str(BASE_FILE), bases.base_controls(console(), PROBLEM, BASE_FILE, (1.0, 0.5, math.pi / 2)),
+    moved = bases.with_base(str(ARM_FILE), str(BASE_FILE), console_controls((1.0, 0.5, math.pi / 2)),
                             str(tmp_path))
     got = offsets(moved)
     assert (got["tiago/X"], got["tiago/Y"], got["tiago/X3"]) == pytest.approx((0.666667, 0.583333, 0.25), abs=1e-6)
@@ -154,9 +183,22 @@ def test_the_demo_arm_file_rewritten_from_the_core(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted({Path(copy).name, Path(moved).name})   # no temporary left
 
 
-def test_a_base_out_of_reach_is_refused_by_the_core():
-    with pytest.raises(ConfigError, match=r"base.cntr: no controls put the base at \(100.000, 0.000, yaw 0.00\): .*outside what its Limits"):
-        bases.base_controls(console(), PROBLEM, BASE_FILE, (100.0, 0.0, 0.0))
+class AnsweringMotion(FakeMotion):
+    """ControlsOf answers as the core: the base's controls, or a difference beyond the Limits."""
+
+    def controls_of(self, robot=0, joints=None, base=None):
+        self.calls.append(("controls_of", self.current, base))
+        if base[0] > 3:
+            return [1.0, 0.5, 0.0], ["the base: asked x y yaw 100 0 0, outside what its Limits and controls reach"]
+        return [0.5, 0.5, 0.0], []
+
+
+def test_a_base_out_of_reach_is_refused():
+    motion = AnsweringMotion()
+    assert bases.base_controls(motion, "base.cntr", (1.0, 0.0, 0.0)) == [0.5, 0.5, 0.0]
+    with pytest.raises(MotionError, match=r"base.cntr: no controls put the base at \(100.000, 0.000, yaw 0.00\): .*outside what its Limits"):
+        bases.base_controls(motion, "base.cntr", (100.0, 0.0, 0.0))
+    assert [c[1] for c in motion.calls] == ["base.cntr", "base.cntr"]   # asked under the base file
 
 
 def test_a_base_control_of_two_dofs_is_refused(tmp_path):

@@ -62,9 +62,21 @@ def test_two_elements_for_one_step_are_ambiguous(tmp_path):
 
 def test_a_region_left_open_is_named(tmp_path):
     for region in ('', ' region="?R"'):
-        c = config(tmp_path, f'<Pick robot="T" object="O"{region}>{GEOMETRY}</Pick>')
+        c = config(tmp_path, f'<Pick robot="T" object="O"{region}>{GEOMETRY}<Regioncontrols>0.5</Regioncontrols></Pick>')
         with pytest.raises(ConfigError, match=r"c.xml:5: <Pick> leaves region open, and <Cont> and <Regioncontrols> are the robot's at one region"):
             bind(c, "PICK T O R", HANDLERS, {})
+        c = config(tmp_path, f'<Move robot="T"{region.replace("region", "region_to")}>{GEOMETRY}<Conf>0.5</Conf><Conf>0.6</Conf></Move>')
+        with pytest.raises(ConfigError, match=r"c.xml:5: <Move> leaves region_from open, and its two configurations are"):
+            bind(c, "MOVE T A B", HANDLERS, {})
+
+
+def test_a_region_left_open_without_its_configurations(tmp_path):
+    # Without <Regioncontrols> a Pick stands where the robot is; without <Conf> a Move's goal is
+    # sampled: one element serves every region.
+    c = config(tmp_path, f'<Pick robot="T" object="O">{GEOMETRY}</Pick>', f'<Move robot="T">{GEOMETRY}</Move>')
+    for step, tag in (("PICK T O R", "Pick"), ("PICK T O S", "Pick"), ("MOVE T R S", "Move")):
+        action, handler = bind(c, step, HANDLERS, {})
+        assert action.tag == tag
 
 
 def test_a_domain_with_other_arity_is_an_error(tmp_path):
