@@ -98,12 +98,12 @@ def _yaw(angle):
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
 
 
-def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None, reach=None) -> List[tuple]:
+def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None, reach=None, limit=None) -> List[tuple]:
     """(name, world pose x y z qx qy qz qw) of the object resting on the surface, in the order they
     are tried. held: the gripper's link in the object's frame (4x4) or None; others: (x y, radius)
     of what already stands on the surface; box: xmin xmax ymin ymax the positions keep to; reach:
     how far from the base the arm held the object when it took it (positions at that distance
-    first; None: nearest the base first). The
+    first; None: nearest the base first); limit: at most this many, the first (None: every one). The
     object's footprint keeps within the face; on a face too small for that (a block on a block of
     its size), its centre of volume does."""
     points, centre = np.vstack([s.hull_points() for s in shapes]), centre_of_volume(shapes)
@@ -119,9 +119,11 @@ def placements(shapes, surface: Surface, orientations, base_xy, held, others, rn
     drawn = drawn[np.argsort(distance if reach is None else np.abs(distance - reach))]
     within, over = [], []   # footprint within the face; only the centre of volume over it
     for k, rest in enumerate(orientations):   # the face it stood on everywhere first
+        if limit is not None and len(within) >= limit:
+            break
         wrist = rest @ held[:3, 3] if held is not None else np.zeros(3)
         for xy in drawn:
-            if len(within) >= SAMPLES * len(YAWS) * (k + 1):
+            if len(within) >= (SAMPLES * len(YAWS) * (k + 1) if limit is None else limit):
                 break
             towards_robot = math.atan2(*(base - xy)[::-1])
             facing = towards_robot - math.atan2(wrist[1], wrist[0]) if np.linalg.norm(wrist[:2]) > 1e-3 else 0.0

@@ -39,7 +39,9 @@ from flextamp.replay import replay
 from flextamp.taskfile import Segment, read_task
 
 PKG = rospkg.RosPack().get_path("flextamp")
-CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")))
+# By instance number: 1_ first, 10_ after 9_.
+CONFIGS = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/*.xml")),
+                 key=lambda c: (int(re.match(r"\d+", os.path.basename(c)).group()), os.path.basename(c)))
 PAPER_KIND = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/[1-4]_*.xml")))  # with published copies
 PUBLISHED = os.path.join(PKG, "test/data/published/demos/tamp_configs")
 INSPECT_CONFIG = os.path.join(PKG, "test/data/configs/inspect_redcan.xml")
@@ -57,6 +59,9 @@ STEP = 0.02  # largest change of any value between consecutive configurations
 # reaches from the fixed base configuration of the region (the base is not chosen for the object).
 SHIFT_SEEDS = (1, 2, 3)
 SHIFT, CLEARANCE, DRAWS = 0.08, 0.02, 200
+# Instance 10 chooses its bases for the objects: they are moved up to 25 cm along the counter (its
+# y) as well, as far as the glass standing on it leaves room for the fingers.
+ALONG_THE_COUNTER = (SHIFT, 0.25)
 
 
 def run_client(config, out, *options, file_size_limit=None):
@@ -190,6 +195,24 @@ class ClientErrorTests:
                  r"bad.xml:\d+: <Regioncontrols> of .*bad.xml:\d+: <Pick .*>: the robot's configuration at the region is in collision: "
                  r"tiago/arm_3_link collides with counterA", planned=False)
 
+    def test_a_move_without_conf_before_a_step_with_its_own_base_is_refused(self):
+        """Issue 21, item 3: a Move's goal is sampled only for a Pick or Place that stands where the
+        robot is; the Place after it gives <Regioncontrols>."""
+        self.bad(lambda t: re.sub(r"\s*<Conf>[^<]*</Conf>", "", t),
+                 r"bad.xml:\d+: <Move .*> has no <Conf>, so its goal is sampled for a Pick or Place at COUNTERB right after "
+                 r"it that stands where the robot is, and .*bad.xml:\d+: <Place .*>, after it, gives <Regioncontrols>: a base of "
+                 r"its own \(step 2, MOVE TIAGO COUNTERA COUNTERB\): give the Move two <Conf>")
+
+    def test_a_move_without_conf_must_move_the_base(self):
+        self.bad(lambda t: re.sub(r"\s*<Conf>[^<]*</Conf>", "", t).replace("<Cont>controls/base.cntr</Cont>", "<Cont>controls/arm.cntr</Cont>"),
+                 r"bad.xml:\d+: <Move .*> <Cont>: .*arm.cntr moves no base, and a Move without <Conf> samples the base's goal",
+                 planned=False)
+
+    def test_grasp_configurations_without_region_controls_are_refused(self):
+        self.bad(lambda t: re.sub(r"\s*<Regioncontrols>[^<]*</Regioncontrols>", "", t, count=1),
+                 r"bad.xml:\d+: <Graspconf> of .*<Pick .*>: grasp configurations are the arm's at one base: give "
+                 r"<Regioncontrols> with them", planned=False)
+
     def test_out_in_a_missing_folder_or_naming_a_directory_is_found_before_planning(self):
         self.bad(lambda t: t, r"--out .*nowhere/task.xml: the folder .*nowhere does not exist", out="nowhere/task.xml", planned=False)
         self.bad(lambda t: t, r"--out .*: is a directory", out=".", planned=False)
@@ -317,9 +340,9 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
         rospy.init_node("test_tamp_demo")
         cls.motion = MotionServer()
 
-    def shifted(self, config_file, seed, folder):
+    def shifted(self, config_file, seed, folder, shift=SHIFT):
         """A copy in folder of the configuration, every <Initial> object moved by a seeded random
-        offset and turn (SHIFT, CLEARANCE): (its path, object -> the new pose as written). The
+        offset (up to shift along x and y: one value, or one for each) and turn, CLEARANCE from the others: (its path, object -> the new pose as written). The
         counter is the highest top face (the scene's collision geometry) under the object, the box its
         <Facts> region holding the object, what stands there every obstacle whose bottom is on the
         face, at its new pose once moved."""
@@ -341,7 +364,7 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
             standing = [footprint(shapes[n], world[n]) for n in names if n != o.kautham and n != face.what
                         and abs(transform(world[n], points[n])[:, 2].min() - face.z) < CLEARANCE]
             for _ in range(DRAWS):
-                dx, dy = rng.uniform(-SHIFT, SHIFT, 2)
+                dx, dy = rng.uniform(-np.asarray(shift), np.asarray(shift), 2)
                 turn = np.eye(4)
                 turn[:3, :3] = matrix([0, 0, 0, *quaternion_from_axis_angle(0, 0, 1, rng.uniform(-math.pi, math.pi))])[:3, :3]
                 m = turn @ world[o.kautham]
@@ -354,7 +377,7 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
                         and all(np.linalg.norm(centre - c) >= radius + r + CLEARANCE for c, r in standing)):
                     break
             else:
-                self.fail(f"seed {seed}: no room for {o.name} within {SHIFT} m of {o.pose[:2]} on {face.what}")
+                self.fail(f"seed {seed}: no room for {o.name} within {shift} m of {o.pose[:2]} on {face.what}")
             world[o.kautham] = m
             pose = pose7(m)
             written[o.name] = pose[:3] + axis_angle_from_quaternion(*pose[3:])
@@ -366,12 +389,12 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
         doc.write(copy, xml_declaration=True, encoding="utf-8")
         return copy, written
 
-    def shifted_runs(self, config_file, stacked=None):
+    def shifted_runs(self, config_file, stacked=None, shift=SHIFT):
         """Issue 21: the configuration planned and its task file re-checked with the objects moved,
         for each seed; the task file starts from the moved poses."""
         with tempfile.TemporaryDirectory() as tmp:
             for seed in SHIFT_SEEDS:
-                copy, written = self.shifted(config_file, seed, tmp)
+                copy, written = self.shifted(config_file, seed, tmp, shift)
                 out = os.path.join(tmp, f"task{seed}.xml")
                 result = run_client(copy, out)
                 self.assertEqual(result.returncode, 0, f"seed {seed}, objects at {written}:\n{result.stdout}{result.stderr}")
@@ -695,6 +718,19 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
         """Issue 21: the red and green cans moved at random on counter A (three seeds): the grasps
         computed from the can where it now stands, the task file re-checked."""
         self.shifted_runs(next(c for c in CONFIGS if os.path.basename(c).startswith("9_")))
+
+    def test_instance_10_nothing_written_but_one_element_per_action(self):
+        """Issue 21, item 3: no <Regioncontrols> and no <Conf>: each Move's goal is a base pose
+        sampled where the arm reaches the grasps or placements of the step after it, the Pick and
+        the Place stand there; the task file passes the re-check."""
+        out, _ = self.instance(10)
+        for k, move in ((2, "COUNTERA COUNTERB"), (4, "COUNTERB COUNTERA"), (6, "COUNTERA COUNTERB")):
+            self.assertRegex(out, rf"\[{k}/7\] MOVE TIAGO {move}: base \(-?[\d.]+, -?[\d.]+, yaw -?[\d.]+\), ")
+
+    def test_instance_10_with_the_cans_moved_along_counter_a(self):
+        """Issue 21: both cans moved at random on counter A, up to 25 cm along it (three seeds): the
+        bases are sampled for where they now stand."""
+        self.shifted_runs(next(c for c in CONFIGS if os.path.basename(c).startswith("10_")), shift=ALONG_THE_COUNTER)
 
     def test_stacking_with_the_cans_moved_at_random(self):
         self.shifted_runs(STACK_CONFIG, stacked={"GREENCAN": "REDCAN"})

@@ -54,14 +54,21 @@ class Move(ActionHandler):
         return StepReport(self._segment(rows), t, len(rows))
 
     def next_manipulation(self) -> Manipulation:
-        """The Pick or Place of this robot right after this step, at the region it moves to."""
+        """The Pick or Place of this robot right after this step, at the region it moves to, that
+        stands where the robot is (no <Regioncontrols>): what the goal is sampled for. Else a
+        ConfigError: the element needs its <Conf>."""
         region = self.step_roles().get("region_to")
         after = next((s for s in self.run.steps[self.step.index + 1:] if s.action.robot == self.action.robot), None)
-        if isinstance(after, Manipulation) and after.step_roles().get("region") == region:
-            return after
-        raise StepFailure(self.step.index, self.step.text, [("base", (
-            f"{self.where} has no <Conf>, so its goal is sampled for the Pick or Place at {region} right after it, and the "
-            f"step after it is {after.step.text if after else 'none'}: give the Move two <Conf>"))])
+        why = None
+        if not (isinstance(after, Manipulation) and after.step_roles().get("region") == region):
+            why = f"the step after it is {after.step.text if after else 'none'}"
+        elif after.action.region_controls is not None:
+            why = f"{after.where}, after it, gives <Regioncontrols>: a base of its own"
+        if why:
+            raise ConfigError(f"{self.where} has no <Conf>, so its goal is sampled for a Pick or Place at {region} right "
+                              f"after it that stands where the robot is, and {why} (step {self.step.index + 1}, "
+                              f"{self.step.text}): give the Move two <Conf>")
+        return after
 
     def choices(self):
         if self.action.confs:
