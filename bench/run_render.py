@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Render benchmark (issue 25, item 13): render_task.py's wall time, peak memory and snapshot
-size on the heavy-mesh arm's 4-step task (test/data/heavy_arm/make_heavy_arm.py: visual meshes of
+size on the heavy-mesh arm's 4-step task (demo/arm_table/tools/make_models.py: visual meshes of
 about 120,000 triangles, coarse collision meshes) and on the kitchen demo's first task, this
 build's renderer side by side with a baseline one (a kautham_snapshot binary and the
 flextamp/render.py it went with, kept aside from an earlier build) in the same run.
@@ -69,7 +69,7 @@ def main():
     lines = ["| task | renderer | wall s | peak MB | snapshot JSON MB |", "| --- | --- | --- | --- | --- |"]
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
-        made = subprocess.run([sys.executable, ROOT / "test/data/heavy_arm/make_heavy_arm.py", tmp / "arm"], check=True,
+        made = subprocess.run([sys.executable, ROOT / "demo/arm_table/tools/make_models.py", tmp / "arm"], check=True,
                               capture_output=True, text=True).stdout
         triangles = made.split("visual triangles: ")[1].strip()
         tasks = [(f"heavy-mesh arm, 4 steps ({triangles} visual triangles)", tmp / "arm/heavy_arm_blocks.xml", tmp / "arm/heavy_arm_task.xml"),

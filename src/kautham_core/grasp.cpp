@@ -34,7 +34,13 @@ std::optional<Eigen::Vector3d> fingers_middle(const RobotModel& model, int link,
   for (int l = 0; l < static_cast<int>(model.links.size()); ++l) {
     if (model.links[l].type != JointType::Prismatic || !model.is_descendant(l, link)) continue;
     ++fingers;
-    for (const Shape& s : model.links[l].shapes) sum += (link_poses[l] * s.origin).translation(), ++points;
+    for (const Shape& s : model.links[l].shapes) {
+      // The centre of the shape's box: a finger mesh's vertices often lie far from its origin (at
+      // the finger's joint), its pad at the other end.
+      Eigen::AlignedBox3d box;
+      for (const Eigen::Vector3d& point : hull_points(s)) box.extend(point);
+      sum += link_poses[l] * s.origin * box.center(), ++points;
+    }
     if (model.links[l].shapes.empty()) sum += link_poses[l].translation(), ++points;
   }
   if (fingers < 2) return std::nullopt;

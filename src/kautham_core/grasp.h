@@ -14,8 +14,8 @@ namespace kautham {
 Eigen::AlignedBox3d obstacle_extent(const Scene& scene, int obstacle);
 
 // The point between a parallel gripper's fingers (the links below `link` moved by prismatic joints,
-// at least two): the mean of their shapes' origins (a finger without shapes: its frame), with the
-// robot's links at `link_poses`. None for any other gripper.
+// at least two): the mean of the centres of their shapes' boxes (a finger without shapes: its
+// frame), with the robot's links at `link_poses`. None for any other gripper.
 std::optional<Eigen::Vector3d> fingers_middle(const RobotModel& model, int link, const std::vector<Eigen::Isometry3d>& link_poses);
 
 // How far the gripper of `link` (the link and every link below it: the fingers) is from the

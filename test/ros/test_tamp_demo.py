@@ -46,11 +46,13 @@ PAPER_KIND = sorted(glob.glob(os.path.join(PKG, "demo/tiago_kitchen/configs/[1-4
 PUBLISHED = os.path.join(PKG, "test/data/published/demos/tamp_configs")
 INSPECT_CONFIG = os.path.join(PKG, "test/data/configs/inspect_redcan.xml")
 STACK_CONFIG = os.path.join(PKG, "test/data/configs/stack_cans.xml")
+# The second robot: an arm on a table stacking three blocks (demo/arm_table).
+TOWER_CONFIG = os.path.join(PKG, "demo/arm_table/configs/stack_tower.xml")
+TOWER_ACTIONS = ("--actions", os.path.join(PKG, "demo/arm_table/actions.py"))
 CLIENT = [find_node("flextamp", "tamp_client.py")[0]]  # the first found: install space before the sources
 # Where the PDDL locations are in the kitchen: x, y ranges of the counter tops, and their height.
 REGIONS = {"COUNTERA": ((0.7, 1.3), (-0.6, 0.6)), "COUNTERB": ((-0.6, 0.6), (1.3, 1.9))}
 COUNTER_TOP = 0.9
-CAN_HEIGHT, CAN_RADIUS = 0.11, 0.03   # the kitchen's cans (models/can.urdf), their frame at the middle of the bottom
 RESTING = 0.003                       # m: the most a placed object may stand above what it rests on
 STEP = 0.02  # largest change of any value between consecutive configurations
 # The objects moved at random (issue 21): each seed moves every object by up to SHIFT along x and y
@@ -273,7 +275,8 @@ class TaskFileChecks:
     def check_task_file(self, config_file, task_file, dirs=(), stacked=None):
         """Replays the task file (flextamp.replay, as play_task.py): continuity, step size,
         collisions (carried objects attached), and the objects' final places against the PDDL goal;
-        stacked: object -> the can it ends resting on instead of the counter top."""
+        stacked: object -> the can it ends resting on instead of the counter top; an (on TOP BELOW)
+        goal: TOP rests on BELOW."""
         config = read_config(config_file, dirs)
         objects, segments = read_task(task_file)
         for k, s in enumerate(segments):
@@ -304,15 +307,19 @@ class TaskFileChecks:
                 self.assertAlmostEqual(z, COUNTER_TOP, delta=0.03, msg=f"{obj} does not stand on {place}")
                 continue
             self.assert_rests_on(kautham, kautham_names[below])
+        for top, below in re.findall(r"\(on\s+(\w+)\s+(\w+)\)", goal, re.I):
+            self.assert_rests_on(kautham_names[top.upper()], kautham_names[below.upper()])
 
     def assert_held(self, segment, row):
         """The object a Transfer carries is between the gripper's fingers where it takes it: the
-        point halfway between the fingers (the links of the prismatic joints below the segment's
-        link) is within the object's extent, its collision geometry's box in its own frame."""
+        point halfway between the fingers (the centres of the boxes of the geometry of the links of
+        the prismatic joints below the segment's link) is within the object's extent, its collision
+        geometry's box in its own frame."""
         shapes, joints = self.motion.shapes(segment.robot, segment.link, row)
         fingers = {j["link"] for j in joints if j["type"] == "prismatic"}
         link = matrix(self.motion.link_pose(segment.robot, segment.link, row))   # x y z qx qy qz qw
-        middle = np.mean([transform(link, s.pose[:3, 3]) for s in shapes if s.link in fingers], axis=0)
+        pads = [s.hull_points() for s in shapes if s.link in fingers]   # in the link's frame
+        middle = np.mean([transform(link, (p.min(axis=0) + p.max(axis=0)) / 2) for p in pads], axis=0)
         obj = matrix(from_axis_angle_pose(self.motion.object_pose(segment.obj)))
         local = transform(np.linalg.inv(obj), middle)
         extent = np.vstack([s.hull_points() for s in self.motion.shapes(-1, segment.obj)[0]])
@@ -321,17 +328,23 @@ class TaskFileChecks:
                         f"outside its extent {np.round(extent.min(axis=0), 3)} .. {np.round(extent.max(axis=0), 3)}")
 
     def assert_rests_on(self, kautham, below):
-        """The can `kautham` stands upright on the top of the can `below`: its bottom on that top
-        (touching it, not in it) and its axis through it."""
-        poses = {name: self.motion.object_pose(name) for name in (kautham, below)}
-        for name, pose in poses.items():
+        """The object `kautham` stands upright on the top of the object `below`: its lowest point
+        on the highest of `below` (touching it, not in it, their collision geometry where the
+        motion server has them) and its centre over that top's extent."""
+        extent = {}
+        for name in (kautham, below):
+            pose = self.motion.object_pose(name)
             qx, qy, _, _ = quaternion_from_axis_angle(*pose[3:7])
             self.assertLess(2 * (qx * qx + qy * qy), 1 - math.cos(math.radians(1)), f"{name} is not upright: {pose}")
-        (x, y, z), (bx, by, bz) = poses[kautham][:3], poses[below][:3]
-        gap = z - (bz + CAN_HEIGHT)
+            points = np.vstack([s.hull_points() for s in self.motion.shapes(-1, name)[0]])
+            extent[name] = transform(matrix(from_axis_angle_pose(pose)), points)
+        top, under = extent[kautham], extent[below]
+        gap = top[:, 2].min() - under[:, 2].max()
         self.assertGreaterEqual(gap, -1e-6, f"{kautham} is {-gap * 1000:.2f} mm into {below}")
         self.assertLessEqual(gap, RESTING, f"{kautham} is {gap * 1000:.2f} mm above {below}: not resting on it")
-        self.assertLess(math.hypot(x - bx, y - by), CAN_RADIUS, f"{kautham}'s axis is off {below}'s top")
+        centre = top[:, :2].mean(axis=0)
+        self.assertTrue(np.all(centre >= under[:, :2].min(axis=0)) and np.all(centre <= under[:, :2].max(axis=0)),
+                        f"{kautham}'s centre {np.round(centre, 3)} is off {below}'s top")
 
 
 class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
@@ -389,14 +402,14 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
         doc.write(copy, xml_declaration=True, encoding="utf-8")
         return copy, written
 
-    def shifted_runs(self, config_file, stacked=None, shift=SHIFT):
+    def shifted_runs(self, config_file, stacked=None, shift=SHIFT, options=()):
         """Issue 21: the configuration planned and its task file re-checked with the objects moved,
         for each seed; the task file starts from the moved poses."""
         with tempfile.TemporaryDirectory() as tmp:
             for seed in SHIFT_SEEDS:
                 copy, written = self.shifted(config_file, seed, tmp, shift)
                 out = os.path.join(tmp, f"task{seed}.xml")
-                result = run_client(copy, out)
+                result = run_client(copy, out, *options)
                 self.assertEqual(result.returncode, 0, f"seed {seed}, objects at {written}:\n{result.stdout}{result.stderr}")
                 objects, _ = read_task(out)
                 config = read_config(copy)
@@ -731,6 +744,21 @@ class TampDemoTest(ClientErrorTests, TaskFileChecks, unittest.TestCase):
         """Issue 21: both cans moved at random on counter A, up to 25 cm along it (three seeds): the
         bases are sampled for where they now stand."""
         self.shifted_runs(next(c for c in CONFIGS if os.path.basename(c).startswith("10_")), shift=ALONG_THE_COUNTER)
+
+    def test_the_arm_on_a_table_stacks_its_blocks_into_a_tower(self):
+        """Issue 21: the second robot, with no grasp, placement or base written: the task file passes
+        the re-check and each block rests on the one the goal puts it on."""
+        with tempfile.TemporaryDirectory() as tmp:
+            out = os.path.join(tmp, "task.xml")
+            result = run_client(TOWER_CONFIG, out, *TOWER_ACTIONS)
+            self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
+            self.assertIn("from the scene: (IN RED TABLE) (IN BLUE TABLE) (IN GREEN TABLE) (CLEAR RED) (CLEAR BLUE) "
+                          "(CLEAR GREEN) (HANDEMPTY)", result.stdout)
+            self.assertRegex(result.stdout, r"STACK ARM GREEN RED: placement 'on block_red \d+.* with grasp box")
+            self.check_task_file(TOWER_CONFIG, out)
+
+    def test_the_tower_with_the_blocks_moved_at_random(self):
+        self.shifted_runs(TOWER_CONFIG, options=TOWER_ACTIONS)
 
     def test_stacking_with_the_cans_moved_at_random(self):
         self.shifted_runs(STACK_CONFIG, stacked={"GREENCAN": "REDCAN"})

@@ -73,3 +73,25 @@ TEST(Grasp, ANamedObstacleOrLinkThatIsNotThereIsRefused) {
   EXPECT_THROW(session.gripper_gap(0, kToolLink, "bluecan", kLateral), Error);
   EXPECT_THROW(session.gripper_gap(0, 99, "redcan", kLateral), Error);
 }
+
+// The arm on a table (demo/arm_table): each finger a capsule mesh from its joint to its pad, the
+// mesh's origin at the joint. The point between the fingers is between the pads (the centres of
+// the meshes' boxes, 2.25 cm beyond the origins along the hand's z), not between the joints.
+TEST(Grasp, FingerMeshesAreMeasuredAtTheirPadsNotAtTheirOrigins) {
+  Session session;
+  session.open(std::string(FLEXTAMP_SOURCE_DIR) + "/demo/arm_table/heavy_arm_blocks.xml", {});
+  const RobotModel& arm = session.scene().robot(0);
+  const int hand = arm.link_index("hand");
+  const std::vector<double> ready = {0.5, 0.277343, 0.5, 0.238441, 0.5, 0.421353, 0.635471, 0.875};
+  std::vector<Eigen::Isometry3d> poses;
+  for (int l = 0; l < static_cast<int>(arm.links.size()); ++l) poses.push_back(session.link_pose(0, l, ready));
+  const Eigen::Vector3d in_hand = poses[hand].inverse() * *fingers_middle(arm, hand, poses);
+  EXPECT_NEAR(in_hand.x(), 0, 1e-9);
+  EXPECT_NEAR(in_hand.y(), 0, 1e-9);
+  EXPECT_NEAR(in_hand.z(), 0.0584 + 0.0225, 1e-4);
+  // A 5 cm block centred 3.5 cm behind the pads' middle (toward the palm): the joints' middle is
+  // inside it, the pads' middle 1 cm beyond its face.
+  const Eigen::Vector3d behind = poses[hand] * (in_hand - Eigen::Vector3d(0, 0, 0.035));
+  session.set_obstacle_pose("block_red", at(behind.x(), behind.y(), behind.z()));
+  EXPECT_NEAR(session.gripper_gap(0, hand, "block_red", ready), 0.01, 1e-3);
+}

@@ -90,7 +90,7 @@ def test_what_the_controls_cannot_give_is_said():
 def test_a_mimic_follower_moves_with_its_leader(tmp_path):
     """The heavy arm's second finger mimics the first (docs/own_robot.md): it needs no value, and
     one that contradicts its leader is said."""
-    made = subprocess.run([sys.executable, ROOT / "test/data/heavy_arm/make_heavy_arm.py", tmp_path], capture_output=True, text=True, timeout=120)
+    made = subprocess.run([sys.executable, ROOT / "demo/arm_table/tools/make_models.py", tmp_path], capture_output=True, text=True, timeout=120)
     assert made.returncode == 0, made.stderr
     problem = tmp_path / "heavy_arm_blocks.xml"
     listed = controls_of(problem, "--list")

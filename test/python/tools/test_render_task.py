@@ -1,5 +1,5 @@
 """render_task.py, installed (issue 25, item 13): a 4-step task of a robot whose visual meshes hold
-about 120,000 triangles (test/data/heavy_arm/make_heavy_arm.py, written at test time) is drawn in
+about 120,000 triangles (demo/arm_table/tools/make_models.py, written at test time) is drawn in
 under 10 s and 200 MB, from its collision geometry in its URDF materials' colours, the camera
 framing the scene; and the decimation keeps the shape of what it thins."""
 import resource
@@ -17,7 +17,7 @@ sys.path.insert(0, str(ROOT / "src"))
 from flextamp.render import STORYBOARD_SIZE, decimated  # noqa: E402
 
 RENDER = find_node("flextamp", "render_task.py")[0]   # the first found: install space before the sources
-MAKE = ROOT / "test/data/heavy_arm/make_heavy_arm.py"
+MAKE = ROOT / "demo/arm_table/tools/make_models.py"
 BACKGROUND = (250, 250, 247)
 
 
