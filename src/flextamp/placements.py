@@ -19,7 +19,7 @@ checks, the object attached, then take the first feasible one.
 """
 import math
 from dataclasses import dataclass
-from typing import Dict, List, Optional
+from typing import Dict, Iterator, List, Optional
 
 import numpy as np
 
@@ -98,32 +98,30 @@ def _yaw(angle):
     return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1.0]])
 
 
-def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None, reach=None, limit=None) -> List[tuple]:
+def placements(shapes, surface: Surface, orientations, base_xy, held, others, rng, box=None, reach=None) -> Iterator[tuple]:
     """(name, world pose x y z qx qy qz qw) of the object resting on the surface, in the order they
-    are tried. held: the gripper's link in the object's frame (4x4) or None; others: (x y, radius)
-    of what already stands on the surface; box: xmin xmax ymin ymax the positions keep to; reach:
-    how far from the base the arm held the object when it took it (positions at that distance
-    first; None: nearest the base first); limit: at most this many, the first (None: every one). The
-    object's footprint keeps within the face; on a face too small for that (a block on a block of
-    its size), its centre of volume does."""
+    are tried, found as they are asked for. held: the gripper's link in the object's frame (4x4) or
+    None; others: (x y, radius) of what already stands on the surface; box: xmin xmax ymin ymax the
+    positions keep to; reach: how far from the base the arm held the object when it took it
+    (positions at that distance first; None: nearest the base first). The object's footprint keeps
+    within the face; on a face too small for that (a block on a block of its size), its centre of
+    volume does: those come, centred first, when none keeps within."""
     points, centre = np.vstack([s.hull_points() for s in shapes]), centre_of_volume(shapes)
     lo, hi = surface.polygon.min(axis=0), surface.polygon.max(axis=0)
     if box is not None:
         lo, hi = np.maximum(lo, [box[0], box[2]]), np.minimum(hi, [box[1], box[3]])
     if np.any(hi <= lo):
-        return []
+        return
     drawn = lo + rng.random((DRAWS, 2)) * (hi - lo)
     drawn = drawn[inside_polygon(surface.polygon, drawn)]
     base = np.asarray(base_xy[:2])
     distance = np.linalg.norm(drawn - base, axis=1)
     drawn = drawn[np.argsort(distance if reach is None else np.abs(distance - reach))]
-    within, over = [], []   # footprint within the face; only the centre of volume over it
+    within, over = 0, []   # how many kept within the face; those only with the centre of volume over it
     for k, rest in enumerate(orientations):   # the face it stood on everywhere first
-        if limit is not None and len(within) >= limit:
-            break
         wrist = rest @ held[:3, 3] if held is not None else np.zeros(3)
         for xy in drawn:
-            if len(within) >= (SAMPLES * len(YAWS) * (k + 1) if limit is None else limit):
+            if within >= SAMPLES * len(YAWS) * (k + 1):
                 break
             towards_robot = math.atan2(*(base - xy)[::-1])
             facing = towards_robot - math.atan2(wrist[1], wrist[0]) if np.linalg.norm(wrist[:2]) > 1e-3 else 0.0
@@ -138,13 +136,16 @@ def placements(shapes, surface: Surface, orientations, base_xy, held, others, rn
                 m[:3, 3] = [xy[0], xy[1], surface.z - placed[:, 2].min() + GAP]
                 suffix = (f" face {k + 1}" if k else "") + (f" yaw {math.degrees(turn):+.0f}" if turn else "")
                 if inside_polygon(surface.polygon, placed).all():
-                    within.append((suffix, pose7(m)))
-                elif inside_polygon(surface.polygon, (rotation @ centre)[None] + [xy[0], xy[1], 0])[0]:
+                    within += 1   # numbered in the order they are tried
+                    yield f"on {surface.what} {within}{suffix}", pose7(m)
+                elif not within and inside_polygon(surface.polygon, (rotation @ centre)[None] + [xy[0], xy[1], 0])[0]:
                     over.append((suffix, pose7(m)))
+    if within:
+        return
     middle = surface.polygon.mean(axis=0)   # over a small face: centred first
     over.sort(key=lambda o: np.linalg.norm(np.array(o[1][:2]) - middle))
-    # Numbered in the order they are tried.
-    return [(f"on {surface.what} {n + 1}{suffix}", pose) for n, (suffix, pose) in enumerate(within or over[:SAMPLES * len(YAWS)])]
+    for n, (suffix, pose) in enumerate(over[:SAMPLES * len(YAWS)]):
+        yield f"on {surface.what} {n + 1}{suffix}", pose
 
 
 def footprint(shapes, world):

@@ -6,6 +6,8 @@ pose being <Pose>, else poses sampled in <Poseregion>, both in the world frame (
 configurations write them), else stable poses on a support surface (<Support>, or the step's
 region's <Facts> box: flextamp.placements).
 """
+import itertools
+
 import numpy as np
 
 from flextamp import bases
@@ -85,19 +87,20 @@ class Place(Manipulation):
         return [(f"sample {k + 1}", [self.run.random.uniform(xmin, xmax), self.run.random.uniform(ymin, ymax), z] + a.pose_region[5:])
                 for k in range(POSE_REGION_SAMPLES)]
 
-    def generated(self, held, base=None, support=None, limit=None):
+    def generated(self, held, base=None, support=None):
         """Stable poses on the support, in the order they are tried for the robot's base at `base`
-        (x y; None: where it stands), the first `limit` (None: all); support: self.support(), when known."""
+        (x y; None: where it stands), found as they are asked for; support: self.support(), when known."""
         run = self.run
         surface, box, standing = support or self.support()
         shapes = obstacle_shapes(run, held.obj, self.where)
         state = next((o for o in run.config.objects if run.obstacle(o.kautham, self.where) == held.obj), None)
         upright = matrix(from_axis_angle_pose(state.pose))[:3, :3] if state else np.eye(3)
         poses = placements(shapes, surface, resting_orientations(shapes, upright), base_xy(run, self.action.robot) if base is None else base,
-                           matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box, held.reach, limit)
-        if not poses:
+                           matrix(held.transform), standing, np.random.default_rng(run.random.randrange(2 ** 32)), box, held.reach)
+        first = next(poses, None)
+        if first is None:
             raise StepFailure(self.step.index, self.step.text, [("support", f"no room for '{held.obj}' on {surface.what}")])
-        return poses
+        return itertools.chain([first], poses)
 
     def candidates(self, held):
         a = self.action
@@ -133,7 +136,7 @@ class Place(Manipulation):
             support = self.support()
             surface, box, _ = support
             xy = bases.box_targets(box) if box is not None else [tuple(surface.polygon.mean(axis=0))]
-            poses = lambda base: [p for _, p in self.generated(held, base[:2], support, self.BASE_TARGETS)]   # noqa: E731
+            poses = lambda base: [p for _, p in itertools.islice(self.generated(held, base[:2], support), self.BASE_TARGETS)]  # noqa: E731
         return xy, held.link, lambda base: [t for p in poses(base)[:self.BASE_TARGETS] for _, t in gripper_targets(p, transforms)]
 
     def sample_key(self):

@@ -159,8 +159,8 @@ def test_placements_rest_on_the_counter_top_within_its_face_clear_of_what_stands
     assert np.allclose(sorted(surface.polygon[:, 0]), [-0.6, -0.6, 0.6, 0.6]) and np.allclose(sorted(surface.polygon[:, 1]), [1.3, 1.3, 1.9, 1.9])
     glass = ((0.3, 1.45), 0.035)
     held = box_pose(-0.175, 0, 0.08)   # a lateral grasp's link, beside the can
-    found = placements.placements(CAN, surface, placements.resting_orientations(CAN, np.eye(3)), [0.0, 0.8], held, [glass],
-                                  np.random.default_rng(1))
+    found = list(placements.placements(CAN, surface, placements.resting_orientations(CAN, np.eye(3)), [0.0, 0.8], held, [glass],
+                                       np.random.default_rng(1)))
     assert len(found) >= 30
     for name, pose in found:
         lowest, footprint = lowest_and_footprint(CAN, pose)
@@ -189,7 +189,7 @@ def test_stacking_on_a_block_where_it_stands_now():
     below = box_pose(0.5, 0.1, 0.78, 0.3)   # at its run-time pose, turned
     surface = placements.top_face(block, below, "blockB")
     assert surface.z == pytest.approx(0.83)
-    found = placements.placements(block, surface, [np.eye(3)], [0.0, 0.0], None, [], np.random.default_rng(0))
+    found = list(placements.placements(block, surface, [np.eye(3)], [0.0, 0.0], None, [], np.random.default_rng(0)))
     assert found
     for name, pose in found:
         lowest, footprint = lowest_and_footprint(block, pose)
@@ -201,4 +201,4 @@ def test_stacking_on_a_block_where_it_stands_now():
 
 def test_a_region_box_off_the_support_gives_no_placement():
     surface = placements.top_face(COUNTER, COUNTER_WORLD, "counterB")
-    assert placements.placements(CAN, surface, [np.eye(3)], [0, 0], None, [], np.random.default_rng(0), box=[0.7, 1.3, -0.6, 0.6]) == []
+    assert list(placements.placements(CAN, surface, [np.eye(3)], [0, 0], None, [], np.random.default_rng(0), box=[0.7, 1.3, -0.6, 0.6])) == []
