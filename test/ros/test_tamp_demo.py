@@ -210,6 +210,14 @@ class ClientErrorTests:
                  r"bad.xml:\d+: <Move .*> <Cont>: .*arm.cntr moves no base, and a Move without <Conf> samples the base's goal",
                  planned=False)
 
+    def test_an_element_an_action_type_would_ignore_is_refused(self):
+        self.bad(lambda t: t.replace("<Cont>controls/arm_counterA.cntr</Cont>", '<Cont>controls/arm_counterA.cntr</Cont><Support obstacle="counterB"/>', 1),
+                 r"bad.xml:\d+: <Support> of .*<Pick .*>: a Pick takes the object where it stands; <Support> says what a Place puts it on",
+                 planned=False)
+        self.bad(lambda t: t.replace("<Cont>controls/arm_counterB.cntr</Cont>",
+                                     '<Cont>controls/arm_counterB.cntr</Cont><Gripper opening="0.1" depth="0.1" width="0.05">0 0 0 0 0 0 1</Gripper>', 1),
+                 r"bad.xml:\d+: <Gripper> of .*<Place .*>: a Place holds the object as the Pick took it", planned=False)
+
     def test_grasp_configurations_without_region_controls_are_refused(self):
         self.bad(lambda t: re.sub(r"\s*<Regioncontrols>[^<]*</Regioncontrols>", "", t, count=1),
                  r"bad.xml:\d+: <Graspconf> of .*<Pick .*>: grasp configurations are the arm's at one base: give "

@@ -71,6 +71,7 @@ class Step:
 class ActionHandler:
     roles: tuple = ()
     fixed_roles: Dict[str, str] = {}   # role -> why an element must name it (its data holds for one value)
+    not_read: Dict[str, str] = {}      # child element -> why this action type refuses it (it would be ignored)
 
     def __init__(self, run, step: Step, action: Action):
         self.run, self.step, self.action = run, step, action
@@ -97,6 +98,9 @@ class ActionHandler:
         """What the motion server can check before planning: the control file, the robot, and
         that every control vector fits the control set."""
         a, motion = self.action, self.run.motion
+        for tag, why in self.not_read.items():
+            if tag in a.lines:
+                raise ConfigError(f"{self.run.config.file}:{a.lines[tag]}: <{tag}> of {self.where}: {why}")
         try:
             motion.robot_pose(a.robot)
         except MotionError as e:

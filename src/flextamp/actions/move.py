@@ -14,6 +14,8 @@ REFUSALS_SHOWN = 3   # candidate bases named, with why, when none is kept
 
 
 class Move(ActionHandler):
+    not_read = {"Gripper": "a Move grasps nothing; <Gripper> belongs to the Pick",
+                "Support": "a Move puts nothing down; <Support> belongs to the Place"}
     roles = ("robot", "region_from", "region_to")
     fixed_roles = {r: "its two configurations are the robot's at two regions" for r in ("region_from", "region_to")}
 

@@ -36,6 +36,7 @@ GENERATED_IK_TIME = 0.5
 
 
 class Pick(Manipulation):
+    not_read = {"Support": "a Pick takes the object where it stands; <Support> says what a Place puts it on"}
     _gripper = None
     _transforms = {}   # grasp name -> the link's pose in the object frame, of the grasps tried by transform
     _object_xy = None  # where the object stood when its grasps were tried

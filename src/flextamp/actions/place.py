@@ -24,6 +24,7 @@ STANDS_ON = 0.02          # m: an obstacle whose lowest point is this near the s
 
 
 class Place(Manipulation):
+    not_read = {"Gripper": "a Place holds the object as the Pick took it; <Gripper> belongs to the Pick"}
     def validate(self):
         super().validate()
         a = self.action
