@@ -55,7 +55,7 @@ def reach_band(link_positions: Sequence[Sequence[float]]) -> Tuple[float, float]
 def arm_band(motion, robot, arm_file, link) -> Tuple[float, float]:
     """reach_band of the arm that an arm control file moves: the robot's root, then the links its
     controls move up to `link` (index order: parents first), then the link, where they are now."""
-    root = etree.parse(arm_file).getroot()
+    root = _read(arm_file)
     names = {d.get("name", "").split("/", 1)[-1] for d in root.iterfind("Control/DOF")} - BASE_DOFS
     moved = {motion.link_index(robot, name, []) for name in names}
     chain = sorted(i for i in moved if i is not None and i < link) + [link]
@@ -98,9 +98,9 @@ def candidates(targets_xy, band, current_xy) -> List[Base]:
 
 
 def reach_check(motion, robot, link, at_base, targets, ik_time) -> Callable[[Base], Optional[str]]:
-    """The check of a candidate base for BaseCache.poses: the robot there (at_base(base) -> (control file, controls),
-    the robot put there) collision-free, and IK of `link` reaching at least one of the target poses
-    targets(base) (x y z qx qy qz qw each), each given ik_time seconds."""
+    """The check of a candidate base for BaseCache.poses: the robot there (at_base(base) -> (control
+    file, controls), the robot put there) collision-free, and IK of `link` reaching at least one of
+    the target poses targets(base) (x y z qx qy qz qw each), each given ik_time seconds."""
     def check(base):
         control_file, arm = at_base(base)
         motion.use_controls(control_file)
@@ -164,9 +164,18 @@ def base_controls(motion, base_file, base: Base, robot=0) -> List[float]:
     return controls
 
 
+def _read(control_file):
+    """The root of a control file the client reads (a base pose is written into it, or it is told
+    whether it moves the base), or a ConfigError saying why it cannot."""
+    try:
+        return etree.parse(control_file).getroot()
+    except (OSError, etree.XMLSyntaxError) as e:
+        raise ConfigError(f"{control_file}: the client reads this control file (the base is chosen for the step): {e}") from None
+
+
 def moves_base(control_file) -> bool:
     """Whether a control file's controls move a robot's base (its DOFs X Y Z X1 X2 X3)."""
-    root = etree.parse(control_file).getroot()
+    root = _read(control_file)
     return any(d.get("name", "").rsplit("/", 1)[-1] in BASE_DOFS for d in root.iterfind("Control/DOF"))
 
 
@@ -194,7 +203,7 @@ def at_base(motion, robot, base_file, control_file, folder, base: Optional[Base]
 def _base_dofs(base_file):
     """The DOF each control of the base's control file moves: one DOF, coefficient 1 and no offset,
     so that the control's value is the DOF's value in another file's <Offset>."""
-    root = etree.parse(base_file).getroot()
+    root = _read(base_file)
     offset = {d.get("name") for d in root.iterfind("Offset/DOF")}
     dofs = []
     for control in root.iterfind("Control"):
@@ -214,7 +223,7 @@ def with_base(control_file, base_file, values, folder) -> str:
     dofs = _base_dofs(base_file)
     if len(dofs) != len(values):
         raise ConfigError(f"{base_file}: {len(dofs)} controls, {len(values)} values given")
-    tree = etree.parse(control_file)
+    tree = _read(control_file).getroottree()
     offset = tree.getroot().find("Offset")
     if offset is None:
         offset = etree.Element("Offset")

@@ -94,6 +94,12 @@ class ActionHandler:
         parameters = self.run.domain.actions.get(self.action.kind, [])
         return dict(zip(role_order(self.roles, parameters, self.where), self.step.arguments))
 
+    def needs_controls_of(self, what):
+        """A ConfigError unless the motion server computes controls (ControlsOf), which `what` left out needs."""
+        if not self.run.motion.has("ControlsOf"):
+            raise ConfigError(f"{self.where}: no {what}, so the robot's configuration is computed by the motion server's "
+                              f"ControlsOf, which it does not offer (Kautham's own server): give {what}")
+
     def validate(self):
         """What the motion server can check before planning: the control file, the robot, and
         that every control vector fits the control set."""

@@ -38,6 +38,8 @@ class Move(ActionHandler):
             raise ConfigError(f"{self.where}: needs two configurations (two <Conf>, or <InitControls> and <GoalControls>), "
                               "or none: the goal sampled for the Pick or Place after it")
         super().validate()
+        if not a.confs:
+            self.needs_controls_of("<Conf>")
         if not a.confs and not bases.moves_base(a.control_file):
             raise ConfigError(f"{self.where} <Cont>: {a.control_file} moves no base, and a Move without <Conf> samples "
                               "the base's goal: give the robot's base control file")

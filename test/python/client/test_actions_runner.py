@@ -287,3 +287,18 @@ def test_link_by_name_attaches_by_its_index(tmp_path):
     motion = FakeMotion()
     runner(write(tmp_path, pick(link="arm_tool_link")), ["PICK TIAGO REDCAN COUNTERA"], motion).run()
     assert ("attach", 0, 15, "redcan") in motion.calls
+
+
+def test_a_configuration_left_out_needs_a_server_that_computes_controls(tmp_path):
+    """Issue 21, item 3: without <Regioncontrols> (or a Move's <Conf>) the configuration is the
+    server's ControlsOf; Kautham's own server has none: a configuration error before any motion."""
+    without = write(tmp_path, PICK.format(obj="redcan", rob=0, link=15, grasp='<Grasptransf grasp="top">0 0 0.2 0 0 0 1</Grasptransf>')
+                    .replace("<Regioncontrols>0.1 0.2</Regioncontrols>", ""))
+    motion = FakeMotion()
+    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Pick .*>: no <Regioncontrols>, so the robot's configuration is computed by the "
+                                          r"motion server's ControlsOf, which it does not offer"):
+        runner(without, ["PICK TIAGO REDCAN COUNTERA"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
+    move = write(tmp_path, pick(), extra='<Move robot="TIAGO"><Rob>0</Rob><Cont>base.cntr</Cont></Move>')
+    with pytest.raises(ConfigError, match=r"c.xml:\d+: <Move robot=\"TIAGO\">: no <Conf>, so the robot's configuration"):
+        runner(move, ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB"], FakeMotion()).run()

@@ -207,3 +207,12 @@ def test_a_base_control_of_two_dofs_is_refused(tmp_path):
                                                      '<DOF name="tiago/Y" value="1"/>\n    <DOF name="tiago/X3" value="0.5"/>'))
     with pytest.raises(ConfigError, match=r"coupled.cntr:\d+: <Control name=\"Y\">: a base pose is written"):
         bases.with_base(str(ARM_FILE), str(coupled), [0.5, 0.5, 0.0], str(tmp_path))
+
+
+def test_a_control_file_the_client_cannot_read_is_named(tmp_path):
+    with pytest.raises(ConfigError, match=r"nowhere.cntr: the client reads this control file \(the base is chosen for the step\)"):
+        bases.moves_base(str(tmp_path / "nowhere.cntr"))
+    broken = tmp_path / "broken.cntr"
+    broken.write_text("<ControlSet><Control>")
+    with pytest.raises(ConfigError, match=r"broken.cntr: the client reads this control file"):
+        bases.with_base(str(broken), str(BASE_FILE), [0.5, 0.5, 0.0], str(tmp_path))
