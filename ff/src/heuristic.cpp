@@ -34,6 +34,25 @@ RelaxedPlanHeuristic::RelaxedPlanHeuristic(const GroundTask& task) : task_(task)
     add_begin_.push_back(static_cast<int>(add_.size()));
     del_begin_.push_back(static_cast<int>(del_.size()));
   };
+  // Sizes first (preconditions at most, before duplicates are dropped): the arrays are the
+  // heuristic's memory.
+  size_t num_units = 0, num_pre = 0, num_add = 0, num_del = 0;
+  for (const GroundAction& action : task.actions) {
+    num_units += 1;
+    num_pre += action.pre.size();
+    for (const GroundEffect& e : action.effects) {
+      if (!e.condition.empty()) {
+        num_units += 1;
+        num_pre += action.pre.size() + e.condition.size();
+      }
+      num_add += e.add.size();
+      num_del += e.del.size();
+    }
+  }
+  for (auto* v : {&unit_action_, &pre_begin_, &add_begin_, &del_begin_}) v->reserve(num_units + 1);
+  pre_.reserve(num_pre);
+  add_.reserve(num_add);
+  del_.reserve(num_del);
   base_unit_.reserve(task.actions.size());
   std::vector<int> adds, dels, needs;
   for (int a = 0; a < static_cast<int>(task.actions.size()); ++a) {

@@ -288,4 +288,51 @@ inline CraftTask chained_craft_task(int real_raw, int chain, int traps, int slac
   return t;
 }
 
+// Telescopes slewing between any two of many targets (issue 23, item 3: Satellite p33's shape, 15
+// satellites turning between 255 directions, 975,375 of its 978,536 ground actions): each
+// telescope has one camera, powered on and calibrated on its own target, that images in one of
+// two bands. Nearly all ground actions are slews, each with the one fluent precondition of
+// pointing where it slews from.
+inline const std::string kObservatoryDomain = R"(
+(define (domain observatory) (:requirements :strips :typing)
+ (:types telescope camera target band)
+ (:predicates (mounted ?c - camera ?s - telescope) (images ?c - camera ?b - band)
+              (calibrates-on ?c - camera ?t - target) (pointing ?s - telescope ?t - target)
+              (power-free ?s - telescope) (powered ?c - camera) (calibrated ?c - camera)
+              (imaged ?t - target ?b - band))
+ (:action slew :parameters (?s - telescope ?to ?from - target)
+   :precondition (pointing ?s ?from)
+   :effect (and (pointing ?s ?to) (not (pointing ?s ?from))))
+ (:action power-on :parameters (?c - camera ?s - telescope)
+   :precondition (and (mounted ?c ?s) (power-free ?s))
+   :effect (and (powered ?c) (not (calibrated ?c)) (not (power-free ?s))))
+ (:action calibrate :parameters (?s - telescope ?c - camera ?t - target)
+   :precondition (and (mounted ?c ?s) (calibrates-on ?c ?t) (pointing ?s ?t) (powered ?c))
+   :effect (calibrated ?c))
+ (:action take-image :parameters (?s - telescope ?t - target ?c - camera ?b - band)
+   :precondition (and (mounted ?c ?s) (images ?c ?b) (calibrated ?c) (pointing ?s ?t))
+   :effect (imaged ?t ?b)))
+)";
+// telescopes, each with camera c<i> in band i % 2, targets t0..t<targets - 1>, and images of
+// `images` targets spread over them, in both bands alternately.
+inline std::string observatory_problem(int telescopes, int targets, int images) {
+  std::string objects, init, goal;
+  for (int i = 0; i < telescopes; ++i) objects += " s" + std::to_string(i);
+  objects += " - telescope";
+  for (int i = 0; i < telescopes; ++i) objects += " c" + std::to_string(i);
+  objects += " - camera";
+  for (int t = 0; t < targets; ++t) objects += " t" + std::to_string(t);
+  objects += " - target visible infrared - band";
+  for (int i = 0; i < telescopes; ++i) {
+    const std::string s = "s" + std::to_string(i), c = "c" + std::to_string(i);
+    init += " (mounted " + c + " " + s + ") (power-free " + s + ") (images " + c + (i % 2 ? " infrared)" : " visible)") +
+            " (calibrates-on " + c + " t" + std::to_string((7 * i + 3) % targets) + ") (pointing " + s + " t" +
+            std::to_string((5 * i) % targets) + ")";
+  }
+  for (int k = 0; k < images; ++k)
+    goal += " (imaged t" + std::to_string((37 * k + 11) % targets) + (k % 2 ? " infrared)" : " visible)");
+  return "(define (problem sky) (:domain observatory) (:objects" + objects + ") (:init" + init + ") (:goal (and" + goal +
+         ")))";
+}
+
 }  // namespace ff::test

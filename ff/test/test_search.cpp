@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <ctime>
+#include <malloc.h>
+#include <memory>
 
 #include "ff/pddl.h"
 #include "ff/task.h"
@@ -35,6 +38,54 @@ TEST(Heuristic, CorridorChainValueAndHelpfulActions) {
   ASSERT_EQ(e.preferred.size(), 1u);
   EXPECT_EQ(f.name(e.preferred[0]), "MOVE R1 R2");
   ASSERT_EQ(e.applicable.size(), 1u);
+}
+
+namespace {
+
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+size_t heap_bytes() {
+  const struct mallinfo2 m = mallinfo2();
+  return m.uordblks + m.hblkhd;  // small blocks in use + mmap'd blocks
+}
+
+}  // namespace
+
+TEST(Heuristic, ManySingleFluentPreconditionActionsAreCheapToEvaluate) {
+  // Issue 23, item 3: Satellite p33 (978,536 ground actions, nearly all turns of one fluent
+  // precondition) ran out of 60 s at goal distance 94 of 483, 30 ms an evaluation, with each
+  // unit's facts in three vectors of its own; with flat arrays, and the adds of single-precondition
+  // units read per fact in one pass, it is solved in 4 s. Here 6 telescopes slew between 150
+  // targets.
+  const std::string problem = test::observatory_problem(6, 150, 60);
+  const pddl::Task lifted = pddl::parse(test::kObservatoryDomain, "d", problem, "p");
+  const double ground_start = thread_cpu_seconds();
+  const GroundTask task = ground(lifted);
+  const double ground_seconds = thread_cpu_seconds() - ground_start;
+  const long slews = std::count_if(task.actions.begin(), task.actions.end(),
+                                   [](const GroundAction& a) { return a.name.rfind("SLEW ", 0) == 0; });
+  ASSERT_EQ(slews, 6 * 150 * 150);  // slewing to where it points is one too
+  const std::vector<Word> init = initial_state(task, state_words(task.facts.size()));
+  const size_t heap_start = heap_bytes();
+  auto h = std::make_unique<RelaxedPlanHeuristic>(task);
+  const double bytes_per_action = static_cast<double>(heap_bytes() - heap_start) / static_cast<double>(task.actions.size());
+  // Flat: 64 bytes an action; with three vectors of its own per unit, 218.
+  EXPECT_LT(bytes_per_action, 100) << "heuristic heap bytes per ground action";
+  Evaluation e;
+  const int evaluations = 300;
+  const double start = thread_cpu_seconds();
+  for (int i = 0; i < evaluations; ++i) h->evaluate(init.data(), task.goal, {}, e);
+  const double evaluation_seconds = thread_cpu_seconds() - start;
+  EXPECT_EQ(e.applicable.size(), 6u * 150 + 6);  // slews from where each points, power-on
+  // 300 evaluations took 3.3 times the CPU of grounding the task with a unit's own vectors, 0.15
+  // times now: measured against grounding in the same thread, so that the machine's load cancels out.
+  EXPECT_LT(evaluation_seconds, ground_seconds) << evaluations << " evaluations against grounding once";
+  std::printf("observatory: grounding %.3f s, %d evaluations %.3f s, %.0f heuristic bytes per action\n", ground_seconds,
+              evaluations, evaluation_seconds, bytes_per_action);
 }
 
 TEST(Heuristic, SussmanRelaxedPlanIsHandChecked) {
