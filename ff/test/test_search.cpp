@@ -81,9 +81,10 @@ TEST(Heuristic, ManySingleFluentPreconditionActionsAreCheapToEvaluate) {
   for (int i = 0; i < evaluations; ++i) h->evaluate(init.data(), task.goal, {}, e);
   const double evaluation_seconds = thread_cpu_seconds() - start;
   EXPECT_EQ(e.applicable.size(), 6u * 150 + 6);  // slews from where each points, power-on
-  // 300 evaluations took 3.3 times the CPU of grounding the task with a unit's own vectors, 0.15
-  // times now: measured against grounding in the same thread, so that the machine's load cancels out.
-  EXPECT_LT(evaluation_seconds, ground_seconds) << evaluations << " evaluations against grounding once";
+  // 300 evaluations take 15 % of the CPU of grounding the task once; 70 % with flat arrays but a
+  // counter per unit, 330 % with three vectors per unit. Measured against grounding in the same
+  // thread, so that the machine's load cancels out.
+  EXPECT_LT(evaluation_seconds, 0.4 * ground_seconds) << evaluations << " evaluations against grounding once";
   std::printf("observatory: grounding %.3f s, %d evaluations %.3f s, %.0f heuristic bytes per action\n", ground_seconds,
               evaluations, evaluation_seconds, bytes_per_action);
 }
