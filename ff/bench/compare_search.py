@@ -6,7 +6,8 @@ succeeded (search EHC) or it fell back to best-first search (BFS), and how many 
 evaluated. This runs `ff` on each instance (progress lines on) and prints, per domain, how often
 both end in hill-climbing, how often only one does, and how often the evaluation counts are equal
 (a sign that hill-climbing and the goal agenda behave as FF's); then every instance where FF's
-hill-climbing succeeded and ours gave up, with our reason.
+hill-climbing succeeded and ours gave up, with our reason. A run that ends without a plan (the time
+limit) counts for neither search.
 
 usage: compare_search.py [--suite DIR] [--ff PATH] [--limit SECONDS] [--jobs N] [--domains a,b]
 """
@@ -26,7 +27,8 @@ def run(ff, suite, row, limit):
     try:
         done = subprocess.run([ff, "-o", str(domain / "domain.pddl"), "-f", str(domain / row["instance"]), "-t", str(limit)],
                               capture_output=True, text=True, timeout=limit + 10)
-        out, err = done.stdout, done.stderr
+        # A run the time limit ends prints its states too, under the search it was in: no plan, no search.
+        out, err = (done.stdout, done.stderr) if done.returncode == 0 else ("", done.stderr)
     except subprocess.TimeoutExpired:
         out, err = "", ""
     searched = re.search(r"evaluating (\d+) states \((\w+)\)", out)

@@ -58,7 +58,7 @@ class RelaxedPlanHeuristic : public Evaluator {
   std::vector<int> achiever_begin_, achievers_;   // per fact: units adding it
   // Per fact: the units with two preconditions or more that need it, and the adds of the units
   // whose only precondition it is, one after the other. Past the first layer, reaching a fact
-  // reaches these adds at the next layer, read in one pass: turn_to's 254 units per pointing fact
+  // reaches these adds at the next layer, read in one pass: Satellite's 255 turns per pointing fact
   // need no counter each.
   std::vector<int> multi_needing_begin_, multi_needing_;
   std::vector<int> single_add_begin_, single_adds_;
