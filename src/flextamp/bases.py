@@ -102,9 +102,12 @@ def reach_check(motion, robot, link, at_base, targets, ik_time) -> Callable[[Bas
     file, controls), the robot put there) collision-free, and IK of `link` reaching at least one of
     the target poses targets(base) (x y z qx qy qz qw each), each given ik_time seconds."""
     def check(base):
-        control_file, arm = at_base(base)
-        motion.use_controls(control_file)
-        hit = motion.collision(arm)
+        try:
+            control_file, arm = at_base(base)
+            motion.use_controls(control_file)
+            hit = motion.collision(arm)
+        except MotionError as e:   # beyond the base's Limits, say
+            return str(e)
         if hit is not None:
             return f"the robot collides there ({hit})"
         poses = targets(base)
@@ -160,7 +163,19 @@ def base_controls(motion, base_file, base: Base, robot=0) -> List[float]:
     motion.use_controls(base_file)
     controls, differences = motion.controls_of(robot, base=base)
     if differences:
-        raise MotionError(f"{base_file}: no controls put the base at ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): {differences[-1]}")
+        raise MotionError(f"{base_file}: no controls put the base at ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f}): "
+                          + "; ".join(differences))
+    return controls
+
+
+def controls_here(motion, robot, control_file) -> List[float]:
+    """The controls of control_file (put in use) for the robots where they are; a MotionError when
+    they cannot give that configuration (an arm the file holds elsewhere, a base its <Offset> puts
+    elsewhere): a path from there would start with a jump."""
+    motion.use_controls(control_file)
+    controls, differences = motion.controls_of(robot)
+    if differences:
+        raise MotionError(f"{control_file}: its controls cannot give the robot's configuration as it is: " + "; ".join(differences))
     return controls
 
 
@@ -183,21 +198,16 @@ def at_base(motion, robot, base_file, control_file, folder, base: Optional[Base]
     """(control file, controls) of the robot standing at `base` (None: where it stands now), its arm
     as the base file's <Offset> holds it while the base moves, under control_file: when the base file
     moves the base and control_file does not, a copy of it with the base there in its <Offset>
-    (with_base, in `folder`). The robot is left there, that control file in use."""
+    (with_base, in `folder`). The robot is left there, that control file in use. A MotionError when
+    the controls cannot put it there (beyond the base's Limits, an arm not as the base file holds it)."""
     if base_file and base_file != control_file and moves_base(base_file) and not moves_base(control_file):
-        if base is None:
-            motion.use_controls(base_file)
-            values, _ = motion.controls_of(robot)
-        else:
-            values = base_controls(motion, base_file, base, robot)
+        values = controls_here(motion, robot, base_file) if base is None else base_controls(motion, base_file, base, robot)
         motion.place_robots(values)
         control_file = with_base(control_file, base_file, values, folder)
     elif base is not None:
         raise ConfigError(f"{control_file}: a base pose is sampled for the robot, but its base file {base_file or '(none)'} "
                           "moves no base, or the control file moves the base itself")
-    motion.use_controls(control_file)
-    controls, _ = motion.controls_of(robot)
-    return control_file, controls
+    return control_file, controls_here(motion, robot, control_file)
 
 
 def _base_dofs(base_file):

@@ -194,6 +194,9 @@ class TampRunner:
                 s.validate()
                 self._validated[key] = s.action
             s.action = self._validated[key]   # as validated (a link name resolved): binding gives a copy per step
+        self.steps = steps
+        for s in steps[validated:]:
+            s.check_in_plan()
         return steps
 
     @functools.cached_property
@@ -279,7 +282,6 @@ class TampRunner:
         self.deadline = time.monotonic() + self.budget.seconds
         facts, excluded, kept = [], [], 0     # facts: (prefix length, atom text)
         while True:
-            self.steps = steps
             failure = self._search(steps, kept)
             if failure is None:
                 self.plans[-1].outcome = "solved"

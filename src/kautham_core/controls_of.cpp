@@ -15,6 +15,10 @@ std::string g(double v) {  // as %g: what a user typed comes back as typed
   return text;
 }
 
+// Around a configuration, a value the controls give this near it is it (controls travel as
+// float32 in ROS messages: 1e-7 of a joint's range).
+constexpr double kAroundTolerance = 1e-5;
+
 struct JointRef {
   int robot, joint;
 };
@@ -111,6 +115,24 @@ ControlsOf controls_of(const Parametrisation& dofs, const std::vector<std::pair<
     if (joint.mimic.leader >= 0) line += " (it mimics " + joint.mimic.leader_joint + ")";
     out.differences.push_back(line);
   }
+  // Around a configuration, what was not asked is the configuration's: said where the controls
+  // do not give it (an arm the control set holds elsewhere, a base its <Offset> puts elsewhere).
+  if (around)
+    for (int r = 0; r < dofs.num_robots(); ++r) {
+      for (int j = 0; j < static_cast<int>(dofs.robot(r).joints.size()); ++j) {
+        const RobotDofs::Joint& joint = dofs.robot(r).joints[j];
+        if (joint.type == JointType::Fixed || asked.count(parameter(r, j))) continue;
+        const double was = (*around)[r].joints[j], value = got[r].joints[j];
+        if (std::abs(value - was) > kAroundTolerance) out.differences.push_back(plain_name(r, j) + ": at " + g(was) + ", the controls give " + g(value));
+      }
+      if (base && base->robot == r) continue;
+      const Eigen::Isometry3d &was = (*around)[r].root, &root = got[r].root;
+      if ((root.translation() - was.translation()).norm() > kAroundTolerance ||
+          Eigen::Quaterniond(root.linear()).angularDistance(Eigen::Quaterniond(was.linear())) > kAroundTolerance)
+        out.differences.push_back("the base of " + dofs.robot(r).name + ": at x y z " + g(was.translation().x()) + " " + g(was.translation().y()) +
+                                  " " + g(was.translation().z()) + ", the controls put it at " + g(root.translation().x()) + " " +
+                                  g(root.translation().y()) + " " + g(root.translation().z()));
+    }
   if (base) {
     const Eigen::Isometry3d& asked_root = wanted[base->robot].root;
     const Eigen::Isometry3d& root = got[base->robot].root;

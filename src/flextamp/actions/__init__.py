@@ -127,6 +127,10 @@ class ActionHandler:
                     raise ConfigError(f"{self.run.config.file}:{a.lines[name]}: <Regioncontrols> of {self.where}: the robot's "
                                       f"configuration at the region is in collision: {collision}")
 
+    def check_in_plan(self):
+        """What the step needs of the plan around it, checked before any motion is planned (a
+        ConfigError): by default nothing."""
+
     def plan(self) -> StepReport:
         raise NotImplementedError(f"{type(self).__name__}.plan")
 

@@ -41,7 +41,8 @@ class Manipulation(ActionHandler):
         if self.action.region_controls is None:
             self.needs_controls_of("<Regioncontrols>")
         if self.action.region_controls is None and self.action.grasps:
-            raise ConfigError(f"{self.run.config.file}:{self.action.lines['Graspconf']}: <Graspconf> of {self.where}: grasp "
+            line = self.action.lines.get("Graspconf", self.action.lines.get("Graspcontrols"))
+            raise ConfigError(f"{self.run.config.file}:{line}: <Graspconf> of {self.where}: grasp "
                               "configurations are the arm's at one base: give <Regioncontrols> with them, or leave the grasps "
                               "to <Grasptransf> or to the geometry")
 

@@ -43,6 +43,14 @@ class Move(ActionHandler):
         if not a.confs and not bases.moves_base(a.control_file):
             raise ConfigError(f"{self.where} <Cont>: {a.control_file} moves no base, and a Move without <Conf> samples "
                               "the base's goal: give the robot's base control file")
+        base_file = self.run.base_file(a.robot)
+        if not a.confs and base_file and a.control_file != base_file:
+            raise ConfigError(f"{self.where} <Cont>: {a.control_file}: a Move without <Conf> moves the base with the control "
+                              f"file the Pick or Place after it stands by, the robot's <Initial> controlfile ({base_file})")
+
+    def check_in_plan(self):
+        if not self.action.confs:
+            self.next_manipulation()
 
     def _segment(self, rows):
         held = self.run.holding.get(self.action.robot)
@@ -80,10 +88,12 @@ class Move(ActionHandler):
             return
         a, run, motion = self.action, self.run, self.run.motion
         target = self.next_manipulation()
-        motion.use_controls(a.control_file)
-        start, _ = motion.controls_of(a.robot)
+        try:
+            start = bases.controls_here(motion, a.robot, a.control_file)
+        except MotionError as e:
+            raise StepFailure(self.step.index, self.step.text, [("start", str(e))]) from None
         here = motion.robot_pose(a.robot)[:2]
-        xy, link, targets = target.base_targets()
+        xy, link, targets = self._for_target(target, target.base_targets)
         arm_file = target.action.control_file
 
         def pool():
@@ -91,10 +101,15 @@ class Move(ActionHandler):
             return bases.candidates(xy, band, here)
 
         at_base = lambda base: bases.at_base(motion, a.robot, a.control_file, arm_file, run.scratch, base)  # noqa: E731
-        key = target.sample_key()
+        # The kept poses hold for the scene as it is: another scene (an object elsewhere, after a
+        # backtrack or a replan) samples its own.
+        key = (self._for_target(target, target.sample_key), here_key(here), scene_key(motion))
         check = bases.reach_check(motion, a.robot, link, at_base, targets, Manipulation.BASE_IK_TIME)
-        tried = []
-        for base in run.bases.poses(key, pool, check):
+        tried, poses = [], run.bases.poses(key, pool, check)
+        while True:
+            base = self._for_target(target, lambda: next(poses, None))
+            if base is None:
+                break
             name = f"base ({base[0]:.3f}, {base[1]:.3f}, yaw {base[2]:.2f})"
             try:
                 goal = bases.base_controls(motion, a.control_file, base, a.robot)
@@ -109,6 +124,24 @@ class Move(ActionHandler):
             tried = [Attempt("bases", f"no base pose for {target.step.text} among {len(refused)} candidates: "
                              + "; ".join(refused[:REFUSALS_SHOWN]) + ("; ..." if len(refused) > REFUSALS_SHOWN else ""))]
         raise StepFailure(self.step.index, self.step.text, tried)
+
+    def _for_target(self, target, ask):
+        """ask(): what the step after this one computes for the sampling (its targets, its poses); a
+        failure there (no grasp fits, no room on the support) is this Move's: no base can serve it."""
+        try:
+            return ask()
+        except StepFailure as e:
+            raise StepFailure(self.step.index, self.step.text, [Attempt(f"bases for {target.step.text}", str(t)) for t in e.tried]) from None
+
+
+def here_key(xy):
+    """Where the robot stands, to the millimetre: the candidates come nearest it first."""
+    return tuple(round(float(v), 3) for v in xy)
+
+
+def scene_key(motion):
+    """Every obstacle where it stands, to the millimetre."""
+    return tuple((name, tuple(round(float(v), 3) for v in motion.object_pose(name))) for name in motion.obstacle_names())
 
 
 register("move", Move)

@@ -80,10 +80,17 @@ class Place(Manipulation):
                 standing.append(footprint(shapes, pose))
         return surface, box, standing
 
+    _drawn = None   # the pose region's samples the Move before this step chose its base for
+
     def poses(self):
+        """(name, pose) of <Pose>, or samples of <Poseregion>: those the Move before drew for its
+        base's check, once, then new ones each time the step is planned again."""
         a = self.action
         if a.pose:
             return [("pose", a.pose)]
+        if self._drawn is not None:
+            drawn, self._drawn = self._drawn, None
+            return drawn
         xmin, xmax, ymin, ymax, z = a.pose_region[:5]
         return [(f"sample {k + 1}", [self.run.random.uniform(xmin, xmax), self.run.random.uniform(ymin, ymax), z] + a.pose_region[5:])
                 for k in range(POSE_REGION_SAMPLES)]
@@ -110,7 +117,7 @@ class Place(Manipulation):
             # holds the object elsewhere in the hand, and would release it in the air.
             matching = [(n, g, None) for n, g in a.grasps if n == held.grasp]
             return matching or [(n, g, None) for n, g in a.grasps]
-        transforms = [(held.grasp, held.transform)] if held.transform else a.grasp_transforms
+        transforms = self.transforms(held)
         if not transforms:
             raise ConfigError(f"{self.where}: a placement by <Pose>, <Poseregion> or <Support> needs the grasp transform: "
                               "give <Grasptransf> in the Pick or the Place")
@@ -120,6 +127,11 @@ class Place(Manipulation):
                    for name, target in gripper_targets(pose, transforms))
         return self.ik_candidates(held.link, targets, GENERATED_IK_TIME if generated else 0)
 
+    def transforms(self, held):
+        """(grasp name, the link's pose in the object frame) the placements compose with: the held
+        grasp's, measured at the pick, else the element's <Grasptransf>."""
+        return [(held.grasp, held.transform)] if held.transform else self.action.grasp_transforms
+
     def held(self):
         held = self.run.holding.get(self.action.robot)
         if held is None:
@@ -128,9 +140,10 @@ class Place(Manipulation):
 
     def base_targets(self):
         held, a = self.held(), self.action
-        transforms = [(held.grasp, held.transform)] if held.transform else a.grasp_transforms
+        transforms = self.transforms(held)
         if a.pose or a.pose_region:
-            given = [p for _, p in self.poses()]
+            self._drawn = self.poses()
+            given = [p for _, p in self._drawn]
             xy = [a.pose[:2]] if a.pose else bases.box_targets(a.pose_region[:4])
             poses = lambda base: given   # noqa: E731 - the same wherever the base stands
         else:

@@ -150,7 +150,7 @@ TEST(ControlsOf, AroundAConfigurationWhatIsNotGivenIsKept) {
   EXPECT_NEAR(wrist.controls[0], 0.5, 1e-12);
   EXPECT_NEAR(wrist.controls[1], 0.3, 1e-12) << "the fingers as they were";
 
-  // The TIAGo's base moved by its base controls, the arm where the configuration has it.
+  // The TIAGo's base moved by its base controls; its arm where the base file's <Offset> holds it.
   const Scene kitchen(read_problem(demo_file("tiago_kitchen_base.xml")));
   const std::vector<RobotState> standing = kitchen.states_at({0.4, 0.6, 0.1});
   const ControlsOf moved = controls_of(kitchen.parametrisation(), {}, BasePose{0.9, -0.2, 1.0, 0}, &standing);
@@ -160,4 +160,12 @@ TEST(ControlsOf, AroundAConfigurationWhatIsNotGivenIsKept) {
   EXPECT_NEAR(there.root.translation().y(), -0.2, 1e-9);
   EXPECT_NEAR(Eigen::AngleAxisd(there.root.linear()).angle(), 1.0, 1e-9);
   EXPECT_EQ(there.joints, standing[0].joints);
+  // An arm elsewhere than that <Offset>: the base controls cannot give it, and say so.
+  std::vector<RobotState> reaching = standing;
+  const int arm_1 = kitchen.robot(0).link_index("arm_1_link") - 1;
+  reaching[0].joints[arm_1] += 0.3;
+  const ControlsOf stretched = controls_of(kitchen.parametrisation(), {}, std::nullopt, &reaching);
+  ASSERT_EQ(stretched.differences.size(), 1u) << lines(stretched.differences);
+  EXPECT_EQ(stretched.differences[0].rfind("arm_1_joint: at ", 0), 0u) << stretched.differences[0];
+  EXPECT_NEAR(stretched.controls[0], 0.4, 1e-9) << "the base as it stands";
 }

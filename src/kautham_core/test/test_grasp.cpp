@@ -74,10 +74,11 @@ TEST(Grasp, ANamedObstacleOrLinkThatIsNotThereIsRefused) {
   EXPECT_THROW(session.gripper_gap(0, 99, "redcan", kLateral), Error);
 }
 
-// The arm on a table (demo/arm_table): each finger a capsule mesh from its joint to its pad, the
-// mesh's origin at the joint. The point between the fingers is between the pads (the centres of
-// the meshes' boxes, 2.25 cm beyond the origins along the hand's z), not between the joints.
-TEST(Grasp, FingerMeshesAreMeasuredAtTheirPadsNotAtTheirOrigins) {
+// The arm on a table (demo/arm_table): each finger a capsule mesh from its joint to its tip, the
+// mesh's origin at the joint. The point between the fingers is between the centres of the meshes'
+// boxes (2.25 cm beyond the origins along the hand's z, where these fingers' pads are), not
+// between the joints.
+TEST(Grasp, FingerMeshesAreMeasuredAtTheirBoxesCentresNotAtTheirOrigins) {
   Session session;
   session.open(std::string(FLEXTAMP_SOURCE_DIR) + "/demo/arm_table/heavy_arm_blocks.xml", {});
   const RobotModel& arm = session.scene().robot(0);

@@ -302,3 +302,23 @@ def test_a_configuration_left_out_needs_a_server_that_computes_controls(tmp_path
     move = write(tmp_path, pick(), extra='<Move robot="TIAGO"><Rob>0</Rob><Cont>base.cntr</Cont></Move>')
     with pytest.raises(ConfigError, match=r"c.xml:\d+: <Move robot=\"TIAGO\">: no <Conf>, so the robot's configuration"):
         runner(move, ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB"], FakeMotion()).run()
+
+
+def test_a_failure_of_the_step_a_move_samples_for_is_the_moves(tmp_path):
+    """Issue 21, item 3: what the step after a Move without <Conf> cannot give for the sampling (no
+    grasp fits, no room on the support) fails the Move itself, at its own index: the search backs
+    up from the Move, and a replan keeps the steps before it, not the Move."""
+    from types import SimpleNamespace
+
+    from flextamp.actions import Step
+    from flextamp.actions.move import Move
+    config = write(tmp_path, pick(), extra='<Move robot="TIAGO"><Rob>0</Rob><Cont>base.cntr</Cont></Move>')
+    move = Move(runner(config, []), Step(1, "MOVE TIAGO COUNTERA COUNTERB", ["TIAGO", "COUNTERA", "COUNTERB"]), config.actions[1])
+    place = SimpleNamespace(step=Step(2, "PLACE TIAGO REDCAN COUNTERB", []))
+
+    def no_room():
+        raise StepFailure(2, "PLACE TIAGO REDCAN COUNTERB", [("support", "no room for 'redcan' on counterB")])
+    with pytest.raises(StepFailure) as failed:
+        move._for_target(place, no_room)
+    assert failed.value.index == 1 and failed.value.step == "MOVE TIAGO COUNTERA COUNTERB"
+    assert [str(t) for t in failed.value.tried] == ["bases for PLACE TIAGO REDCAN COUNTERB: support: no room for 'redcan' on counterB"]

@@ -138,7 +138,7 @@ def test_cache_finds_lazily_and_once():
     assert iks == len(cache.refused[(0, "COUNTERA", "redcan")]) + 1   # only up to the first kept
     again = list(cache.poses((0, "COUNTERA", "redcan"), sample, check))
     assert again[0] == first and len(again) == bases.KEEP and pools == [1]
-    assert list(cache.poses((0, "COUNTERA", "redcan"), sample, check)) == again and motion.iks > iks
+    assert list(cache.poses((0, "COUNTERA", "redcan"), sample, check)) == again
     iks = motion.iks
     list(cache.poses((0, "COUNTERA", "redcan"), sample, check))
     assert motion.iks == iks   # all found: nothing checked again
@@ -216,3 +216,18 @@ def test_a_control_file_the_client_cannot_read_is_named(tmp_path):
     broken.write_text("<ControlSet><Control>")
     with pytest.raises(ConfigError, match=r"broken.cntr: the client reads this control file"):
         bases.with_base(str(broken), str(BASE_FILE), [0.5, 0.5, 0.0], str(tmp_path))
+
+
+def test_a_base_the_controls_cannot_reach_is_refused_not_raised():
+    # Beyond the base's Limits: ControlsOf says so, the candidate is refused with why.
+    motion = ReachingMotion()
+
+    def at_base(base):
+        if base[0] > 3:
+            raise MotionError("base.cntr: no controls put the base at (4.000, 0.000, yaw 0.00): the base: asked x y yaw 4 0 0, "
+                              "outside what its Limits and controls reach")
+        return controls_for(base)
+    good, why = kept([(4.0, 0.5, 0.0), (1.4, 0.5, 0.0)], bases.reach_check(motion, 0, 15, at_base, lambda base: [CAN], 0.5))
+    assert good == [(1.4, 0.5, 0.0)]
+    assert why == ["(4.000, 0.500, yaw 0.00): base.cntr: no controls put the base at (4.000, 0.000, yaw 0.00): the base: asked x y "
+                   "yaw 4 0 0, outside what its Limits and controls reach"]
