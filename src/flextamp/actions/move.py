@@ -14,8 +14,11 @@ REFUSALS_SHOWN = 3   # candidate bases named, with why, when none is kept
 
 
 class Move(ActionHandler):
-    not_read = {"Gripper": "a Move grasps nothing; <Gripper> belongs to the Pick",
-                "Support": "a Move puts nothing down; <Support> belongs to the Place"}
+    not_read = {**{tag: f"a Move grasps nothing; <{tag}> belongs to the Pick" for tag in ("Gripper", "Link", "Graspconf", "Graspcontrols",
+                                                                                       "Grasptransf")},
+                **{tag: f"a Move puts nothing down; <{tag}> belongs to the Place" for tag in ("Support", "Pose", "Poseregion")},
+                "Obj": "a Move carries what the Pick before it took; <Obj> belongs to the Pick and the Place",
+                "Regioncontrols": "a Move's configurations are its two <Conf>"}
     roles = ("robot", "region_from", "region_to")
     fixed_roles = {r: "its two configurations are the robot's at two regions" for r in ("region_from", "region_to")}
 

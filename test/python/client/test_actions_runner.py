@@ -322,3 +322,16 @@ def test_a_failure_of_the_step_a_move_samples_for_is_the_moves(tmp_path):
         move._for_target(place, no_room)
     assert failed.value.index == 1 and failed.value.step == "MOVE TIAGO COUNTERA COUNTERB"
     assert [str(t) for t in failed.value.tried] == ["bases for PLACE TIAGO REDCAN COUNTERB: support: no room for 'redcan' on counterB"]
+
+
+@pytest.mark.parametrize("child, why", [("<Obj>redcan</Obj>", "a Move carries what the Pick before it took"),
+                                        ("<Link>15</Link>", "a Move grasps nothing; <Link> belongs to the Pick"),
+                                        ("<Regioncontrols>0.1 0.2 0.3</Regioncontrols>", "a Move's configurations are its two <Conf>"),
+                                        ("<Poseregion>0 1 0 1 0.9 0 0 1 0</Poseregion>", "a Move puts nothing down")])
+def test_a_move_refuses_what_it_would_ignore(tmp_path, child, why):
+    extra = f'<Move robot="TIAGO" region_from="COUNTERA" region_to="COUNTERB"><Rob>0</Rob><Cont>base.cntr</Cont>{child}' \
+            '<Conf>0 0 0</Conf><Conf>1 1 1</Conf></Move>'
+    motion = FakeMotion()
+    with pytest.raises(ConfigError, match=rf"c.xml:\d+: <\w+> of .*<Move .*>: {why}"):
+        runner(write(tmp_path, pick(), extra=extra), ["PICK TIAGO REDCAN COUNTERA", "MOVE TIAGO COUNTERA COUNTERB"], motion).run()
+    assert not [c for c in motion.calls if c[0] == "path"]
