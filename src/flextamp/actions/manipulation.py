@@ -67,7 +67,7 @@ class Manipulation(ActionHandler):
         raise NotImplementedError(f"{type(self).__name__}.base_targets")
 
     def sample_key(self):
-        """What the base poses sampled for this step are cached under: (robot, region, object)."""
+        """What the base poses sampled for this step are cached under: (action, robot, region, object)."""
         raise NotImplementedError(f"{type(self).__name__}.sample_key")
 
     def ik_candidates(self, link, targets, time_limit=0) -> Iterable[Tuple[str, Optional[list], Optional[str]]]:

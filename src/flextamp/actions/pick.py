@@ -153,7 +153,7 @@ class Pick(Manipulation):
             object_pose, (given or self.generated_transforms(object_pose, base[:2]))[:self.BASE_TARGETS])]
 
     def sample_key(self):
-        return self.action.robot, self.step_roles().get("region"), self.obj
+        return self.action.kind, self.action.robot, self.step_roles().get("region"), self.obj
 
     def choices(self):
         a, motion = self.action, self.run.motion

@@ -154,7 +154,7 @@ class Place(Manipulation):
         return xy, held.link, lambda base: [t for p in poses(base)[:self.BASE_TARGETS] for _, t in gripper_targets(p, transforms)]
 
     def sample_key(self):
-        return self.action.robot, self.step_roles().get("region"), self.held().obj
+        return self.action.kind, self.action.robot, self.step_roles().get("region"), self.held().obj
 
     def choices(self):
         a, motion = self.action, self.run.motion
