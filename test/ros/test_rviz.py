@@ -103,6 +103,11 @@ class RVizTopicsTest(unittest.TestCase):
         cls.joints = Latest("/joint_states", JointState)
         cls.tf = tf2_ros.Buffer()
         cls.tf_listener = tf2_ros.TransformListener(cls.tf)
+        # robot_state_publisher reads /robot_description once, when it first appears: the TIAGo's
+        # must be the one it reads (a later test opens a hand of its own; under load the publisher
+        # started only then, and had no arm_tool_link).
+        assert cls.call["OpenProblem"](problem=BASE, dir=[]).response, "the kitchen problem opens"
+        cls.tf.lookup_transform("world", TOOL_LINK, rospy.Time(0), rospy.Duration(60))
 
     def last_error(self):
         return self.call["GetLastError"]().message
