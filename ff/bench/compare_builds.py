@@ -20,8 +20,7 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "bench"))
 from compare_fallbacks import instances, solved  # noqa: E402
-from docs_section import replace_section  # noqa: E402
-from run_suite import default_binary, run_one, write_tsv  # noqa: E402
+from run_suite import RESULT_FIELDS, default_binary, publish, run_one, write_tsv  # noqa: E402
 
 BUILDS = ("baseline", "build")
 
@@ -80,12 +79,8 @@ def main():
             f"{b} {pair[b]['status']} {pair[b]['search']} {pair[b]['seconds']} s {pair[b]['evaluated']} states"
             for b in BUILDS), flush=True)
     text = report(pairs, args.limit, args.title, load_start, os.getloadavg()[0])
-    write_tsv(args.tsv, ["domain", "instance", "build", "status", "seconds", "plan_length", "valid", "search", "evaluated",
-              "rss_mb"], rows)
-    print("\n" + text)
-    if args.markdown:
-        replace_section(args.markdown, "ff-builds", text)
-    return 1 if any(r["valid"] == "0" for r in rows) else 0
+    write_tsv(args.tsv, ["domain", "instance", "build"] + RESULT_FIELDS, rows)
+    return publish(text, args.markdown, "ff-builds", rows)
 
 
 if __name__ == "__main__":

@@ -20,8 +20,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 sys.path.insert(0, str(HERE.parents[1] / "bench"))
-from docs_section import replace_section  # noqa: E402
-from run_suite import default_binary, run_one, write_tsv  # noqa: E402
+from run_suite import RESULT_FIELDS, default_binary, publish, run_one, write_tsv  # noqa: E402
 
 
 def instances(suite, domains, only):
@@ -98,12 +97,8 @@ def main():
             rows.append(r)
             print(f"{domain}/{instance} -s {s}: {r['status']} {r['seconds']} s length {r['plan_length']}", flush=True)
     text = report(rows, searches, args.limit, load_start, os.getloadavg()[0])
-    write_tsv(args.tsv, ["domain", "instance", "search_name", "status", "seconds", "plan_length", "valid", "search", "evaluated",
-              "rss_mb"], rows)
-    print("\n" + text)
-    if args.markdown:
-        replace_section(args.markdown, "ff-fallbacks", text)
-    return 1 if any(r["valid"] == "0" for r in rows) else 0
+    write_tsv(args.tsv, ["domain", "instance", "search_name"] + RESULT_FIELDS, rows)
+    return publish(text, args.markdown, "ff-fallbacks", rows)
 
 
 if __name__ == "__main__":

@@ -178,9 +178,21 @@ def main():
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         rows = list(pool.map(work, jobs))
 
-    write_tsv(args.tsv, ["domain", "instance", "status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb",
-                         "ehc_gave_up"], rows)
+    write_tsv(args.tsv, ["domain", "instance"] + RESULT_FIELDS + ["ehc_gave_up"], rows)
     return report(rows, ref, args.markdown)
+
+
+# What run_one measures of a run, as the scripts' TSV tables write it.
+RESULT_FIELDS = ["status", "seconds", "plan_length", "valid", "search", "evaluated", "rss_mb"]
+
+
+def publish(text, markdown, section, rows):
+    """Prints a script's report and puts it in markdown's generated section (when a file is
+    named); the exit status: 1 when some plan was invalid."""
+    print("\n" + text)
+    if markdown:
+        replace_section(markdown, section, text)
+    return 1 if any(r["valid"] == "0" for r in rows) else 0
 
 
 def write_tsv(path, fields, rows):
@@ -203,10 +215,7 @@ def report(rows, ref, markdown):
     if invalid:
         out += "\nINVALID plans: " + ", ".join(invalid) + "\n"
     out += "\nPeak RSS: {:.1f} MB at most.\n".format(max((r["rss_mb"] for r in rows), default=0))
-    print("\n" + out)
-    if markdown:
-        replace_section(markdown, "ff-suite", out)
-    return 1 if invalid else 0
+    return publish(out, markdown, "ff-suite", rows)
 
 
 if __name__ == "__main__":
