@@ -99,12 +99,12 @@ def candidates(targets_xy, band, current_xy) -> List[Base]:
 
 def reach_check(motion, robot, link, at_base, targets, ik_time) -> Callable[[Base], Optional[str]]:
     """The check of a candidate base for BaseCache.poses: the robot there (at_base(base) -> (control
-    file, controls), the robot put there) collision-free, and IK of `link` reaching at least one of
-    the target poses targets(base) (x y z qx qy qz qw each), each given ik_time seconds."""
+    file, controls), the robot put there and that file in use) collision-free, and IK of `link`
+    reaching at least one of the target poses targets(base) (x y z qx qy qz qw each), each given
+    ik_time seconds."""
     def check(base):
         try:
-            control_file, arm = at_base(base)
-            motion.use_controls(control_file)
+            _, arm = at_base(base)
             hit = motion.collision(arm)
         except MotionError as e:   # beyond the base's Limits, say
             return str(e)

@@ -43,8 +43,12 @@ class ReachingMotion(FakeMotion):
         raise MotionError(f"FindLinkIK: no configuration puts link {link} at the pose within {time_limit} s")
 
 
-def controls_for(base):
-    return "base.cntr", list(base)
+def standing(motion):
+    """at_base against the fake: the base's controls are its x y yaw under base.cntr, put in use."""
+    def at_base(base):
+        motion.use_controls("base.cntr")
+        return "base.cntr", list(base)
+    return at_base
 
 
 def test_reach_band_from_the_links():
@@ -88,7 +92,7 @@ def kept(pool, check, key="counterA"):
 def test_kept_bases_reach_and_are_free():
     motion = ReachingMotion()
     pool = bases.candidates([CAN[:2]], bases.reach_band(LINKS), (1.0, 0.0))
-    good, why = kept(pool, bases.reach_check(motion, 0, 15, controls_for, lambda base: [CAN], 0.5))
+    good, why = kept(pool, bases.reach_check(motion, 0, 15, standing(motion), lambda base: [CAN], 0.5))
     # the first KEEP of the pool (nearest to the current base first) within the arm's band and free
     fit = [c for c in pool if 0.45 <= math.dist(c[:2], CAN[:2]) <= 0.75 and c[1] <= 1.2]
     assert len(fit) > bases.KEEP and good == fit[:bases.KEEP]
@@ -100,7 +104,7 @@ def test_none_kept_when_nothing_reaches():
     motion = ReachingMotion()
     far = (5.0, 5.0, 0.9, 0, 0, 0, 1)   # a target far from every candidate
     pool = bases.candidates([CAN[:2]], bases.reach_band(LINKS), (1.0, 0.0))
-    good, why = kept(pool, bases.reach_check(motion, 0, 15, controls_for, lambda base: [far], 0.5))
+    good, why = kept(pool, bases.reach_check(motion, 0, 15, standing(motion), lambda base: [far], 0.5))
     assert good == [] and len(why) == len(pool)
     assert "the arm reaches none of the 1 target poses (last: FindLinkIK: no configuration" in why[0]
 
@@ -108,7 +112,7 @@ def test_none_kept_when_nothing_reaches():
 def test_wall_candidates_refused_for_collision():
     motion = ReachingMotion()
     wall_side = [(2.0, 1.1, -math.pi / 2), (2.0, 1.3, -math.pi / 2)]
-    good, why = kept(wall_side, bases.reach_check(motion, 0, 15, controls_for, lambda base: [(2.0, 0.5, 0.9, 0, 0, 0, 1)], 0.5))
+    good, why = kept(wall_side, bases.reach_check(motion, 0, 15, standing(motion), lambda base: [(2.0, 0.5, 0.9, 0, 0, 0, 1)], 0.5))
     assert good == [(2.0, 1.1, -math.pi / 2)]
     assert why == ["(2.000, 1.300, yaw -1.57): the robot collides there (tiago collides with wall)"]
 
@@ -120,7 +124,7 @@ def test_targets_are_asked_for_each_base():
         asked.append(base)
         return [CAN]
     wall_side = [(2.0, 1.3, -math.pi / 2), (2.0, 1.1, -math.pi / 2)]
-    kept(wall_side, bases.reach_check(motion, 0, 15, controls_for, targets, 0.5))
+    kept(wall_side, bases.reach_check(motion, 0, 15, standing(motion), targets, 0.5))
     assert asked == [(2.0, 1.1, -math.pi / 2)]   # not for a base that collides
 
 
@@ -132,7 +136,7 @@ def test_cache_finds_lazily_and_once():
     def sample():
         pools.append(1)
         return pool
-    check = bases.reach_check(motion, 0, 15, controls_for, lambda base: [CAN], 0.5)
+    check = bases.reach_check(motion, 0, 15, standing(motion), lambda base: [CAN], 0.5)
     first = next(cache.poses((0, "COUNTERA", "redcan"), sample, check))
     iks = motion.iks
     assert iks == len(cache.refused[(0, "COUNTERA", "redcan")]) + 1   # only up to the first kept
@@ -226,7 +230,7 @@ def test_a_base_the_controls_cannot_reach_is_refused_not_raised():
         if base[0] > 3:
             raise MotionError("base.cntr: no controls put the base at (4.000, 0.000, yaw 0.00): the base: asked x y yaw 4 0 0, "
                               "outside what its Limits and controls reach")
-        return controls_for(base)
+        return standing(motion)(base)
     good, why = kept([(4.0, 0.5, 0.0), (1.4, 0.5, 0.0)], bases.reach_check(motion, 0, 15, at_base, lambda base: [CAN], 0.5))
     assert good == [(1.4, 0.5, 0.0)]
     assert why == ["(4.000, 0.500, yaw 0.00): base.cntr: no controls put the base at (4.000, 0.000, yaw 0.00): the base: asked x y "
