@@ -413,6 +413,23 @@ size_t GeometryCache::meshes_loaded() const {
   return held;
 }
 
+namespace {
+
+// FCL's mesh distance traversal that keeps the least bound of the node pairs it prunes. Every pair
+// of triangles is either measured or under a pruned node pair, so the distance is at least the
+// lesser of the nearest measured pair and that bound: usually far more than the nearest pair
+// found divided by 1 + rel_err, at no extra cost.
+struct PrunedBoundTraversal : fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> {
+  mutable double least_pruned = std::numeric_limits<double>::infinity();
+  bool canStop(double c) const override {
+    const bool stop = MeshDistanceTraversalNodeOBBRSS::canStop(c);
+    if (stop) least_pruned = std::min(least_pruned, c);
+    return stop;
+  }
+};
+
+}  // namespace
+
 double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack) {
   using Model = fcl::BVHModel<fcl::OBBRSSd>;
   const auto* model_a = dynamic_cast<const Model*>(a.collisionGeometry().get());
@@ -423,12 +440,12 @@ double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::Collision
     fcl::distance(&a, &b, request, result);
     return result.min_distance;
   }
-  fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> node;
+  PrunedBoundTraversal node;
   fcl::detail::initialize(node, *model_a, a.getTransform(), *model_b, b.getTransform(), request, result);
   node.rel_err = slack;
   node.abs_err = std::numeric_limits<double>::infinity();  // FCL prunes on both bounds: only the relative one counts
   fcl::detail::distance(&node);
-  return result.min_distance / (1 + slack);
+  return std::min({cap, result.min_distance, node.least_pruned});
 }
 
 double bounding_radius(const fcl::CollisionGeometryd& g) {

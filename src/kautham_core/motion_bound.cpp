@@ -43,7 +43,7 @@ void MotionBound::link_displacements(const Parametrisation& parametrisation, con
     const int k = r.first_parameter;
     const Eigen::Matrix3d home = r.home.linear();
     const Eigen::Vector3d shift = dp.segment<3>(k).cwiseProduct((r.base_max - r.base_min).cwiseAbs());
-    const double translation = shift.sum();
+    const double translation = shift.norm();  // the root moves on a straight line (clamping only shortens it)
     const Eigen::Vector3d translation_along = home.cwiseAbs() * shift;
     // Exact for a yaw-only base (X1 = 0: yaw = 2 pi X3); a bound of the same form otherwise.
     const double rotation = 2 * M_PI * (dp[k + 3] + dp[k + 4] + dp[k + 5]);

@@ -14,7 +14,7 @@ class MotionBound {
   // Again whenever geometry a robot carries or the robots themselves change.
   void update(const CollisionWorld& world);
   // Per robot, per link: a bound on how far any point of the link's geometry (and what it carries)
-  // moves from `from` to `to`: the base's translation, its rotation times the point's distance from
+  // moves from `from` to `to`: the base's translation (its length), its rotation times the point's distance from
   // the root, and over the joints above the link |dq| times the point's distance from the joint
   // (prismatic: |dq|). Along each world axis the same, except that a base turning about its Home z
   // only (X1 = 0) moves its points across that axis. Clamping of parameters only slows them, so a

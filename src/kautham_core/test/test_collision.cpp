@@ -6,6 +6,7 @@
 
 #include "fixtures.h"
 #include "geometry.h"
+#include "ik.h"
 #include "robot_model.h"
 #include "problem.h"
 #include "motion_validator.h"
@@ -336,4 +337,44 @@ TEST(Collision, MotionCheckAgreesWithADenseRecheck) {
     EXPECT_GT(certified, 30) << problem;
     EXPECT_GT(refused, 30) << problem;
   }
+}
+
+// The motion bound holds every point of a link, and of any part of a motion: points as far from
+// the link's frame as its radius, between random states of random motions of the TIAGo's base (x,
+// y, yaw) and of its arm, never move farther than the part's fraction of their link's bound, in
+// all and along each world axis. A level translation of the base moves each point by exactly its
+// length: the bound is that length, not the sum of its x and y.
+TEST(MotionBound, HoldsEveryPointOfEveryPartOfAMotionAndIsExactForATranslation) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (const char* problem : {"tiago_kitchen_base.xml", "tiago_kitchen_arm_A.xml"}) {
+    Scene scene(read_problem(demo_file(problem)));
+    const int n = scene.num_controls();
+    const std::vector<double> radius = scene.world().link_radii(0);
+    std::vector<std::vector<Displacement>> moves;
+    std::vector<double> from(n), to(n), a(n), b(n);
+    for (int trial = 0; trial < 200; ++trial) {
+      for (int i = 0; i < n; ++i) { from[i] = unit(rng); to[i] = unit(rng); }
+      scene.link_displacements(from.data(), to.data(), moves);
+      double t0 = unit(rng), t1 = unit(rng);
+      if (t0 > t1) std::swap(t0, t1);
+      for (int i = 0; i < n; ++i) { a[i] = from[i] + (to[i] - from[i]) * t0; b[i] = from[i] + (to[i] - from[i]) * t1; }
+      for (int link = 0; link < static_cast<int>(radius.size()); ++link) {
+        const Eigen::Isometry3d pa = link_pose(scene, 0, link, a.data()), pb = link_pose(scene, 0, link, b.data());
+        const Displacement& bound = moves[0][link];
+        for (int k = 0; k < 20; ++k) {
+          const Eigen::Vector3d point = radius[link] * Eigen::Vector3d(unit(rng) - 0.5, unit(rng) - 0.5, unit(rng) - 0.5).normalized();
+          const Eigen::Vector3d moved = pb * point - pa * point;
+          ASSERT_LE(moved.norm(), (t1 - t0) * bound.length + 1e-9) << problem << ", link " << link;
+          for (int e = 0; e < 3; ++e) ASSERT_LE(std::abs(moved[e]), (t1 - t0) * bound.along_axes[e] + 1e-9) << problem << ", link " << link << ", axis " << e;
+        }
+      }
+    }
+  }
+  Scene scene(read_problem(demo_file("tiago_kitchen_base.xml")));
+  const std::vector<double> from = {0.2, 0.3, 0.4}, to = {0.5, 0.7, 0.4};
+  std::vector<std::vector<Displacement>> moves;
+  scene.link_displacements(from.data(), to.data(), moves);
+  const double travelled = (link_pose(scene, 0, 0, to.data()).translation() - link_pose(scene, 0, 0, from.data()).translation()).norm();
+  EXPECT_NEAR(moves[0][0].length, travelled, 1e-9);
 }
