@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -55,12 +56,34 @@ std::string parameter_names(const ob::ParamSet& params) {
   return names;
 }
 
+// The planners' searches side by side on the cores, each with its own random numbers: the first
+// exact solution stops the others. The first planner searches alone for a millisecond first (a
+// search that ends sooner, most arm motions in the kitchen, does not pay for starting the others),
+// then goes on where it stopped (an OMPL planner keeps its graph between calls).
+ob::PlannerStatus race(const std::vector<ob::PlannerPtr>& planners, const ob::PlannerTerminationCondition& ptc) {
+  if (planners.size() == 1) return planners[0]->solve(ptc);
+  const ob::PlannerStatus alone = planners[0]->solve(ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(0.001)));
+  if (alone == ob::PlannerStatus::EXACT_SOLUTION || ptc.eval()) return alone;
+  std::atomic<bool> solved{false};
+  const ob::PlannerTerminationCondition until = ob::plannerOrTerminationCondition(ptc, ob::PlannerTerminationCondition([&] { return solved.load(); }));
+  std::vector<ob::PlannerStatus> status(planners.size());
+  std::atomic<size_t> next{0};
+  on_every_core(planners.size(), [&] {
+    for (size_t k; (k = next++) < planners.size();)
+      if ((status[k] = planners[k]->solve(until)) == ob::PlannerStatus::EXACT_SOLUTION) solved = true;
+  });
+  for (const ob::PlannerStatus& s : status)
+    if (s == ob::PlannerStatus::EXACT_SOLUTION) return s;
+  return status[0];
+}
+
 }  // namespace
 
 struct MotionPlanner::Impl {
   std::unique_ptr<og::SimpleSetup> setup;
   ob::MotionValidatorPtr screen;   // Kautham's discrete check: what the planner explores with
   ob::MotionValidatorPtr certify;  // SweptMotionValidator: what every motion of an answer passes (none: the Kautham baseline)
+  std::vector<ob::PlannerPtr> racers;  // more instances of the planner, racing it on the other cores
   int dimension = 0;
   ob::PlannerPtr probe;  // an instance of the chosen planner, for the names and ranges of its parameters
 };
@@ -137,6 +160,12 @@ std::vector<std::string> MotionPlanner::take_warnings() { return std::exchange(w
 
 void MotionPlanner::reset() { impl_->setup.reset(); }
 
+unsigned MotionPlanner::instances() const {
+  const ob::PlannerSpecs& specs = impl_->probe->getSpecs();
+  const bool races = motion_check_ == MotionCheck::Swept && !specs.optimizingPaths && !specs.multithreaded;
+  return races ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+}
+
 std::pair<unsigned, unsigned> MotionPlanner::graph_size() const {
   if (!impl_->setup || !impl_->setup->getPlanner()) return {0, 0};
   ob::PlannerData data(impl_->setup->getSpaceInformation());
@@ -203,8 +232,11 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     const ob::SpaceInformationPtr& si = impl_->setup->getSpaceInformation();
     impl_->screen = std::make_shared<ob::DiscreteMotionValidator>(si);
     impl_->certify = motion_check_ == MotionCheck::Swept ? std::make_shared<SweptMotionValidator>(si, scene_, resolution_, true) : nullptr;
+    impl_->racers.clear();
+    for (unsigned k = 1; k < instances(); ++k) impl_->racers.push_back(configured_planner(si));
   } else {
     impl_->setup->getPlanner()->clearQuery();
+    for (const ob::PlannerPtr& racer : impl_->racers) racer->clearQuery();
     impl_->setup->getProblemDefinition()->clearSolutionPaths();
   }
   og::SimpleSetup& ss = *impl_->setup;
@@ -247,18 +279,30 @@ PlanOutcome MotionPlanner::solve(const std::vector<double>& init, const std::vec
     path = answer;
     return certified(path);
   };
+  // The planner and its racers, on the query of `ss`.
+  auto search = [&](double seconds) {
+    ss.setup();
+    std::vector<ob::PlannerPtr> planners{ss.getPlanner()};
+    for (const ob::PlannerPtr& racer : impl_->racers) {
+      racer->setProblemDefinition(ss.getProblemDefinition());
+      if (!racer->isSetup()) racer->setup();
+      planners.push_back(racer);
+    }
+    return race(planners, within(seconds));
+  };
   // The planner explores with Kautham's check, and its answer is certified motion by motion. An
   // answer that does not certify (a motion grazing or crossing what the discrete check missed) is
   // planned again from scratch, up to kScreenedAttempts times, then with the certified check, in
   // the time left.
   constexpr int kScreenedAttempts = 3;
   si->setMotionValidator(impl_->screen);
-  ob::PlannerStatus status = ss.solve(within(max_time_));
+  ob::PlannerStatus status = search(max_time_);
   for (int attempt = 1; status == ob::PlannerStatus::EXACT_SOLUTION && !simplify_and_certify(ss.getSolutionPath()); ++attempt) {
     if (attempt == kScreenedAttempts) si->setMotionValidator(std::make_shared<SweptMotionValidator>(si, scene_, resolution_));
     ss.getPlanner()->clear();
+    for (const ob::PlannerPtr& racer : impl_->racers) racer->clear();
     ss.getProblemDefinition()->clearSolutionPaths();
-    status = seconds_left() > 0 ? ss.solve(within(seconds_left())) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
+    status = seconds_left() > 0 ? search(seconds_left()) : ob::PlannerStatus(ob::PlannerStatus::TIMEOUT);
   }
   out.planning_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   if (status != ob::PlannerStatus::EXACT_SOLUTION) {

@@ -70,7 +70,11 @@ class MotionPlanner {
   PlanOutcome solve(const std::vector<double>& init, const std::vector<double>& goal, const std::function<bool()>& stopped = {});
   // The control space changed (a new control file): drop what an incremental planner kept.
   void reset();
-  // Vertices and edges of the planner's graph after the last solve (0 before one).
+  // How many instances of the planner search side by side: one a core when it stops at its first
+  // solution and runs on one core (RRT-Connect, RRT, KPIECE, ...), with our motion check; else 1
+  // (RRT*, PRM, pRRT, and the Kautham baseline).
+  unsigned instances() const;
+  // Vertices and edges of the planner's graph after the last solve (0 before one: of the first instance).
   std::pair<unsigned, unsigned> graph_size() const;
 
   // For OMPL's Benchmark (kautham_console -b): a SimpleSetup of the scene with this planner, its

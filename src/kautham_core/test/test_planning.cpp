@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "fixtures.h"
 #include "ik.h"
@@ -108,6 +109,31 @@ TEST(Planning, UnreachableGoalTimesOutWithAMessage) {
   EXPECT_NE(path.message.find("no path found within _Max Planning Time"), std::string::npos) << path.message;
   EXPECT_NE(planner.solve({0.5, 0.5}, {0.625, 0.5}).message.find("goal configuration is in collision: robot/body collides with ring"),
             std::string::npos);
+}
+
+// RRT-Connect stops at its first solution and runs on one core: one instance a core races, the
+// first exact solution stopping the others. RRT* (it optimises until the time limit), PRM and pRRT
+// (threads of their own) and the Kautham baseline search alone. Raced, the bar through the plate
+// still answers paths that re-check, within its limit, and an unreachable goal still times out.
+TEST(Planning, PlannersThatStopAtTheirFirstSolutionRaceOneInstanceACore) {
+  Scene scene(read_problem(real_file("body_through_hole.xml")));
+  MotionPlanner planner(scene);
+  EXPECT_EQ(planner.instances(), std::max(1u, std::thread::hardware_concurrency()));
+  for (const char* alone : {"omplRRTStar", "omplPRM", "omplpRRT"}) {
+    planner.set_planner(alone);
+    EXPECT_EQ(planner.instances(), 1u) << alone;
+  }
+  planner.set_planner("omplRRTConnect");
+  planner.set_motion_check(MotionPlanner::MotionCheck::KauthamDiscrete);
+  EXPECT_EQ(planner.instances(), 1u) << "the baseline";
+  planner.set_motion_check(MotionPlanner::MotionCheck::Swept);
+  const Query& q = *scene.robot_query();
+  for (int run = 0; run < 5; ++run) {
+    const PlanOutcome path = planner.solve(q.init, q.goal);
+    ASSERT_TRUE(path.solved) << path.message;
+    EXPECT_LT(path.planning_time, planner.max_time());
+    expect_collision_free(scene, path, planner.resolution());
+  }
 }
 
 TEST(InverseKinematics, ReachesAPoseOfTheDemoArmCollisionFree) {
