@@ -6,7 +6,8 @@
 // configuration, instead. With --meshes: the problem's meshes, their bounding-volume trees built
 // with our fit and with FCL's (build time, and the time of distance queries between robot and
 // obstacle meshes placed near each other), side by side.
-//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK] [--meshes]
+// --instances N: racing planner instances (MotionPlanner::set_instances; 1 makes runs repeat).
+//   kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--instances N] [--ik LINK] [--meshes]
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -171,7 +172,7 @@ std::pair<double, double> motion_check_rate(const kautham::Scene& scene, kautham
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--ik LINK] [--meshes]\n");
+    std::fprintf(stderr, "usage: kautham_bench PROBLEM.xml [--runs N] [--time S] [--check swept|kautham] [--instances N] [--ik LINK] [--meshes]\n");
     return 64;
   }
   int runs = 50;
@@ -185,6 +186,7 @@ int main(int argc, char** argv) {
     else if (arg == "--time") time = argv[i + 1];
     else if (arg == "--ik") ik_link = argv[i + 1];
     else if (arg == "--check") check = argv[i + 1];
+    else if (arg == "--instances") kautham::MotionPlanner::set_instances(static_cast<unsigned>(std::atoi(argv[i + 1])));
     ++i;
   }
   try {

@@ -2,7 +2,7 @@
 // or, with -b, runs a Kautham benchmark file (several planners on one problem, OMPL's Benchmark)
 // and writes OMPL's benchmark logs; or, with --controls-of, prints the controls of joint values
 // (controls_of.h), and with --list-dofs the robots' DOFs.
-//   kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...
+//   kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--instances N] [--out PATH.xml] [--dir DIR]...
 //   kautham_console -b BENCH.xml [--seed N] [--dir DIR]...
 //   kautham_console PROBLEM.xml [CONTROLS.cntr] --controls-of NAME=VALUE... [--base X Y YAW [--robot N]] [--dir DIR]...
 //   kautham_console PROBLEM.xml --list-dofs [--dir DIR]...
@@ -31,7 +31,7 @@
 namespace {
 
 void usage(FILE* out) {
-  std::fprintf(out, "usage: kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--out PATH.xml] [--dir DIR]...\n"
+  std::fprintf(out, "usage: kautham_console PROBLEM.xml [--planner NAME] [--time S] [--seed N] [--instances N] [--out PATH.xml] [--dir DIR]...\n"
                     "       kautham_console -b BENCH.xml [--seed N] [--dir DIR]...\n"
                     "       kautham_console PROBLEM.xml [CONTROLS.cntr] --controls-of NAME=VALUE... [--base X Y YAW [--robot N]] [--dir DIR]...\n"
                     "       kautham_console PROBLEM.xml --list-dofs [--dir DIR]...\n"
@@ -39,6 +39,8 @@ void usage(FILE* out) {
                     "  where several robots have it) at VALUE (radians, metres) and robot N's root at x y, yawed, at its Home's\n"
                     "  height; every joint a control moves but mimic followers must be given. Prints them on one line (their\n"
                     "  names on stderr). --list-dofs: each robot's DOFs, link indices, joints and limits.\n"
+                    "--instances N: instances of a planner that stops at its first solution racing on the cores (0, the\n"
+                    "  default: one a core; 1: alone, so that runs with the same --seed repeat).\n"
                     "exit status: 0 path found (benchmark logs written; the controls give every value asked), 1 no path (the\n"
                     "controls cannot give a value asked: each difference is said), 2 problem, benchmark or argument error, 64 usage error\n");
 }
@@ -114,6 +116,11 @@ int main(int argc, char** argv) {
     if (arg == "--planner") planner = value();
     else if (arg == "--time") time = std::atof(value().c_str());
     else if (arg == "--seed") seed = std::atol(value().c_str());
+    else if (arg == "--instances") {
+      const double n = number(value());
+      if (n < 0 || n > 256 || n != std::floor(n)) { std::fprintf(stderr, "kautham_console: --instances: expected a whole number from 0 to 256, got %g\n", n); return 2; }
+      kautham::MotionPlanner::set_instances(static_cast<unsigned>(n));
+    }
     else if (arg == "--out") out = value();
     else if (arg == "--dir") dirs.push_back(value());
     else if (arg == "-b") benchmark = value();

@@ -160,10 +160,16 @@ std::vector<std::string> MotionPlanner::take_warnings() { return std::exchange(w
 
 void MotionPlanner::reset() { impl_->setup.reset(); }
 
+namespace {
+std::atomic<unsigned> instances_asked{0};
+}  // namespace
+
+void MotionPlanner::set_instances(unsigned n) { instances_asked = n; }
+
 unsigned MotionPlanner::instances() const {
   const ob::PlannerSpecs& specs = impl_->probe->getSpecs();
-  const bool races = motion_check_ == MotionCheck::Swept && !specs.optimizingPaths && !specs.multithreaded;
-  return races ? std::max(1u, std::thread::hardware_concurrency()) : 1;
+  if (motion_check_ != MotionCheck::Swept || specs.optimizingPaths || specs.multithreaded) return 1;
+  return instances_asked > 0 ? instances_asked.load() : std::max(1u, std::thread::hardware_concurrency());
 }
 
 std::pair<unsigned, unsigned> MotionPlanner::graph_size() const {

@@ -70,10 +70,13 @@ class MotionPlanner {
   PlanOutcome solve(const std::vector<double>& init, const std::vector<double>& goal, const std::function<bool()>& stopped = {});
   // The control space changed (a new control file): drop what an incremental planner kept.
   void reset();
-  // How many instances of the planner search side by side: one a core when it stops at its first
-  // solution and runs on one core (RRT-Connect, RRT, KPIECE, ...), with our motion check; else 1
-  // (RRT*, PRM, pRRT, and the Kautham baseline).
+  // How many instances of the planner search side by side: set_instances' (one a core by default)
+  // when it stops at its first solution and runs on one core (RRT-Connect, RRT, KPIECE, ...), with
+  // our motion check; else 1 (RRT*, PRM, pRRT, and the Kautham baseline).
   unsigned instances() const;
+  // For every planner of the process, as the seed is: 0 one a core, 1 alone (the first solution
+  // found does not depend on timing, so seeded runs repeat), n that many.
+  static void set_instances(unsigned n);
   // Vertices and edges of the planner's graph after the last solve (0 before one: of the first instance).
   std::pair<unsigned, unsigned> graph_size() const;
 

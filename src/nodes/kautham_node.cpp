@@ -2,7 +2,9 @@
 // its request, calls the session, and translates back; a failure sets the response to false (-1,
 // or empty), logs the reason at ERROR and keeps it for ~GetLastError. The node never dies on a request.
 // Parameters: ~planner_time_limit (s; used when the problem sets no _Max Planning Time), ~seed
-// (fixes OMPL's random numbers, process-wide, when >= 0), ~log_level (debug, info, warn, error),
+// (fixes OMPL's random numbers, process-wide, when >= 0), ~instances (default 0, one a core: instances
+// of a planner that stops at its first solution racing on the cores; 1 with ~seed makes plans
+// repeat), ~log_level (debug, info, warn, error),
 // ~ik_time (s, default 1), ~publish_rate (Hz of joint states and base tf, default 10),
 // ~mesh_cache_dir (the STL copies of meshes RViz loads, default $ROS_HOME/flextamp_meshes),
 // ~max_time_limit (s, default 60: the most one IK or planning request may take), ~threads (default 4:
@@ -169,6 +171,10 @@ class KauthamNode {
     int seed = -1;
     nh_.param("seed", seed, -1);
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
+    int instances = 0;
+    nh_.param("instances", instances, 0);
+    if (instances < 0 || instances > 256) ROS_WARN("kautham_node: ~instances must be 0 (one a core) to 256, got %d: one a core", instances);
+    kautham::MotionPlanner::set_instances(instances < 0 || instances > 256 ? 0 : static_cast<unsigned>(instances));
     const double max_file_size_mb = param("max_file_size_mb", kautham::kDefaultMaxFileSize / double(1 << 20));
     if (max_file_size_mb > 0) kautham::set_max_file_size(static_cast<std::uintmax_t>(max_file_size_mb * (1 << 20)));
     advertise();
