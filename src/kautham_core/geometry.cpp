@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <fcl/geometry/geometric_shape_to_BVH_model.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 #include <fcl/narrowphase/detail/traversal/collision_node.h>
 #include <fcl/narrowphase/detail/traversal/distance/mesh_distance_traversal_node.h>
 
@@ -27,6 +28,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -428,6 +430,19 @@ struct PrunedBoundTraversal : fcl::detail::MeshDistanceTraversalNodeOBBRSS<doubl
   }
 };
 
+// Per thread, by mesh and the object it is measured against: any two triangles of theirs are as
+// good a start as another (their distance is at least the least), so a stale entry is only slower.
+struct Witness {
+  const void* mesh_b = nullptr;
+  int triangle_a = -1, triangle_b = -1;
+};
+
+Witness& witness_of(const fcl::CollisionGeometryd& mesh_a, const fcl::CollisionObjectd& b) {
+  thread_local std::map<std::pair<const void*, const void*>, Witness> witnesses;
+  if (witnesses.size() > 4096) witnesses.clear();  // meshes and objects of problems closed since
+  return witnesses[{&mesh_a, &b}];
+}
+
 }  // namespace
 
 double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::CollisionObjectd& b, double cap, double slack) {
@@ -444,7 +459,19 @@ double lower_distance_bound(const fcl::CollisionObjectd& a, const fcl::Collision
   fcl::detail::initialize(node, *model_a, a.getTransform(), *model_b, b.getTransform(), request, result);
   node.rel_err = slack;
   node.abs_err = std::numeric_limits<double>::infinity();  // FCL prunes on both bounds: only the relative one counts
+  // The two triangles nearest when these meshes were last measured are near again (the next state
+  // of a motion): their distance, known before the traversal starts, lets it prune from the roots.
+  Witness& witness = witness_of(*model_a, b);
+  if (witness.mesh_b == model_b && witness.triangle_a < model_a->num_tris && witness.triangle_b < model_b->num_tris) {
+    const fcl::Triangle& s = model_a->tri_indices[witness.triangle_a];
+    const fcl::Triangle& t = model_b->tri_indices[witness.triangle_b];
+    fcl::Vector3d p, q;
+    const double d = fcl::detail::TriangleDistance<double>::triDistance(model_a->vertices[s[0]], model_a->vertices[s[1]], model_a->vertices[s[2]],
+                                                                        model_b->vertices[t[0]], model_b->vertices[t[1]], model_b->vertices[t[2]], node.tf, p, q);
+    if (d < result.min_distance) result.update(d, model_a, model_b, witness.triangle_a, witness.triangle_b);
+  }
   fcl::detail::distance(&node);
+  if (result.min_distance < cap * (1 + slack)) witness = {model_b, static_cast<int>(result.b1), static_cast<int>(result.b2)};
   return std::min({cap, result.min_distance, node.least_pruned});
 }
 
