@@ -10,6 +10,10 @@ namespace kautham {
 PlacedObject::PlacedObject(const std::shared_ptr<fcl::CollisionGeometryd>& geometry, const std::shared_ptr<fcl::CollisionGeometryd>& proxy)
     : fcl::CollisionObjectd(geometry), proxy_(proxy ? std::make_unique<fcl::CollisionObjectd>(proxy) : nullptr) {}
 
+PlacedObject::PlacedObject(const PlacedObject& other)
+    : fcl::CollisionObjectd(other), proxy_(other.proxy_ ? std::make_unique<fcl::CollisionObjectd>(*other.proxy_) : nullptr),
+      box_centre_(other.box_centre_), box_half_(other.box_half_) {}
+
 void PlacedObject::place(const Eigen::Isometry3d& pose) {
   setTransform(pose.linear(), pose.translation());
   if (proxy_) proxy_->setTransform(pose.linear(), pose.translation());
@@ -363,6 +367,11 @@ void CollisionWorld::rebuild() {
 
   std::lock_guard<std::mutex> lock(scratch_mutex_);
   idle_scratch_.clear();  // made for the moving parts before
+  moving_objects_.clear();
+  for (const Moving& m : moving_) {
+    const Part& part = m.obstacle < 0 ? robots_[m.robot].parts[m.part] : obstacles_[m.obstacle].parts[m.part];
+    moving_objects_.push_back(std::make_unique<PlacedObject>(part.geometry, part.proxy));
+  }
 }
 
 void CollisionWorld::set_configuration(const std::vector<RobotState>& states) {
@@ -463,7 +472,7 @@ std::unique_ptr<CollisionWorld::Scratch> CollisionWorld::placed(const std::vecto
   if (!s) {
     s = std::make_unique<Scratch>();
     s->poses.resize(robots_.size());
-    for (const Moving& m : moving_) s->objects.push_back(std::make_unique<PlacedObject>(part_of(m).geometry, part_of(m).proxy));
+    for (const auto& object : moving_objects_) s->objects.push_back(std::make_unique<PlacedObject>(*object));
   }
   for (size_t i = 0; i < robots_.size(); ++i) robots_[i].model.forward(states[i].root, states[i].joints.data(), s->poses[i]);
   for (size_t k = 0; k < moving_.size(); ++k) {

@@ -42,6 +42,9 @@ struct Displacement {
 class PlacedObject : public fcl::CollisionObjectd {
  public:
   PlacedObject(const std::shared_ptr<fcl::CollisionGeometryd>& geometry, const std::shared_ptr<fcl::CollisionGeometryd>& proxy);
+  // A copy shares the geometry without FCL's constructor, which writes the geometry's local box
+  // (a data race with checks reading it on other threads).
+  PlacedObject(const PlacedObject& other);
   void place(const Eigen::Isometry3d& pose);
   const fcl::CollisionObjectd& measured() const { return proxy_ ? *proxy_ : static_cast<const fcl::CollisionObjectd&>(*this); }
   // A lower bound of the distance to `other`: how far apart their local boxes, placed, are along
@@ -227,6 +230,7 @@ class CollisionWorld {
   };
   std::vector<Moving> moving_;            // checked against the standing obstacles, in this order
   std::vector<MovingPair> moving_pairs_;  // then these: self, carried-robot, robot-robot
+  std::vector<std::unique_ptr<PlacedObject>> moving_objects_;  // one a moving part, made by rebuild: a scratch set copies them
   mutable std::atomic<long> checks_{0};
   mutable std::mutex scratch_mutex_;
   mutable std::vector<std::unique_ptr<Scratch>> idle_scratch_;
