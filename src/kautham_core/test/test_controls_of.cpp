@@ -61,7 +61,8 @@ std::string lines(const std::vector<std::string>& all) {
 // the controls of its arm joints put the arm back at them.
 TEST(ControlsOf, APlannedRowsJointsGiveControlsThatPutTheArmBackAtThem) {
   const Scene scene(read_problem(demo_file("tiago_kitchen_arm_A.xml")));
-  const TaskSegment& transit = read_task_file(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/task/redcan_a_to_b.xml").segments.at(0);
+  const TaskFile task = read_task_file(std::string(FLEXTAMP_SOURCE_DIR) + "/test/data/task/redcan_a_to_b.xml");
+  const TaskSegment& transit = task.segments.at(0);
   ASSERT_GE(transit.rows.size(), 3u);
   const std::vector<RobotState> planned = scene.states_from_row(transit.rows[transit.rows.size() / 2]);
   const RobotModel& tiago = scene.robot(0);
