@@ -1,5 +1,5 @@
 # Single entry point. Each target installs and builds what is missing first.
-.PHONY: build demo test check-asan bench clean
+.PHONY: build demo test check-asan check-tsan bench clean
 
 build:
 	bash scripts/build.sh
@@ -13,8 +13,11 @@ test: build
 check-asan:
 	bash scripts/check_asan.sh
 
+check-tsan:
+	bash scripts/check_tsan.sh
+
 bench: build
 	bash scripts/bench.sh
 
 clean:
-	rm -rf build build-asan install log
+	rm -rf build build-asan build-tsan install log
