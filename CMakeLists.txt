@@ -12,7 +12,7 @@ add_compile_options(-Wall -Wextra)
 if(FLEXTAMP_WERROR)
   add_compile_options(-Werror)
 endif()
-# `make check-asan` (scripts/check_asan.sh): the gtests of the core and of ff under ASan and UBSan.
+# `make check-asan` and `make check-tsan` (scripts/check_sanitized.sh): the gtests under ASan and UBSan, or ThreadSanitizer.
 option(FLEXTAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 if(FLEXTAMP_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)

@@ -11,10 +11,10 @@ test: build
 	bash scripts/run_tests.sh
 
 check-asan:
-	bash scripts/check_asan.sh
+	bash scripts/check_sanitized.sh asan
 
 check-tsan:
-	bash scripts/check_tsan.sh
+	bash scripts/check_sanitized.sh tsan
 
 bench: build
 	bash scripts/bench.sh
