@@ -177,6 +177,7 @@ int main(int argc, char** argv) {
   }
   int runs = 50;
   std::string time = "10", ik_link, check = "swept";
+  long instances = 0;
   bool meshes = false;
   for (int i = 2; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -186,10 +187,11 @@ int main(int argc, char** argv) {
     else if (arg == "--time") time = argv[i + 1];
     else if (arg == "--ik") ik_link = argv[i + 1];
     else if (arg == "--check") check = argv[i + 1];
-    else if (arg == "--instances") kautham::MotionPlanner::set_instances(static_cast<unsigned>(std::atoi(argv[i + 1])));
+    else if (arg == "--instances") instances = std::atol(argv[i + 1]);
     ++i;
   }
   try {
+    kautham::MotionPlanner::set_instances(instances);
     kautham::Session::set_seed(1);
     const auto load_start = std::chrono::steady_clock::now();
     kautham::Scene scene(kautham::read_problem(argv[1]));

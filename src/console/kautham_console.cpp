@@ -117,9 +117,15 @@ int main(int argc, char** argv) {
     else if (arg == "--time") time = std::atof(value().c_str());
     else if (arg == "--seed") seed = std::atol(value().c_str());
     else if (arg == "--instances") {
-      const double n = number(value());
-      if (n < 0 || n > 256 || n != std::floor(n)) { std::fprintf(stderr, "kautham_console: --instances: expected a whole number from 0 to 256, got %g\n", n); return 2; }
-      kautham::MotionPlanner::set_instances(static_cast<unsigned>(n));
+      const std::string text = value();
+      const double n = number(text);
+      try {
+        if (n != std::floor(n)) throw kautham::Error("instances: expected a whole number, got " + text);
+        kautham::MotionPlanner::set_instances(static_cast<long>(std::max(-1.0, std::min(n, 1e9))));
+      } catch (const kautham::Error& e) {
+        std::fprintf(stderr, "kautham_console: --%s\n", e.what());
+        return 2;
+      }
     }
     else if (arg == "--out") out = value();
     else if (arg == "--dir") dirs.push_back(value());

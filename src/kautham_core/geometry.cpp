@@ -419,8 +419,9 @@ namespace {
 
 // FCL's mesh distance traversal that keeps the least bound of the node pairs it prunes. Every pair
 // of triangles is either measured or under a pruned node pair, so the distance is at least the
-// lesser of the nearest measured pair and that bound: usually far more than the nearest pair
-// found divided by 1 + rel_err, at no extra cost.
+// lesser of the nearest measured pair and that bound: never less than the nearest pair found
+// divided by 1 + rel_err, seldom much more (the pruned pair nearest is mostly just past FCL's
+// threshold), at no extra cost.
 struct PrunedBoundTraversal : fcl::detail::MeshDistanceTraversalNodeOBBRSS<double> {
   mutable double least_pruned = std::numeric_limits<double>::infinity();
   bool canStop(double c) const override {

@@ -64,7 +64,7 @@ class GeometryCache {
 // A lower bound of the distance of two BVH models (meshes, distance proxies), at most `cap`: FCL
 // may stop at (1 + slack) times the least distance (it prunes what cannot be that much nearer); the
 // bound is the lesser of the nearest triangles it measured and the nearest node pair it pruned (at
-// least its answer divided by 1 + slack, mostly near the distance); with slack 0 it is the distance. Near surfaces (a can 2 cm
+// least its answer divided by 1 + slack); with slack 0 it is the distance. Near surfaces (a can 2 cm
 // above a table) a slack of 0.25 costs 14 microseconds where the distance costs 5 milliseconds.
 // fcl::distance cannot be asked for it: FCL 0.7 copies rel_err and abs_err into its traversal
 // before the request is set.

@@ -164,7 +164,11 @@ namespace {
 std::atomic<unsigned> instances_asked{0};
 }  // namespace
 
-void MotionPlanner::set_instances(unsigned n) { instances_asked = n; }
+void MotionPlanner::set_instances(long n) {
+  if (n < 0 || n > kMostInstances)
+    throw Error("instances: expected 0 (one a core) to " + std::to_string(kMostInstances) + ", got " + std::to_string(n));
+  instances_asked = static_cast<unsigned>(n);
+}
 
 unsigned MotionPlanner::instances() const {
   const ob::PlannerSpecs& specs = impl_->probe->getSpecs();

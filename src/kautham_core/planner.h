@@ -75,8 +75,10 @@ class MotionPlanner {
   // our motion check; else 1 (RRT*, PRM, pRRT, and the Kautham baseline).
   unsigned instances() const;
   // For every planner of the process, as the seed is: 0 one a core, 1 alone (the first solution
-  // found does not depend on timing, so seeded runs repeat), n that many.
-  static void set_instances(unsigned n);
+  // found does not depend on timing, so seeded runs repeat), n that many, up to kMostInstances
+  // (an Error otherwise, the process's setting unchanged).
+  static constexpr long kMostInstances = 256;
+  static void set_instances(long n);
   // Vertices and edges of the planner's graph after the last solve (0 before one: of the first instance).
   std::pair<unsigned, unsigned> graph_size() const;
 

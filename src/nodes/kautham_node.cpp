@@ -173,8 +173,11 @@ class KauthamNode {
     if (seed >= 0) kautham::Session::set_seed(static_cast<unsigned long>(seed));
     int instances = 0;
     nh_.param("instances", instances, 0);
-    if (instances < 0 || instances > 256) ROS_WARN("kautham_node: ~instances must be 0 (one a core) to 256, got %d: one a core", instances);
-    kautham::MotionPlanner::set_instances(instances < 0 || instances > 256 ? 0 : static_cast<unsigned>(instances));
+    try {
+      kautham::MotionPlanner::set_instances(instances);
+    } catch (const kautham::Error& e) {
+      ROS_WARN("kautham_node: ~%s: one a core", e.what());
+    }
     const double max_file_size_mb = param("max_file_size_mb", kautham::kDefaultMaxFileSize / double(1 << 20));
     if (max_file_size_mb > 0) kautham::set_max_file_size(static_cast<std::uintmax_t>(max_file_size_mb * (1 << 20)));
     advertise();

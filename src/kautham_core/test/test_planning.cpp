@@ -114,8 +114,8 @@ TEST(Planning, UnreachableGoalTimesOutWithAMessage) {
 // RRT-Connect stops at its first solution and runs on one core: one instance a core races, the
 // first exact solution stopping the others. RRT* (it optimises until the time limit), PRM and pRRT
 // (threads of their own) and the Kautham baseline search alone; set_instances asks for as many as
-// given (1: seeded runs repeat). Raced, the bar through the plate
-// still answers paths that re-check, within its limit, and an unreachable goal still times out.
+// given (1: seeded runs repeat). Raced, the bar through the plate still answers paths that
+// re-check, within its limit (UnreachableGoalTimesOutWithAMessage times out raced).
 TEST(Planning, PlannersThatStopAtTheirFirstSolutionRaceOneInstanceACore) {
   Scene scene(read_problem(real_file("body_through_hole.xml")));
   MotionPlanner planner(scene);
@@ -124,6 +124,9 @@ TEST(Planning, PlannersThatStopAtTheirFirstSolutionRaceOneInstanceACore) {
   EXPECT_EQ(planner.instances(), 1u) << "asked alone";
   MotionPlanner::set_instances(3);
   EXPECT_EQ(planner.instances(), 3u);
+  EXPECT_THROW(MotionPlanner::set_instances(-1), Error);
+  EXPECT_THROW(MotionPlanner::set_instances(MotionPlanner::kMostInstances + 1), Error);
+  EXPECT_EQ(planner.instances(), 3u) << "a refused number leaves the setting";
   MotionPlanner::set_instances(0);
   for (const char* alone : {"omplRRTStar", "omplPRM", "omplpRRT"}) {
     planner.set_planner(alone);
