@@ -117,6 +117,50 @@ TEST(RealMaterial, MeshDistanceBoundsHoldNearSurfaces) {
   }
 }
 
+// The same beside a fluted column (28,800 triangles, in millimetres) with the rover (one mesh)
+// turned at random 1 mm to 20 cm from it, capped as the base among columns measures them, the
+// second time from the first one's witness triangles.
+TEST(RealMaterial, MeshDistanceBoundsHoldBesideAFlutedColumn) {
+  GeometryCache cache;
+  Shape column, rover;
+  column.kind = rover.kind = Shape::Kind::Mesh;
+  column.mesh = real_file("models/meshes/room/column_fluted_mm.stl");
+  column.mesh_scale = Eigen::Vector3d::Constant(0.001);
+  rover.mesh = real_file("models/meshes/rover/rover.stl");
+  fcl::CollisionObjectd pillar(cache.geometry(column)), base(cache.geometry(rover));
+  const fcl::AABBd& around = pillar.collisionGeometry()->aabb_local;
+  const double radius = 0.5 * (around.max_[0] - around.min_[0]);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int k = 0; k < 60; ++k) {
+    const double bearing = 2 * M_PI * u(rng), gap = 0.001 * std::pow(200.0, u(rng));
+    // The rover's nearest side toward the column at `gap`, roughly: placed, then moved until it is.
+    Eigen::Isometry3d pose = Eigen::Translation3d(0, 0, 0.0005) * Eigen::AngleAxisd(2 * M_PI * u(rng), Eigen::Vector3d::UnitZ());
+    pose.translation().head<2>() = (radius + 0.5) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
+    auto exact_distance = [&] {
+      base.setTransform(pose.linear(), pose.translation());
+      base.computeAABB();
+      fcl::DistanceRequestd request;
+      fcl::DistanceResultd result;
+      fcl::distance(&base, &pillar, request, result);
+      return result.min_distance;
+    };
+    const Eigen::Vector3d away(std::cos(bearing), std::sin(bearing), 0);
+    pose.translation() -= (exact_distance() - gap) * away;
+    const double exact = exact_distance();
+    ASSERT_GT(exact, 0) << "pose " << k;
+    // Capped as the motion check caps it: just past the distance that certifies the motion.
+    for (const double cap : {1.0, 1.2 * exact, 2 * exact})
+      for (const double slack : {0.0, 0.25, 1.0}) {
+        const double bound = lower_distance_bound(base, pillar, cap, slack), again = lower_distance_bound(base, pillar, cap, slack);
+        EXPECT_LE(bound, exact + 1e-12) << "pose " << k << ", gap " << gap << ", cap " << cap << ", slack " << slack;
+        EXPECT_GE(bound, exact / (1 + slack) - 1e-12) << "pose " << k << ", gap " << gap << ", cap " << cap << ", slack " << slack;
+        EXPECT_LE(again, exact + 1e-12) << "from the witness: pose " << k << ", cap " << cap << ", slack " << slack;
+        EXPECT_GE(again, exact / (1 + slack) - 1e-12) << "from the witness: pose " << k << ", cap " << cap << ", slack " << slack;
+      }
+  }
+}
+
 // A six-joint mesh arm from folded to a side grasp of a can standing on a table: the closed fingers
 // 0.4 mm from the can's sides at the goal. From the pinch no arm motion is free (RRT-Connect's goal
 // tree cannot grow there, with Kautham's check as with ours), so the arm plans to the grasp pose
